@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxscope VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VOXSCOPE_WERROR "Treat compiler warnings as errors" OFF)
+option(VOXSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VOXSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Every target of ours gets the same warnings; a target opts in with voxscope_warnings(target).
+function(voxscope_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+    if(VOXSCOPE_WERROR)
+        target_compile_options(${target} PRIVATE -Werror)
+    endif()
+endfunction()
+
+if(VOXSCOPE_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the real volumes live (../shared/data beside the checkout); tests skip without it.
+set(VOXSCOPE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of real volumes")
+
+enable_testing()
+
+add_subdirectory(src/core)
+add_subdirectory(src/render)
+add_subdirectory(src/ui)
+add_subdirectory(src/cli)
+add_subdirectory(src/app)
+add_subdirectory(tests)
+if(VOXSCOPE_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,90 @@
+// Loading and histogram throughput on the real volumes of ../shared/data (skipped when absent).
+// Bytes per second are file bytes: compare with a plain read of the same file (ReadFile), which
+// is the page-cache ceiling a loader can reach.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "core/histogram.h"
+#include "core/raw_loader.h"
+
+namespace {
+
+using namespace voxscope::core;
+
+std::filesystem::path dataFile(const char* name) {
+    return std::filesystem::path(VOXSCOPE_DATA_DIR) / name;
+}
+
+bool skipWithoutData(benchmark::State& state, const std::filesystem::path& path) {
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError(("real data not found: " + path.string()).c_str());
+        return true;
+    }
+    return false;
+}
+
+void readFile(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const auto size = std::filesystem::file_size(path);
+    std::vector<char> buffer(size);
+    for (auto _ : state) {
+        std::ifstream in(path, std::ios::binary);
+        in.read(buffer.data(), std::streamsize(size));
+        benchmark::DoNotOptimize(buffer.data());
+    }
+    state.SetBytesProcessed(std::int64_t(state.iterations() * size));
+}
+
+void loadRawFile(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    for (auto _ : state) {
+        const Volume volume = loadRaw(path);
+        benchmark::DoNotOptimize(volume.valueRange());
+    }
+    state.SetBytesProcessed(std::int64_t(state.iterations() * std::filesystem::file_size(path)));
+}
+
+void loadAndHistogram(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    for (auto _ : state) {
+        const Volume volume = loadRaw(path);
+        const Histogram histogram = computeHistogram(volume, defaultValueDomain(volume));
+        benchmark::DoNotOptimize(histogram.counts.data());
+    }
+    state.SetBytesProcessed(std::int64_t(state.iterations() * std::filesystem::file_size(path)));
+}
+
+void histogramOnly(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    for (auto _ : state) {
+        const Histogram histogram = computeHistogram(volume, defaultValueDomain(volume));
+        benchmark::DoNotOptimize(histogram.counts.data());
+    }
+    state.SetBytesProcessed(std::int64_t(state.iterations() * volume.byteCount()));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(readFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(loadRawFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(histogramOnly, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(loadAndHistogram, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(loadAndHistogram, foot, "foot.raw")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

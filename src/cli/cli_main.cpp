@@ -1,0 +1,76 @@
+#include "cli/cli_main.h"
+
+#include <algorithm>
+#include <exception>
+#include <new>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/info_command.h"
+#include "core/input_error.h"
+
+namespace voxscope::cli {
+
+namespace {
+
+// The contract promises one stderr line per error, whatever the message holds.
+void reportError(std::ostream& err, std::string message) {
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    err << "voxscope: " << message << '\n';
+}
+
+int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+    CLI::App app{"Voxscope: a volume viewer for CT, MRI, micro-CT and simulations.", "voxscope"};
+    app.set_version_flag("--version", "voxscope 0.1.0");
+    app.require_subcommand(0, 1);
+
+    std::string openSource;
+    app.add_option("FILE", openSource,
+                   "Volume to open in the application (the desktop application comes later)");
+
+    std::string infoSource;
+    CLI::App* info = app.add_subcommand("info", "Print a JSON description of a volume");
+    info->add_option("FILE", infoSource, "Raw volume file, or phantom:NAME[:SIZE]")->required();
+
+    // CLI11 parses the arguments in reverse order when given a vector.
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    try {
+        app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) {  // --help or --version
+            return app.exit(e, out, err);
+        }
+        reportError(err, e.what());
+        return 1;
+    }
+
+    if (*info) {
+        runInfo(infoSource, out);
+        return 0;
+    }
+    if (!openSource.empty()) {
+        reportError(err, "the desktop application is not part of this build yet; try "
+                         "'voxscope info " + openSource + "'");
+        return 1;
+    }
+    out << app.help();
+    return 0;
+}
+
+}  // namespace
+
+int runCli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+    try {
+        return parseAndRun(args, out, err);
+    } catch (const core::InputError& e) {
+        reportError(err, e.what());
+    } catch (const std::bad_alloc&) {
+        reportError(err, "out of memory");
+    } catch (const std::exception& e) {
+        reportError(err, std::string("internal error: ") + e.what());
+    }
+    return 1;
+}
+
+}  // namespace voxscope::cli

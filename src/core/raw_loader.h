@@ -1,0 +1,18 @@
+#pragma once
+
+#include <filesystem>
+
+#include "core/volume.h"
+
+namespace voxscope::core {
+
+/// Loads a volume in the assignment's raw layout (contracts section 3):
+///   line 1 "X Y Z", line 2 "sx sy sz" (each ending in "\n" or "\r\n", spaces and tabs free),
+///   then the voxels, x fastest. A payload of X*Y*Z bytes is 8-bit, 2*X*Y*Z bytes is 16-bit
+///   unsigned little-endian.
+/// The payload is read with one read into the volume's own buffer, and only after its size has
+/// been checked against the header, so a lying header never causes a large allocation.
+/// Throws InputError naming the file, what was expected and what was found.
+Volume loadRaw(const std::filesystem::path& path);
+
+}  // namespace voxscope::core

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+namespace voxscope::core {
+
+enum class VoxelType : std::uint8_t { UInt8, UInt16 };
+
+/// Bytes one voxel of this type occupies in memory and in a raw file.
+int bytesPerVoxel(VoxelType type);
+/// 8 or 16.
+int bitsPerVoxel(VoxelType type);
+
+/// Smallest and largest voxel value actually present, in raw voxel units.
+struct ValueRange {
+    std::uint16_t min = 0;
+    std::uint16_t max = 0;
+};
+
+/// A scalar volume on a regular grid: x fastest, then y, then z (the raw file order).
+///
+/// The voxel buffer is allocated once, uninitialised, by the constructor and filled in place by
+/// loaders and generators; after filling, the owner calls updateValueRange(). Move-only: a volume
+/// can be hundreds of megabytes, so a copy must be explicit (share a const Volume instead).
+class Volume {
+public:
+    /// Preconditions: every dimension > 0, every spacing > 0 and finite (loaders check that).
+    Volume(glm::ivec3 dims, glm::vec3 spacing, VoxelType type);
+
+    Volume(Volume&&) noexcept = default;
+    Volume& operator=(Volume&&) noexcept = default;
+    Volume(const Volume&) = delete;
+    Volume& operator=(const Volume&) = delete;
+
+    glm::ivec3 dims() const { return m_dims; }
+    /// Distance between neighbouring voxel centres along x, y, z, in the file's physical unit.
+    glm::vec3 spacing() const { return m_spacing; }
+    VoxelType type() const { return m_type; }
+    std::uint64_t voxelCount() const;
+    std::uint64_t byteCount() const { return voxelCount() * bytesPerVoxel(m_type); }
+
+    /// The raw buffer, for readers that fill it and for texture uploads.
+    std::span<std::byte> bytes();
+    std::span<const std::byte> bytes() const;
+    /// Typed views; each requires the matching type().
+    std::span<std::uint8_t> voxels8();
+    std::span<const std::uint8_t> voxels8() const;
+    std::span<std::uint16_t> voxels16();
+    std::span<const std::uint16_t> voxels16() const;
+
+    /// Calls f with the typed voxel span (std::span<const uint8_t> or std::span<const uint16_t>).
+    template <class F>
+    decltype(auto) visitVoxels(F&& f) const {
+        return m_type == VoxelType::UInt8 ? f(voxels8()) : f(voxels16());
+    }
+
+    std::uint64_t index(int x, int y, int z) const {
+        return (static_cast<std::uint64_t>(z) * m_dims.y + y) * m_dims.x + x;
+    }
+    /// The voxel at integer grid coordinates, in raw voxel units.
+    std::uint16_t at(int x, int y, int z) const;
+
+    /// Min and max over the buffer as of the last updateValueRange().
+    ValueRange valueRange() const { return m_range; }
+    /// Recomputes valueRange() from the buffer (one pass). Call after filling the buffer.
+    void updateValueRange();
+
+    /// Size of the volume box in the node's local space (contracts section 1): physical size
+    /// (dims x spacing) scaled so that the longest side is 1, aspect ratio kept.
+    glm::vec3 normalizedExtent() const;
+
+private:
+    glm::ivec3 m_dims;
+    glm::vec3 m_spacing;
+    VoxelType m_type;
+    ValueRange m_range;
+    // Exactly one of these holds the voxels, matching m_type. Allocated for overwrite, so a
+    // loader writes each byte once (no zero-filling pass over hundreds of megabytes).
+    std::unique_ptr<std::uint8_t[]> m_voxels8;
+    std::unique_ptr<std::uint16_t[]> m_voxels16;
+};
+
+}  // namespace voxscope::core

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
+add_executable(voxscope_unit_tests
+    unit/cli_test.cpp
+    unit/histogram_test.cpp
+    unit/phantom_test.cpp
+    unit/raw_loader_test.cpp
+    unit/real_data_test.cpp
+    unit/transfer_function_io_test.cpp
+    unit/transfer_function_test.cpp
+    unit/volume_test.cpp
+)
+target_link_libraries(voxscope_unit_tests PRIVATE
+    voxscope_core voxscope_cli nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(voxscope_unit_tests PRIVATE
+    VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+voxscope_warnings(voxscope_unit_tests)
+gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The layer rule of architecture.md: core and render include no Qt, core includes no GL.
+add_test(NAME layering.includes
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(layering.includes PROPERTIES LABELS unit)
+
+# The real executable, end to end: exit codes and the one-line error contract.
+add_test(NAME cli.executable
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/executable_test.sh $<TARGET_FILE:voxscope>)
+set_tests_properties(cli.executable PROPERTIES LABELS unit)

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# End-to-end checks of the voxscope executable: exit status and the one-line error contract
+# (contracts section 4). Usage: executable_test.sh path/to/voxscope
+set -u
+voxscope=$1
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+failures=0
+
+expect_error() {  # description, then the arguments
+    local what=$1
+    shift
+    "$voxscope" "$@" >"$scratch/out" 2>"$scratch/err"
+    local status=$?
+    local lines
+    lines=$(wc -l <"$scratch/err")
+    if [[ $status -ne 1 || $lines -ne 1 || -s $scratch/out ]]; then
+        echo "FAIL $what: status $status, $lines stderr lines, stdout $(wc -c <"$scratch/out") bytes"
+        cat "$scratch/err"
+        failures=$((failures + 1))
+    else
+        echo "ok   $what: $(cat "$scratch/err")"
+    fi
+}
+
+expect_json() {  # description, then the arguments
+    local what=$1
+    shift
+    if "$voxscope" "$@" >"$scratch/out" 2>"$scratch/err" && grep -q '^{"bits":' "$scratch/out" &&
+        [[ ! -s $scratch/err ]]; then
+        echo "ok   $what"
+    else
+        echo "FAIL $what"
+        cat "$scratch/out" "$scratch/err"
+        failures=$((failures + 1))
+    fi
+}
+
+printf '2 2 2\n1 1 1\n\x01\x02\x03' >"$scratch/short.raw"
+mkdir "$scratch/folder.raw"
+
+expect_json "info on the Shepp-Logan phantom" info phantom:shepp-logan:16
+expect_json "info on the Marschner-Lobb phantom" info phantom:marschner-lobb
+expect_error "missing file" info "$scratch/missing.raw"
+expect_error "short payload" info "$scratch/short.raw"
+expect_error "directory" info "$scratch/folder.raw"
+expect_error "unknown phantom" info phantom:teapot
+expect_error "bad phantom size" info phantom:shepp-logan:1
+expect_error "no file for info" info
+expect_error "unknown option" info --frobnicate phantom:shepp-logan
+
+echo "$((9 - failures)) passed, $failures failed"
+[[ $failures -eq 0 ]]

@@ -1,0 +1,94 @@
+#include "cli/cli_main.h"
+
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_files.h"
+
+namespace voxscope::cli {
+namespace {
+
+using testing::HasSubstr;
+
+struct CliRun {
+    int status;
+    std::string out;
+    std::string err;
+};
+
+CliRun run(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    const int status = runCli(args, out, err);
+    return {status, out.str(), err.str()};
+}
+
+TEST(CliInfo, DescribesARawFileAsTheContractSays) {
+    voxscope::test::ScratchDir dir;
+    // 4 x 1 x 1 voxels, 16-bit, values 100, 200, 200, 355 (spacing 2, 1, 1).
+    const auto path = dir.write("four.raw", std::string("4 1 1\n2 1 1\n") +
+                                                std::string("\x64\x00\xC8\x00\xC8\x00\x63\x01", 8));
+    const CliRun result = run({"info", path.string()});
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.err, "");
+    const auto info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["file"], path.string());
+    EXPECT_EQ(info["format"], "raw");
+    EXPECT_EQ(info["dims"], nlohmann::json::parse("[4, 1, 1]"));
+    EXPECT_EQ(info["spacing"], nlohmann::json::parse("[2.0, 1.0, 1.0]"));
+    EXPECT_EQ(info["extent"], nlohmann::json::parse("[1.0, 0.125, 0.125]"));
+    EXPECT_EQ(info["bits"], 16);
+    EXPECT_EQ(info["min"], 100);
+    EXPECT_EQ(info["max"], 355);
+    ASSERT_EQ(info["histogram"].size(), 256u);
+    // Domain [100, 355]: entry i is value 100 + i.
+    EXPECT_EQ(info["histogram"][0], 1);
+    EXPECT_EQ(info["histogram"][100], 2);
+    EXPECT_EQ(info["histogram"][255], 1);
+}
+
+TEST(CliInfo, DescribesTheBuiltInPhantoms) {
+    const CliRun sheppLogan = run({"info", "phantom:shepp-logan:16"});
+    ASSERT_EQ(sheppLogan.status, 0) << sheppLogan.err;
+    const auto info = nlohmann::json::parse(sheppLogan.out);
+    EXPECT_EQ(info["format"], "phantom");
+    EXPECT_EQ(info["dims"], nlohmann::json::parse("[16, 16, 16]"));
+    EXPECT_EQ(info["bits"], 16);
+    EXPECT_EQ(info["max"], 1000);
+    std::uint64_t total = 0;
+    for (const auto& count : info["histogram"]) {
+        total += count.get<std::uint64_t>();
+    }
+    EXPECT_EQ(total, 16u * 16u * 16u);
+
+    const CliRun lobb = run({"info", "phantom:marschner-lobb"});
+    ASSERT_EQ(lobb.status, 0) << lobb.err;
+    EXPECT_EQ(nlohmann::json::parse(lobb.out)["bits"], 8);
+}
+
+TEST(CliInfo, BadInputIsOneStderrLineAndExitStatusOne) {
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {"info", "/nonexistent/volume.raw"},
+             {"info", "phantom:teapot"},
+             {"info"},
+             {"info", "a.raw", "b.raw"},
+             {"frobnicate", "--wrong"},
+         }) {
+        const CliRun result = run(args);
+        EXPECT_EQ(result.status, 1) << args[0];
+        EXPECT_EQ(result.out, "");
+        EXPECT_THAT(result.err, testing::StartsWith("voxscope: "));
+        EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    }
+}
+
+TEST(CliInfo, HelpGoesToStdoutWithStatusZero) {
+    const CliRun result = run({"--help"});
+    EXPECT_EQ(result.status, 0);
+    EXPECT_THAT(result.out, HasSubstr("info"));
+}
+
+}  // namespace
+}  // namespace voxscope::cli
