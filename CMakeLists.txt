@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# -O3 rather than CMake's -O2: GCC 12 vectorises the per-voxel loops (min/max, histogram, the CPU
+# ray marcher) only from -O3, and min/max of a 70 MB volume drops from 47 ms to a few ms.
+string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
 option(VOXSCOPE_WERROR "Treat compiler warnings as errors" OFF)
 option(VOXSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VOXSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)

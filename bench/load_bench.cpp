@@ -1,10 +1,12 @@
 // Loading and histogram throughput on the real volumes of ../shared/data (skipped when absent).
-// Bytes per second are file bytes: compare with a plain read of the same file (ReadFile), which
-// is the page-cache ceiling a loader can reach.
+// Bytes per second are file bytes. Two ceilings to compare a load with: readFile reads the file
+// from the page cache into a buffer it reuses (no page faults), readFileFresh into a new buffer
+// from operator new each time (what a naive loader pays).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <vector>
 
 #include "core/histogram.h"
@@ -37,6 +39,21 @@ void readFile(benchmark::State& state, const char* name) {
         std::ifstream in(path, std::ios::binary);
         in.read(buffer.data(), std::streamsize(size));
         benchmark::DoNotOptimize(buffer.data());
+    }
+    state.SetBytesProcessed(std::int64_t(state.iterations() * size));
+}
+
+void readFileFresh(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const auto size = std::filesystem::file_size(path);
+    for (auto _ : state) {
+        const auto buffer = std::make_unique_for_overwrite<char[]>(size);
+        std::ifstream in(path, std::ios::binary);
+        in.read(buffer.get(), std::streamsize(size));
+        benchmark::DoNotOptimize(buffer.get());
     }
     state.SetBytesProcessed(std::int64_t(state.iterations() * size));
 }
@@ -82,6 +99,7 @@ void histogramOnly(benchmark::State& state, const char* name) {
 }  // namespace
 
 BENCHMARK_CAPTURE(readFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(readFileFresh, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadRawFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(histogramOnly, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadAndHistogram, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);

@@ -13,7 +13,7 @@ add_executable(voxscope_unit_tests
     unit/volume_test.cpp
 )
 target_link_libraries(voxscope_unit_tests PRIVATE
-    voxscope_core voxscope_cli nlohmann_json::nlohmann_json GTest::gtest_main)
+    voxscope_core voxscope_cli nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,11 +1,10 @@
 #include "cli/cli_main.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
 #include <new>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/info_command.h"
 #include "core/input_error.h"
@@ -50,8 +49,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
         return 0;
     }
     if (!openSource.empty()) {
-        reportError(err, "the desktop application is not part of this build yet; try "
-                         "'voxscope info " + openSource + "'");
+        reportError(err,
+                    "the desktop application is not part of this build yet; try "
+                    "'voxscope info " +
+                        openSource + "'");
         return 1;
     }
     out << app.help();

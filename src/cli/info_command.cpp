@@ -1,7 +1,6 @@
 #include "cli/info_command.h"
 
 #include <charconv>
-
 #include <nlohmann/json.hpp>
 
 #include "core/histogram.h"

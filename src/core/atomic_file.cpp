@@ -56,8 +56,8 @@ std::string readWholeFile(const std::filesystem::path& path, std::uintmax_t maxB
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw InputError(path.string() + ": expected a readable file, found an error: " +
-                         std::strerror(errno));
+        throw InputError(path.string() +
+                         ": expected a readable file, found an error: " + std::strerror(errno));
     }
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec || size > maxBytes) {

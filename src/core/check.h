@@ -5,12 +5,12 @@
 
 // Checks for programmer errors (never for bad input: that is an InputError).
 // VOXSCOPE_CHECK is always on; VOXSCOPE_DCHECK only in builds without NDEBUG.
-#define VOXSCOPE_CHECK(condition)                                                       \
-    do {                                                                                \
-        if (!(condition)) {                                                             \
+#define VOXSCOPE_CHECK(condition)                                                              \
+    do {                                                                                       \
+        if (!(condition)) {                                                                    \
             std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #condition); \
-            std::abort();                                                               \
-        }                                                                               \
+            std::abort();                                                                      \
+        }                                                                                      \
     } while (false)
 
 #ifdef NDEBUG

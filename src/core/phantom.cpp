@@ -2,10 +2,9 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
-
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <numbers>
 
 namespace voxscope::core {
 
@@ -13,8 +12,8 @@ namespace {
 
 struct Ellipsoid {
     glm::vec3 semiAxes;
-    glm::vec3 centre;   // in the rotated frame, as the published table gives it
-    glm::vec3 eulerDeg; // phi, theta, psi
+    glm::vec3 centre;    // in the rotated frame, as the published table gives it
+    glm::vec3 eulerDeg;  // phi, theta, psi
 };
 
 // Toft's table (The Radon Transform, 1996, pp. 199-200), as used by the common phantom3d code.
@@ -100,8 +99,8 @@ Volume makeMarschnerLobb(int size) {
                              pz = gridCoordinate(z, size);
                 const double r = std::sqrt(px * px + py * py);
                 const double rhoR = std::cos(2.0 * kPi * kFrequency * std::cos(kPi * r / 2.0));
-                const double rho =
-                    (1.0 - std::sin(kPi * pz / 2.0) + kAlpha * (1.0 + rhoR)) / (2.0 * (1.0 + kAlpha));
+                const double rho = (1.0 - std::sin(kPi * pz / 2.0) + kAlpha * (1.0 + rhoR)) /
+                                   (2.0 * (1.0 + kAlpha));
                 voxels[volume.index(x, y, z)] = static_cast<std::uint8_t>(std::lround(255.0 * rho));
             }
         }

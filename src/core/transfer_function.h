@@ -1,7 +1,6 @@
 #pragma once
 
 #include <array>
-
 #include <glm/vec4.hpp>
 
 #include "core/value_domain.h"

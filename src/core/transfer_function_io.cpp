@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -111,8 +110,9 @@ std::vector<ControlPoint> readControlPoints(const Json& list, const std::string&
 std::array<double, 3> sampleAt(const std::vector<ControlPoint>& points, int entry) {
     const double x0 = points.front().x, x1 = points.back().x;
     const double x = x0 + (x1 - x0) * entry / double(kTransferEntryCount - 1);
-    const auto after = std::upper_bound(points.begin(), points.end(), x,
-                                        [](double value, const ControlPoint& p) { return value < p.x; });
+    const auto after =
+        std::upper_bound(points.begin(), points.end(), x,
+                         [](double value, const ControlPoint& p) { return value < p.x; });
     if (after == points.end()) {
         return points.back().values;
     }
@@ -131,7 +131,8 @@ TransferFunction sampleTransferFunction(const std::vector<ControlPoint>& colours
     TransferFunction function;
     for (int i = 0; i < kTransferEntryCount; ++i) {
         const auto rgb = sampleAt(colours, i);
-        const float alpha = alphas ? float(sampleAt(*alphas, i)[0]) : TransferFunction::rampEntry(i).a;
+        const float alpha =
+            alphas ? float(sampleAt(*alphas, i)[0]) : TransferFunction::rampEntry(i).a;
         function.setEntry(i, {float(rgb[0]), float(rgb[1]), float(rgb[2]), alpha});
     }
     return function;

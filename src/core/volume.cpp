@@ -1,10 +1,46 @@
 #include "core/volume.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/check.h"
 
 namespace voxscope::core {
+
+namespace {
+
+// Buffers of at least one huge page are aligned to it and offered to the kernel's transparent
+// huge pages (its "madvise" mode, Debian's default): filling a fresh 70 MB volume then takes 35
+// page faults instead of 17,000, which were half of its load time.
+constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+void* allocateVoxels(std::size_t bytes) {
+    void* voxels = nullptr;
+    if (bytes >= kHugePageBytes) {
+        const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+        voxels = std::aligned_alloc(kHugePageBytes, rounded);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+        if (voxels) {
+            madvise(voxels, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
+        }
+#endif
+    } else {
+        voxels = std::malloc(std::max<std::size_t>(bytes, 1));
+    }
+    if (!voxels) {
+        throw std::bad_alloc();
+    }
+    return voxels;
+}
+
+}  // namespace
+
+void Volume::FreeVoxels::operator()(void* voxels) const { std::free(voxels); }
 
 int bytesPerVoxel(VoxelType type) { return type == VoxelType::UInt8 ? 1 : 2; }
 
@@ -14,10 +50,11 @@ Volume::Volume(glm::ivec3 dims, glm::vec3 spacing, VoxelType type)
     : m_dims(dims), m_spacing(spacing), m_type(type) {
     VOXSCOPE_CHECK(dims.x > 0 && dims.y > 0 && dims.z > 0);
     VOXSCOPE_CHECK(spacing.x > 0 && spacing.y > 0 && spacing.z > 0);
+    void* voxels = allocateVoxels(byteCount());
     if (type == VoxelType::UInt8) {
-        m_voxels8 = std::make_unique_for_overwrite<std::uint8_t[]>(voxelCount());
+        m_voxels8.reset(static_cast<std::uint8_t*>(voxels));
     } else {
-        m_voxels16 = std::make_unique_for_overwrite<std::uint16_t[]>(voxelCount());
+        m_voxels16.reset(static_cast<std::uint16_t*>(voxels));
     }
 }
 
@@ -31,9 +68,7 @@ std::span<std::byte> Volume::bytes() {
     return {data, byteCount()};
 }
 
-std::span<const std::byte> Volume::bytes() const {
-    return const_cast<Volume*>(this)->bytes();
-}
+std::span<const std::byte> Volume::bytes() const { return const_cast<Volume*>(this)->bytes(); }
 
 std::span<std::uint8_t> Volume::voxels8() {
     VOXSCOPE_CHECK(m_type == VoxelType::UInt8);

@@ -1,10 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <span>
-
-#include <glm/vec3.hpp>
 
 namespace voxscope::core {
 
@@ -78,10 +77,13 @@ private:
     glm::vec3 m_spacing;
     VoxelType m_type;
     ValueRange m_range;
-    // Exactly one of these holds the voxels, matching m_type. Allocated for overwrite, so a
-    // loader writes each byte once (no zero-filling pass over hundreds of megabytes).
-    std::unique_ptr<std::uint8_t[]> m_voxels8;
-    std::unique_ptr<std::uint16_t[]> m_voxels16;
+    struct FreeVoxels {
+        void operator()(void* voxels) const;
+    };
+    // Exactly one of these holds the voxels, matching m_type. Left uninitialised, so a loader
+    // writes each byte once (no zero-filling pass over hundreds of megabytes).
+    std::unique_ptr<std::uint8_t[], FreeVoxels> m_voxels8;
+    std::unique_ptr<std::uint16_t[], FreeVoxels> m_voxels16;
 };
 
 }  // namespace voxscope::core

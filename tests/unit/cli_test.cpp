@@ -1,11 +1,10 @@
-#include "cli/cli_main.h"
-
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/cli_main.h"
 #include "test_files.h"
 
 namespace voxscope::cli {

@@ -1,12 +1,12 @@
 #include "core/phantom.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
-#include "core/volume_source.h"
 #include "core/input_error.h"
+#include "core/volume_source.h"
 
 namespace voxscope::core {
 namespace {

@@ -1,7 +1,7 @@
 #include "core/raw_loader.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "core/input_error.h"
 #include "test_files.h"
@@ -85,9 +85,7 @@ TEST(RawLoader, ToleratesCrlfAndExtraSpaces) {
 
 TEST_F(RawLoaderErrors, EmptyFile) { EXPECT_THAT(refuse(""), HasSubstr("empty file")); }
 
-TEST_F(RawLoaderErrors, OneHeaderLineOnly) {
-    EXPECT_THAT(refuse("2 2 2\n"), HasSubstr("line 2"));
-}
+TEST_F(RawLoaderErrors, OneHeaderLineOnly) { EXPECT_THAT(refuse("2 2 2\n"), HasSubstr("line 2")); }
 
 TEST_F(RawLoaderErrors, NoNewlineAtAll) { EXPECT_THAT(refuse("2 2 2"), HasSubstr("line 1")); }
 

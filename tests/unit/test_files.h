@@ -57,10 +57,10 @@ inline std::filesystem::path fixtureFile(std::string_view name) {
 }  // namespace voxscope::test
 
 /// Skips the current test, with the reason, when a real data file is not there.
-#define VOXSCOPE_REQUIRE_DATA(path)                                                        \
-    do {                                                                                   \
-        if (!std::filesystem::exists(path)) {                                              \
-            GTEST_SKIP() << "real data not found at " << (path)                            \
+#define VOXSCOPE_REQUIRE_DATA(path)                                                          \
+    do {                                                                                     \
+        if (!std::filesystem::exists(path)) {                                                \
+            GTEST_SKIP() << "real data not found at " << (path)                              \
                          << " (../shared/data beside the checkout, or -DVOXSCOPE_DATA_DIR)"; \
-        }                                                                                  \
+        }                                                                                    \
     } while (false)

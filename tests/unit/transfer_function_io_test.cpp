@@ -1,10 +1,10 @@
 #include "core/transfer_function_io.h"
 
-#include <random>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/input_error.h"
 #include "test_files.h"
@@ -188,9 +188,9 @@ TEST(TransferFunctionFile, NamesAMissingFile) {
 
 TEST(TransferFunctionFile, AFailedSaveThrowsAndLeavesNoTemporaryFile) {
     ScratchDir dir;
-    EXPECT_THROW(writeTransferFunction(dir.file("missing-folder") / "x.json", TransferFunction(),
-                                       "new"),
-                 InputError);
+    EXPECT_THROW(
+        writeTransferFunction(dir.file("missing-folder") / "x.json", TransferFunction(), "new"),
+        InputError);
     // A folder in the way of the final rename makes the save fail after the temporary file was
     // written (this works as root too, where a read-only folder would not stop the write).
     std::filesystem::create_directory(dir.file("occupied.json"));

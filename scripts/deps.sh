@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Makes sure every Debian package Voxscope builds, tests and runs with is installed.
+# As root it installs what is missing with apt-get; otherwise it prints the apt-get line and
+# fails, so that `make` stops before a confusing compiler or CMake error.
+set -euo pipefail
+
+packages=(
+    # toolchain
+    cmake make g++ pkg-config clang clang-format libclang-rt-14-dev
+    # libraries (find_package in CMakeLists.txt)
+    qt6-base-dev qt6-base-dev-tools libglm-dev libepoxy-dev nlohmann-json3-dev libcli11-dev
+    libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+    # OpenGL and EGL, with Mesa's llvmpipe for machines without a GPU
+    libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
+    # a display server for the GUI tests on headless machines
+    xvfb xauth
+)
+
+missing=()
+for package in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$package")
+    fi
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+if [[ $(id -u) -eq 0 ]]; then
+    echo "Installing missing packages: ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+else
+    echo "Voxscope needs these Debian packages. Install them with:" >&2
+    echo "    sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+fi
