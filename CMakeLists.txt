@@ -34,6 +34,8 @@ endif()
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 # Where the real volumes live (../shared/data beside the checkout); tests skip without it.
 set(VOXSCOPE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of real volumes")

@@ -3,8 +3,11 @@ include(GoogleTest)
 
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
 add_executable(voxscope_unit_tests
+    unit/camera_test.cpp
     unit/cli_test.cpp
+    unit/cpu_ray_marcher_test.cpp
     unit/histogram_test.cpp
+    unit/image_test.cpp
     unit/phantom_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp

@@ -2,9 +2,11 @@
 add_library(voxscope_cli
     cli_main.cpp
     info_command.cpp
+    render_command.cpp
+    render_options.cpp
 )
 target_include_directories(voxscope_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(voxscope_cli
-    PUBLIC voxscope_core
-    PRIVATE voxscope_render nlohmann_json::nlohmann_json CLI11::CLI11)
+    PUBLIC voxscope_core CLI11::CLI11
+    PRIVATE voxscope_render nlohmann_json::nlohmann_json)
 voxscope_warnings(voxscope_cli)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/info_command.h"
+#include "cli/render_command.h"
 #include "core/input_error.h"
 
 namespace voxscope::cli {
@@ -32,6 +33,12 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     CLI::App* info = app.add_subcommand("info", "Print a JSON description of a volume");
     info->add_option("FILE", infoSource, "Raw volume file, or phantom:NAME[:SIZE]")->required();
 
+    RenderOptions renderOptions;
+    std::string renderOutput;
+    CLI::App* render = app.add_subcommand("render", "Render a volume to a PNG, without a display");
+    addRenderOptions(*render, renderOptions);
+    render->add_option("-o,--output", renderOutput, "The PNG to write")->required();
+
     // CLI11 parses the arguments in reverse order when given a vector.
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -46,6 +53,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
 
     if (*info) {
         runInfo(infoSource, out);
+        return 0;
+    }
+    if (*render) {
+        runRender(renderOptions, renderOutput);
         return 0;
     }
     if (!openSource.empty()) {

@@ -1,7 +1,10 @@
 # core: no Qt, no GL. Volumes, loaders, histogram, transfer function and its files.
 add_library(voxscope_core
     atomic_file.cpp
+    camera.cpp
+    cpu_ray_marcher.cpp
     histogram.cpp
+    image.cpp
     phantom.cpp
     raw_loader.cpp
     transfer_function.cpp
@@ -10,6 +13,10 @@ add_library(voxscope_core
     volume.cpp
     volume_source.cpp
 )
-target_include_directories(voxscope_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(voxscope_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(voxscope_core
+    PUBLIC ${PROJECT_SOURCE_DIR}/src
+    PRIVATE ${PROJECT_SOURCE_DIR}/shaders)  # ray_march_constants.glsl, shared with the GPU
+target_link_libraries(voxscope_core
+    PUBLIC glm::glm Threads::Threads
+    PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 voxscope_warnings(voxscope_core)

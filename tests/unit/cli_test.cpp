@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/cli_main.h"
+#include "core/image.h"
 #include "test_files.h"
 
 namespace voxscope::cli {
@@ -79,6 +80,43 @@ TEST(CliInfo, BadInputIsOneStderrLineAndExitStatusOne) {
         EXPECT_EQ(result.status, 1) << args[0];
         EXPECT_EQ(result.out, "");
         EXPECT_THAT(result.err, testing::StartsWith("voxscope: "));
+        EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    }
+}
+
+TEST(CliRender, CpuRendererWritesThePngAtTheRequestedSize) {
+    voxscope::test::ScratchDir dir;
+    const auto png = dir.file("phantom.png");
+    const CliRun result = run({"render", "phantom:shepp-logan-modified:32", "-o", png.string(),
+                               "--renderer", "cpu", "--size", "40x30", "--mode", "mip"});
+    ASSERT_EQ(result.status, 0) << result.err;
+    const core::Image image = core::readPng(png);
+    EXPECT_EQ(image.width, 40);
+    EXPECT_EQ(image.height, 30);
+    // MIP of the grey ramp, premultiplied: the centre ray crosses the brain (200 of 1000, so at
+    // least 0.2 * 0.2) and the skull, which at 32^3 is thinner than a voxel and so blurred below
+    // 1000. The corners see only the background.
+    const glm::vec4 centre = image.at(20, 15);
+    EXPECT_GE(centre.r, 0.2f * 0.2f);
+    EXPECT_LT(centre.r, 1.0f);
+    EXPECT_EQ(centre.g, centre.r);
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+}
+
+TEST(CliRender, BadOptionsAreOneLineNamingTheOption) {
+    for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+             {"--mode", "xray"},
+             {"--size", "0x10"},
+             {"--size", "64"},
+             {"--background", "1,2,3"},
+             {"--step", "0"},
+             {"--shading", "maybe"},
+             {"--projection", "fisheye"},
+         }) {
+        const CliRun result = run({"render", "phantom:marschner-lobb:8", "-o", "/tmp/unused.png",
+                                   "--renderer", "cpu", option, value});
+        EXPECT_EQ(result.status, 1) << option;
+        EXPECT_THAT(result.err, HasSubstr(option)) << result.err;
         EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     }
 }

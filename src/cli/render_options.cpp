@@ -1,0 +1,136 @@
+#include "cli/render_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+#include <vector>
+
+#include "core/input_error.h"
+
+namespace voxscope::cli {
+
+namespace {
+
+[[noreturn]] void failOption(std::string_view option, std::string_view expected,
+                             std::string_view found) {
+    throw core::InputError("--" + std::string(option) + ": expected " + std::string(expected) +
+                           ", found '" + std::string(found) + "'");
+}
+
+// value must be one of the names; returns its index.
+int choice(std::string_view option, const std::string& value,
+           const std::vector<std::string_view>& names) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (value == names[i]) {
+            return int(i);
+        }
+    }
+    std::string expected;
+    for (const auto name : names) {
+        expected += (expected.empty() ? "" : " or ") + std::string(name);
+    }
+    failOption(option, expected, value);
+}
+
+void requireRange(std::string_view option, float value, float low, float high) {
+    if (!std::isfinite(value) || value < low || value > high) {
+        failOption(option,
+                   "a number from " + std::to_string(low) + " to " + std::to_string(high),
+                   std::to_string(value));
+    }
+}
+
+void parseSize(const std::string& text, int& width, int& height) {
+    const std::size_t x = text.find('x');
+    const auto parse = [&](std::string_view part, int& value) {
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+        return ec == std::errc() && end == part.data() + part.size() && value >= 1 &&
+               value <= 16384;
+    };
+    const std::string_view all(text);
+    if (x == std::string::npos || !parse(all.substr(0, x), width) ||
+        !parse(all.substr(x + 1), height)) {
+        failOption("size", "WxH with W and H from 1 to 16384", text);
+    }
+}
+
+glm::vec3 parseBackground(const std::string& text) {
+    glm::vec3 colour;
+    std::string_view rest(text);
+    for (int c = 0; c < 3; ++c) {
+        const std::size_t comma = c < 2 ? rest.find(',') : rest.size();
+        const std::string_view part = rest.substr(0, comma);
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), colour[c]);
+        if (comma == std::string_view::npos || ec != std::errc() ||
+            end != part.data() + part.size() || !(colour[c] >= 0.0f && colour[c] <= 1.0f)) {
+            failOption("background", "R,G,B with each in [0, 1]", text);
+        }
+        rest = c < 2 ? rest.substr(comma + 1) : rest;
+    }
+    return colour;
+}
+
+}  // namespace
+
+void addRenderOptions(CLI::App& command, RenderOptions& options) {
+    command.add_option("FILE", options.source, "Raw volume file, or phantom:NAME[:SIZE]")
+        ->required();
+    command.add_option("--tf", options.transferFunctionFile, "Transfer function (ParaView preset)");
+    command.add_option("--mode", options.mode, "dvr or mip");
+    command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
+    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr)");
+    command.add_option("--step", options.step, "Sample distance in voxels");
+    command.add_option("--gradient-step", options.gradientStep,
+                       "Central-difference step h in voxels");
+    command.add_option("--size", options.size, "Image size WxH in pixels");
+    command.add_option("--projection", options.projection, "perspective or orthographic");
+    command.add_option("--azimuth", options.azimuth, "Camera azimuth in degrees");
+    command.add_option("--elevation", options.elevation, "Camera elevation in degrees");
+    command.add_option("--distance", options.distance, "Camera distance, in longest sides");
+    command.add_option("--fov", options.fov, "Vertical field of view in degrees (perspective)");
+    command.add_option("--ortho-height", options.orthoHeight,
+                       "Visible height in longest sides (orthographic)");
+    command.add_option("--background", options.background, "Background R,G,B in [0, 1]");
+    command.add_option("--renderer", options.renderer, "gpu or cpu");
+    command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
+}
+
+RenderJob makeRenderJob(const RenderOptions& options) {
+    RenderJob job;
+    core::RenderSettings& s = job.settings;
+    s.mode = choice("mode", options.mode, {"dvr", "mip"}) == 0
+                 ? core::RenderMode::DirectVolumeRendering
+                 : core::RenderMode::MaximumIntensityProjection;
+    s.compositing = choice("compositing", options.compositing, {"front-to-back", "back-to-front"})
+                            == 0
+                        ? core::Compositing::FrontToBack
+                        : core::Compositing::BackToFront;
+    s.shading = choice("shading", options.shading, {"on", "off"}) == 0;
+    s.jitter = choice("jitter", options.jitter, {"on", "off"}) == 0;
+    requireRange("step", options.step, 0.01f, 16.0f);
+    requireRange("gradient-step", options.gradientStep, 0.01f, 16.0f);
+    s.stepVoxels = options.step;
+    s.gradientStepVoxels = options.gradientStep;
+    s.background = parseBackground(options.background);
+    parseSize(options.size, job.width, job.height);
+
+    core::OrbitCamera& camera = job.camera;
+    camera.projection = choice("projection", options.projection, {"perspective", "orthographic"})
+                                == 0
+                            ? core::Projection::Perspective
+                            : core::Projection::Orthographic;
+    requireRange("azimuth", options.azimuth, -3600.0f, 3600.0f);
+    requireRange("elevation", options.elevation, -89.9f, 89.9f);  // +Y up is undefined at 90
+    requireRange("distance", options.distance, 0.0f, 1000.0f);
+    requireRange("fov", options.fov, 1.0f, 170.0f);
+    requireRange("ortho-height", options.orthoHeight, 0.001f, 1000.0f);
+    camera.azimuthDeg = options.azimuth;
+    camera.elevationDeg = options.elevation;
+    camera.distance = options.distance;
+    camera.fovDeg = options.fov;
+    camera.orthoHeight = options.orthoHeight;
+    job.cpuRenderer = choice("renderer", options.renderer, {"gpu", "cpu"}) == 1;
+    return job;
+}
+
+}  // namespace voxscope::cli

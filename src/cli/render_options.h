@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/camera.h"
+#include "core/render_settings.h"
+
+namespace voxscope::cli {
+
+/// The options render and bench share (contracts section 4), as typed, then checked.
+struct RenderOptions {
+    std::string source;
+    std::string transferFunctionFile;  // empty: the default ramp
+    std::string mode = "dvr";
+    std::string compositing = "front-to-back";
+    std::string shading = "on";
+    float step = 0.5f;
+    float gradientStep = 1.0f;
+    std::string size = "512x512";
+    std::string projection = "perspective";
+    float azimuth = 30.0f;
+    float elevation = 20.0f;
+    float distance = 3.2f;
+    float fov = 30.0f;
+    float orthoHeight = 1.5f;
+    std::string background = "0,0,0";
+    std::string renderer = "gpu";
+    std::string jitter = "off";
+};
+
+/// What the options mean, after checking.
+struct RenderJob {
+    core::RenderSettings settings;
+    core::OrbitCamera camera;
+    int width = 512;
+    int height = 512;
+    bool cpuRenderer = false;
+};
+
+void addRenderOptions(CLI::App& command, RenderOptions& options);
+
+/// Checks every option; throws core::InputError naming the option and what was expected.
+RenderJob makeRenderJob(const RenderOptions& options);
+
+}  // namespace voxscope::cli

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace voxscope::core {
+
+enum class Projection { Perspective, Orthographic };
+
+/// A camera orbiting a target (contracts section 1): it sits at
+/// target + distance * (sin(az) cos(el), sin(el), cos(az) cos(el)) and looks at the target with
+/// +Y up. Lengths are in world units, where a volume node's longest side is 1.
+struct OrbitCamera {
+    float azimuthDeg = 30.0f;
+    float elevationDeg = 20.0f;
+    float distance = 3.2f;
+    float fovDeg = 30.0f;       // vertical field of view, perspective only
+    float orthoHeight = 1.5f;   // visible height, orthographic only
+    Projection projection = Projection::Perspective;
+    glm::vec3 target{0.0f};
+
+    glm::vec3 position() const;
+    glm::mat4 viewMatrix() const;
+    /// OpenGL clip space (depth -1..1). The near plane is close enough that a camera inside a
+    /// volume still sees what lies in front of it.
+    glm::mat4 projectionMatrix(float aspect) const;
+};
+
+/// A ray in some space; direction has unit length in that space.
+struct Ray {
+    glm::vec3 origin;
+    glm::vec3 direction;
+};
+
+/// The ray through the centre of pixel (column, row) of a width x height image, row 0 at the top,
+/// made by unprojecting the pixel's points on the near and far planes with worldFromClip (the
+/// inverse of projection * view): so the same code serves perspective and orthographic cameras.
+/// The origin lies on the near plane.
+Ray rayThroughPixel(const glm::mat4& worldFromClip, int column, int row, int width, int height);
+
+}  // namespace voxscope::core

@@ -1,0 +1,254 @@
+#include "core/cpu_ray_marcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "ray_march_constants.glsl"
+
+namespace voxscope::core {
+
+namespace {
+
+// Everything about one render that does not change from ray to ray, in the volume's local
+// space (the box [-extent / 2, extent / 2], contracts section 1).
+struct MarchContext {
+    const Volume& volume;
+    const TransferFunction& transferFunction;
+    ValueDomain domain;
+    RenderSettings settings;
+    glm::vec3 extent;
+    glm::vec3 dims;
+    glm::vec3 spacingInMinSpacings;  // spacing / smallest spacing: 1 on the finest axis
+    float voxelLocal;                // one voxel of the smallest spacing, in local units
+    float stepLocal;                 // the sample distance, in local units
+    glm::mat4 localFromWorld;
+};
+
+MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
+    const Volume& volume = scene.volume;
+    const glm::vec3 spacing = volume.spacing();
+    const float minSpacing = std::min({spacing.x, spacing.y, spacing.z});
+    const glm::vec3 physical = glm::vec3(volume.dims()) * spacing;
+    const float longest = std::max({physical.x, physical.y, physical.z});
+    const float voxelLocal = minSpacing / longest;
+    return {volume,
+            scene.transferFunction,
+            scene.domain,
+            settings,
+            volume.normalizedExtent(),
+            glm::vec3(volume.dims()),
+            spacing / minSpacing,
+            voxelLocal,
+            settings.stepVoxels * voxelLocal,
+            glm::inverse(scene.worldFromLocal)};
+}
+
+// Slab test against the box [-extent / 2, extent / 2]: the ray parameters where it enters and
+// leaves, entry > exit when it misses.
+glm::vec2 intersectBox(const Ray& ray, glm::vec3 extent) {
+    const glm::vec3 inverse = 1.0f / ray.direction;
+    const glm::vec3 t0 = (-0.5f * extent - ray.origin) * inverse;
+    const glm::vec3 t1 = (0.5f * extent - ray.origin) * inverse;
+    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
+    return {std::max({tNear.x, tNear.y, tNear.z}), std::min({tFar.x, tFar.y, tFar.z})};
+}
+
+// The raw voxel value at a voxel coordinate (voxel i's centre at i), trilinear with clamping at
+// the borders: what a GL_LINEAR, GL_CLAMP_TO_EDGE 3D texture returns.
+float sampleVoxel(const Volume& volume, glm::vec3 voxel) {
+    const glm::ivec3 last = volume.dims() - 1;
+    const glm::vec3 base = glm::floor(voxel);
+    const glm::vec3 f = voxel - base;
+    const glm::ivec3 i0 = glm::clamp(glm::ivec3(base), glm::ivec3(0), last);
+    const glm::ivec3 i1 = glm::clamp(glm::ivec3(base) + 1, glm::ivec3(0), last);
+    const auto v = [&](int x, int y, int z) { return float(volume.at(x, y, z)); };
+    const float x00 = std::lerp(v(i0.x, i0.y, i0.z), v(i1.x, i0.y, i0.z), f.x);
+    const float x10 = std::lerp(v(i0.x, i1.y, i0.z), v(i1.x, i1.y, i0.z), f.x);
+    const float x01 = std::lerp(v(i0.x, i0.y, i1.z), v(i1.x, i0.y, i1.z), f.x);
+    const float x11 = std::lerp(v(i0.x, i1.y, i1.z), v(i1.x, i1.y, i1.z), f.x);
+    return std::lerp(std::lerp(x00, x10, f.y), std::lerp(x01, x11, f.y), f.z);
+}
+
+// Local position to voxel coordinate: texture coordinate local / extent + 0.5 spans whole
+// voxels, so voxel i's centre (texture (i + 0.5) / X) lands on i.
+glm::vec3 voxelFromLocal(const MarchContext& context, glm::vec3 local) {
+    return (local / context.extent + 0.5f) * context.dims - 0.5f;
+}
+
+float sampleVolume(const MarchContext& context, glm::vec3 local) {
+    return sampleVoxel(context.volume, voxelFromLocal(context, local));
+}
+
+glm::vec4 classify(const MarchContext& context, float value) {
+    return context.transferFunction.classify(value, context.domain);
+}
+
+// Opacity is defined per voxel of the smallest spacing (contracts section 2).
+float correctOpacity(float alpha, float stepVoxels) {
+    return 1.0f - std::pow(1.0f - alpha, stepVoxels);
+}
+
+// Central differences with h voxels per axis, per unit of the smallest spacing, in fractions of
+// the value domain: the gradient's direction respects the spacing, its length is comparable
+// with kMinGradientLength.
+glm::vec3 gradientAt(const MarchContext& context, glm::vec3 local) {
+    const glm::vec3 voxel = voxelFromLocal(context, local);
+    const float h = context.settings.gradientStepVoxels;
+    glm::vec3 gradient;
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 offset(0.0f);
+        offset[axis] = h;
+        const float difference = sampleVoxel(context.volume, voxel + offset) -
+                                 sampleVoxel(context.volume, voxel - offset);
+        gradient[axis] = difference / (2.0f * h * context.spacingInMinSpacings[axis]);
+    }
+    return gradient / (context.domain.high - context.domain.low);
+}
+
+// Phong with a white headlight: the light comes from the eye, along -rayDirection. Two-sided,
+// so a boundary is lit whichever way its gradient points.
+glm::vec3 shade(const PhongMaterial& phong, glm::vec3 colour, glm::vec3 gradient,
+                glm::vec3 rayDirection) {
+    const float length = glm::length(gradient);
+    if (length < kMinGradientLength) {
+        return colour;  // no surface direction here: unshaded
+    }
+    const glm::vec3 toLight = -rayDirection;
+    const float cosine = std::abs(glm::dot(gradient / length, toLight));
+    // With the light at the eye, the reflected light meets the eye at cos = 2 cos^2 - 1.
+    const float highlight = std::pow(std::max(2.0f * cosine * cosine - 1.0f, 0.0f), phong.shininess);
+    const glm::vec3 lit = colour * (phong.ambient + phong.diffuse * cosine) +
+                          glm::vec3(phong.specular * highlight);
+    return glm::min(lit, glm::vec3(1.0f));
+}
+
+// The sample's colour (shaded if asked) and step-corrected opacity.
+glm::vec4 sampleColour(const MarchContext& context, glm::vec3 local, glm::vec3 direction) {
+    const glm::vec4 rgba = classify(context, sampleVolume(context, local));
+    const float alpha = correctOpacity(rgba.a, context.settings.stepVoxels);
+    if (alpha <= 0.0f) {
+        return glm::vec4(0.0f);
+    }
+    glm::vec3 colour(rgba);
+    if (context.settings.shading) {
+        colour = shade(context.settings.phong, colour, gradientAt(context, local), direction);
+    }
+    return {colour, alpha};
+}
+
+// Premultiplied accumulation, C += (1 - A) a c, A += (1 - A) a, returned as (C, A).
+void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
+    const float weight = (1.0f - accumulated.a) * sample.a;
+    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
+}
+
+// C = C (1 - a) + a c, A = A (1 - a) + a.
+void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
+    accumulated = accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+}
+
+// The ray's span is cut into round(length / step) segments of one step each, sampled at
+// entry + (k + offset) * step: offset 0.5 (the segment centres) without jitter, a per-pixel
+// fraction with it. Rounding rather than ceil keeps the sample count exact when the length is a
+// whole number of steps give or take float noise, so n steps of opacity a give 1 - (1 - a)^n.
+// Both compositing orders visit exactly these samples, so they give the same picture.
+int sampleCount(glm::vec2 span, float stepLocal) {
+    return std::max(0, int(std::floor((span.y - span.x) / stepLocal + 0.5f)));
+}
+
+glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
+    const int count = sampleCount(span, context.stepLocal);
+    const auto positionOf = [&](int k) {
+        return ray.origin + (span.x + (float(k) + offset) * context.stepLocal) * ray.direction;
+    };
+    glm::vec4 accumulated(0.0f);
+    if (context.settings.compositing == Compositing::FrontToBack) {
+        for (int k = 0; k < count && accumulated.a < kTerminationAlpha; ++k) {
+            compositeFrontToBack(accumulated, sampleColour(context, positionOf(k), ray.direction));
+        }
+    } else {
+        for (int k = count - 1; k >= 0; --k) {
+            compositeBackToFront(accumulated, sampleColour(context, positionOf(k), ray.direction));
+        }
+    }
+    return accumulated;
+}
+
+// The largest value along the ray, then its transfer-function colour, premultiplied.
+glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
+    const int count = sampleCount(span, context.stepLocal);
+    if (count == 0) {
+        return glm::vec4(0.0f);
+    }
+    float maximum = -1.0f;
+    for (int k = 0; k < count; ++k) {
+        const float t = span.x + (float(k) + offset) * context.stepLocal;
+        maximum = std::max(maximum, sampleVolume(context, ray.origin + t * ray.direction));
+    }
+    const glm::vec4 rgba = classify(context, maximum);
+    return {glm::vec3(rgba) * rgba.a, rgba.a};
+}
+
+glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromClip, int column,
+                      int row, int width, int height) {
+    const Ray worldRay = rayThroughPixel(worldFromClip, column, row, width, height);
+    const glm::vec3 origin = glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f));
+    const glm::vec3 direction =
+        glm::normalize(glm::mat3(context.localFromWorld) * worldRay.direction);
+    const Ray ray{origin, direction};
+    glm::vec2 span = intersectBox(ray, context.extent);
+    span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
+    glm::vec4 volume(0.0f);
+    if (span.x < span.y) {
+        const float offset = context.settings.jitter ? jitterFraction(column, row) : 0.5f;
+        volume = context.settings.mode == RenderMode::MaximumIntensityProjection
+                     ? marchMip(context, ray, span, offset)
+                     : marchDvr(context, ray, span, offset);
+    }
+    const glm::vec3 rgb = glm::vec3(volume) + (1.0f - volume.a) * context.settings.background;
+    return {rgb, volume.a};
+}
+
+}  // namespace
+
+float jitterFraction(unsigned column, unsigned row) {
+    // A few rounds of an integer mix (as in PCG's output function), 24 bits kept.
+    unsigned h = column * 1973u + row * 9277u + 26699u;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return float(h >> 8) / 16777216.0f;
+}
+
+Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera,
+                const RenderSettings& settings, int width, int height, int threads) {
+    const MarchContext context = makeContext(scene, settings);
+    const float aspect = float(width) / float(height);
+    const glm::mat4 worldFromClip =
+        glm::inverse(camera.projectionMatrix(aspect) * camera.viewMatrix());
+    Image image(width, height);
+    const int workers =
+        threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
+    std::vector<std::jthread> pool;
+    for (int worker = 0; worker < workers; ++worker) {
+        pool.emplace_back([&, worker] {
+            for (int row = worker; row < height; row += workers) {
+                for (int column = 0; column < width; ++column) {
+                    image.at(column, row) =
+                        renderPixel(context, worldFromClip, column, row, width, height);
+                }
+            }
+        });
+    }
+    return image;
+}
+
+}  // namespace voxscope::core

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "core/render_settings.h"
+#include "core/transfer_function.h"
+#include "core/value_domain.h"
+#include "core/volume.h"
+
+namespace voxscope::core {
+
+/// What the ray marcher needs to know about the volume node it draws.
+struct VolumeScene {
+    const Volume& volume;
+    const TransferFunction& transferFunction;
+    ValueDomain domain;
+    glm::mat4 worldFromLocal{1.0f};  // the node's model transform
+};
+
+/// The CPU reference ray marcher: the oracle of the GPU path, written to mirror the shader
+/// function by function (intersectBox, sampleVolume, classify, correctOpacity, gradientAt,
+/// shade, compositing) with the constants of shaders/ray_march_constants.glsl.
+///
+/// Each pixel's rgb is the volume composited over settings.background; its alpha is the
+/// volume's own accumulated opacity (0 where the ray missed), so tests can read both.
+/// Rows are shared out over `threads` threads (0: one per hardware thread).
+Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera,
+                const RenderSettings& settings, int width, int height, int threads = 0);
+
+/// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
+/// fixed integer hash, so jittered images are reproducible and the GPU can use the same one.
+float jitterFraction(unsigned column, unsigned row);
+
+}  // namespace voxscope::core

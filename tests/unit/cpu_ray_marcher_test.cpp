@@ -1,0 +1,247 @@
+// Analytic checks of the CPU reference ray marcher: cases whose answer a person can work out.
+#include "core/cpu_ray_marcher.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/phantom.h"
+
+namespace voxscope::core {
+namespace {
+
+Volume constantVolume(glm::ivec3 dims, std::uint8_t value, glm::vec3 spacing = glm::vec3(1.0f)) {
+    Volume volume(dims, spacing, VoxelType::UInt8);
+    std::fill(volume.voxels8().begin(), volume.voxels8().end(), value);
+    volume.updateValueRange();
+    return volume;
+}
+
+TransferFunction constantFunction(glm::vec4 rgba) {
+    TransferFunction function;
+    for (int i = 0; i < kTransferEntryCount; ++i) {
+        function.setEntry(i, rgba);
+    }
+    return function;
+}
+
+// Head-on from +Z, orthographic, unshaded: each ray runs straight along z through the volume.
+OrbitCamera headOn() {
+    OrbitCamera camera;
+    camera.azimuthDeg = 0.0f;
+    camera.elevationDeg = 0.0f;
+    camera.projection = Projection::Orthographic;
+    return camera;
+}
+
+RenderSettings unshaded() {
+    RenderSettings settings;
+    settings.shading = false;
+    return settings;
+}
+
+float maxDifference(const Image& a, const Image& b) {
+    float difference = 0.0f;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            difference = std::max(difference, std::abs(a.pixels[i][c] - b.pixels[i][c]));
+        }
+    }
+    return difference;
+}
+
+TEST(CpuRayMarcher, TransparentVolumeLeavesTheBackgroundExactly) {
+    const Volume volume = constantVolume({8, 8, 8}, 100);
+    const TransferFunction clear = constantFunction({1.0f, 1.0f, 1.0f, 0.0f});
+    RenderSettings settings;
+    settings.background = {0.2f, 0.4f, 0.6f};
+    const Image image =
+        renderCpu({volume, clear, defaultValueDomain(volume)}, OrbitCamera(), settings, 32, 32);
+    for (const glm::vec4& pixel : image.pixels) {
+        EXPECT_EQ(pixel, glm::vec4(0.2f, 0.4f, 0.6f, 0.0f));
+    }
+}
+
+TEST(CpuRayMarcher, ConstantVolumeHeadOnGivesTheClosedFormOpacity) {
+    // 16 x 16 x 8 voxels: the box is 1 x 1 x 0.5 and each centre ray crosses Z = 8 voxels.
+    const Volume volume = constantVolume({16, 16, 8}, 50);
+    const float a = 0.1f;
+    const glm::vec3 colour{0.8f, 0.5f, 0.25f};
+    const TransferFunction function = constantFunction({colour, a});
+    for (const float step : {0.5f, 1.0f, 0.25f}) {
+        RenderSettings settings = unshaded();
+        settings.stepVoxels = step;
+        const Image image =
+            renderCpu({volume, function, defaultValueDomain(volume)}, headOn(), settings, 9, 9);
+        const glm::vec4 centre = image.at(4, 4);
+        const float expected = 1.0f - std::pow(1.0f - a, 8.0f);  // 0.5695
+        EXPECT_NEAR(centre.a, expected, 1e-5f) << "step " << step;
+        // Premultiplied: the colour is c * A over a black background.
+        EXPECT_NEAR(centre.r, colour.r * expected, 1e-5f);
+        EXPECT_NEAR(centre.g, colour.g * expected, 1e-5f);
+        EXPECT_NEAR(centre.b, colour.b * expected, 1e-5f);
+    }
+}
+
+TEST(CpuRayMarcher, SingleNonZeroEntryIsReadExactly) {
+    // The half-texel test: value k must classify with entry k and nothing of its neighbours.
+    const int k = 77;
+    TransferFunction function = constantFunction(glm::vec4(0.0f));
+    function.setEntry(k, {0.2f, 0.6f, 0.9f, 1.0f});
+    const Volume volume = constantVolume({8, 8, 8}, std::uint8_t(k));
+    const Image image =
+        renderCpu({volume, function, defaultValueDomain(volume)}, headOn(), unshaded(), 9, 9);
+    EXPECT_EQ(image.at(4, 4), glm::vec4(0.2f, 0.6f, 0.9f, 1.0f));
+}
+
+TEST(CpuRayMarcher, SingleNonZeroEntryIsReadExactlyFor16BitData) {
+    // Domain [1000, 3550]: entry i sits at value 1000 + 10 i.
+    const int k = 200;
+    TransferFunction function = constantFunction(glm::vec4(0.0f));
+    function.setEntry(k, {0.9f, 0.1f, 0.3f, 1.0f});
+    Volume volume({8, 8, 8}, glm::vec3(1.0f), VoxelType::UInt16);
+    std::fill(volume.voxels16().begin(), volume.voxels16().end(), std::uint16_t(1000 + 10 * k));
+    volume.updateValueRange();
+    const Image image =
+        renderCpu({volume, function, {1000.0f, 3550.0f}}, headOn(), unshaded(), 9, 9);
+    EXPECT_EQ(image.at(4, 4), glm::vec4(0.9f, 0.1f, 0.3f, 1.0f));
+}
+
+TEST(CpuRayMarcher, MipOfABrightBallShowsTheTransferFunctionOfItsMaximum) {
+    Volume volume = constantVolume({32, 32, 32}, 10);
+    for (int z = 0; z < 32; ++z) {
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 32; ++x) {
+                const glm::vec3 d = glm::vec3(x, y, z) - 15.5f;
+                if (glm::dot(d, d) <= 8.0f * 8.0f) {
+                    volume.voxels8()[volume.index(x, y, z)] = 200;
+                }
+            }
+        }
+    }
+    volume.updateValueRange();
+    RenderSettings settings;
+    settings.mode = RenderMode::MaximumIntensityProjection;
+    const TransferFunction ramp;
+    const Image image =
+        renderCpu({volume, ramp, defaultValueDomain(volume)}, headOn(), settings, 15, 15);
+    // Ramp: entry 200 is (200/255) in every channel; premultiplied by its own alpha.
+    const float v = 200.0f / 255.0f;
+    EXPECT_NEAR(image.at(7, 7).r, v * v, 1e-6f);
+    EXPECT_NEAR(image.at(7, 7).a, v, 1e-6f);
+    // The box spans pixels 2.5 to 12.5 of 15; pixel 6's centre is 0.1 off the axis in x and y,
+    // 0.14 from it, inside the ball's radius of 8 / 32 = 0.25. Pixel 3's is 0.57 from the axis:
+    // that ray misses the ball, and its maximum is the surrounding 10. Pixel 0 misses the box.
+    EXPECT_NEAR(image.at(6, 6).a, v, 1e-6f);
+    EXPECT_NEAR(image.at(3, 3).a, 10.0f / 255.0f, 1e-6f);
+    EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f));
+}
+
+TEST(CpuRayMarcher, AnisotropicSpacingGivesASquareSilhouetteHeadOn) {
+    // 64 x 64 x 32 at spacing 1, 1, 2 is a cube; its front face covers a square, which is
+    // 1 / 1.5 of the image height at the default ortho height.
+    const Volume volume = constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f});
+    const TransferFunction opaque = constantFunction(glm::vec4(1.0f));
+    const Image image =
+        renderCpu({volume, opaque, defaultValueDomain(volume)}, headOn(), unshaded(), 90, 90);
+    int left = 90, right = -1, top = 90, bottom = -1;
+    for (int row = 0; row < 90; ++row) {
+        for (int column = 0; column < 90; ++column) {
+            if (image.at(column, row).a > 0.5f) {
+                left = std::min(left, column), right = std::max(right, column);
+                top = std::min(top, row), bottom = std::max(bottom, row);
+            }
+        }
+    }
+    EXPECT_EQ(right - left + 1, 60);
+    EXPECT_EQ(bottom - top + 1, 60);
+    EXPECT_EQ(left, 15);
+    EXPECT_EQ(top, 15);
+}
+
+TEST(CpuRayMarcher, CameraInsideTheVolumeSeesWhatLiesAhead) {
+    // 16^3 voxels, so one voxel is 1/16. The eye at z = 0.2 looks towards -z: the centre ray
+    // runs from the near plane (0.01 ahead) to the face at z = -0.5, 0.69 long, 11.04 voxels,
+    // which the marcher cuts into round(22.08) = 22 half-voxel steps: 11 voxels of opacity.
+    const Volume volume = constantVolume({16, 16, 16}, 50);
+    const float a = 0.05f;
+    const TransferFunction function = constantFunction({1.0f, 1.0f, 1.0f, a});
+    OrbitCamera inside;
+    inside.azimuthDeg = 0.0f;
+    inside.elevationDeg = 0.0f;
+    inside.distance = 0.2f;
+    const Image image =
+        renderCpu({volume, function, defaultValueDomain(volume)}, inside, unshaded(), 9, 9);
+    EXPECT_NEAR(image.at(4, 4).a, 1.0f - std::pow(1.0f - a, 11.0f), 1e-5f);
+}
+
+TEST(CpuRayMarcher, FrontToBackAndBackToFrontAgree) {
+    const Volume volume = makeMarschnerLobb(32);
+    const TransferFunction ramp;
+    RenderSettings frontToBack;
+    RenderSettings backToFront;
+    backToFront.compositing = Compositing::BackToFront;
+    const VolumeScene scene{volume, ramp, defaultValueDomain(volume)};
+    const Image a = renderCpu(scene, OrbitCamera(), frontToBack, 48, 48);
+    const Image b = renderCpu(scene, OrbitCamera(), backToFront, 48, 48);
+    // They differ only by what early termination leaves out behind an opacity of 0.99.
+    EXPECT_LT(maxDifference(a, b), 2.0f / 255.0f);
+}
+
+// A smooth blob: 255 exp(-r^2 / (2 * 8^2)) voxels about the centre of a 32^3 grid.
+Volume gaussianBlob() {
+    Volume volume({32, 32, 32}, glm::vec3(1.0f), VoxelType::UInt8);
+    for (int z = 0; z < 32; ++z) {
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 32; ++x) {
+                const glm::vec3 d = glm::vec3(x, y, z) - 15.5f;
+                const float value = 255.0f * std::exp(-glm::dot(d, d) / 128.0f);
+                volume.voxels8()[volume.index(x, y, z)] = std::uint8_t(std::lround(value));
+            }
+        }
+    }
+    volume.updateValueRange();
+    return volume;
+}
+
+TEST(CpuRayMarcher, OpacityCorrectionMakesTheStepChangeNoiseNotThePicture) {
+    const Volume volume = gaussianBlob();
+    TransferFunction faint;  // the ramp at a tenth of its opacity, so rays go deep
+    for (int i = 0; i < kTransferEntryCount; ++i) {
+        faint.setEntry(i, {TransferFunction::rampEntry(i).r, 0.5f, 0.5f, 0.1f * i / 255.0f});
+    }
+    const VolumeScene scene{volume, faint, defaultValueDomain(volume)};
+    RenderSettings fine = unshaded(), coarse = unshaded();
+    fine.stepVoxels = 0.25f;
+    coarse.stepVoxels = 1.0f;
+    const Image a = renderCpu(scene, OrbitCamera(), fine, 48, 48);
+    const Image b = renderCpu(scene, OrbitCamera(), coarse, 48, 48);
+    EXPECT_LT(maxDifference(a, b), 2.0f / 255.0f);
+}
+
+TEST(CpuRayMarcher, JitterIsAReproducibleFractionPerPixel) {
+    EXPECT_EQ(jitterFraction(3, 4), jitterFraction(3, 4));
+    EXPECT_NE(jitterFraction(3, 4), jitterFraction(4, 3));
+    double sum = 0.0;
+    for (unsigned row = 0; row < 64; ++row) {
+        for (unsigned column = 0; column < 64; ++column) {
+            const float f = jitterFraction(column, row);
+            ASSERT_GE(f, 0.0f);
+            ASSERT_LT(f, 1.0f);
+            sum += f;
+        }
+    }
+    EXPECT_NEAR(sum / 4096.0, 0.5, 0.02);  // spread evenly over [0, 1)
+}
+
+TEST(CpuRayMarcher, ThreadCountDoesNotChangeTheImage) {
+    const Volume volume = makeSheppLogan(24, SheppLoganContrast::Modified);
+    const TransferFunction ramp;
+    const VolumeScene scene{volume, ramp, defaultValueDomain(volume)};
+    const Image one = renderCpu(scene, OrbitCamera(), RenderSettings(), 33, 17, 1);
+    const Image three = renderCpu(scene, OrbitCamera(), RenderSettings(), 33, 17, 3);
+    EXPECT_EQ(one.pixels, three.pixels);
+}
+
+}  // namespace
+}  // namespace voxscope::core
