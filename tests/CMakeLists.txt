@@ -6,6 +6,7 @@ add_executable(voxscope_unit_tests
     unit/camera_test.cpp
     unit/cli_test.cpp
     unit/cpu_ray_marcher_test.cpp
+    unit/gl_object_test.cpp
     unit/histogram_test.cpp
     unit/image_test.cpp
     unit/phantom_test.cpp
@@ -16,12 +17,21 @@ add_executable(voxscope_unit_tests
     unit/volume_test.cpp
 )
 target_link_libraries(voxscope_unit_tests PRIVATE
-    voxscope_core voxscope_cli nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
+    voxscope_core voxscope_render voxscope_cli nlohmann_json::nlohmann_json
+    GTest::gmock GTest::gtest_main)
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 voxscope_warnings(voxscope_unit_tests)
 gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Tests that need an OpenGL context (headless EGL: Mesa's llvmpipe in CI).
+add_executable(voxscope_gl_tests
+    gl/context_test.cpp
+)
+target_link_libraries(voxscope_gl_tests PRIVATE voxscope_render GTest::gtest_main)
+voxscope_warnings(voxscope_gl_tests)
+gtest_discover_tests(voxscope_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
 # The layer rule of architecture.md: core and render include no Qt, core includes no GL.
 add_test(NAME layering.includes

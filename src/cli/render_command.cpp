@@ -11,8 +11,9 @@ void runRender(const RenderOptions& options, const std::string& outputPng) {
     const RenderJob job = makeRenderJob(options);
     if (!job.cpuRenderer) {
         // The OpenGL ray marcher is the next step of issue 3; until then say so plainly.
-        throw core::InputError("--renderer gpu: expected a build with the OpenGL renderer, "
-                               "found none yet; use --renderer cpu");
+        throw core::InputError(
+            "--renderer gpu: expected a build with the OpenGL renderer, "
+            "found none yet; use --renderer cpu");
     }
     const core::Volume volume = core::openVolume(options.source);
     const core::TransferFunction transferFunction =

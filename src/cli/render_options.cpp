@@ -34,8 +34,7 @@ int choice(std::string_view option, const std::string& value,
 
 void requireRange(std::string_view option, float value, float low, float high) {
     if (!std::isfinite(value) || value < low || value > high) {
-        failOption(option,
-                   "a number from " + std::to_string(low) + " to " + std::to_string(high),
+        failOption(option, "a number from " + std::to_string(low) + " to " + std::to_string(high),
                    std::to_string(value));
     }
 }
@@ -101,10 +100,10 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     s.mode = choice("mode", options.mode, {"dvr", "mip"}) == 0
                  ? core::RenderMode::DirectVolumeRendering
                  : core::RenderMode::MaximumIntensityProjection;
-    s.compositing = choice("compositing", options.compositing, {"front-to-back", "back-to-front"})
-                            == 0
-                        ? core::Compositing::FrontToBack
-                        : core::Compositing::BackToFront;
+    s.compositing =
+        choice("compositing", options.compositing, {"front-to-back", "back-to-front"}) == 0
+            ? core::Compositing::FrontToBack
+            : core::Compositing::BackToFront;
     s.shading = choice("shading", options.shading, {"on", "off"}) == 0;
     s.jitter = choice("jitter", options.jitter, {"on", "off"}) == 0;
     requireRange("step", options.step, 0.01f, 16.0f);
@@ -115,10 +114,10 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     parseSize(options.size, job.width, job.height);
 
     core::OrbitCamera& camera = job.camera;
-    camera.projection = choice("projection", options.projection, {"perspective", "orthographic"})
-                                == 0
-                            ? core::Projection::Perspective
-                            : core::Projection::Orthographic;
+    camera.projection =
+        choice("projection", options.projection, {"perspective", "orthographic"}) == 0
+            ? core::Projection::Perspective
+            : core::Projection::Orthographic;
     requireRange("azimuth", options.azimuth, -3600.0f, 3600.0f);
     requireRange("elevation", options.elevation, -89.9f, 89.9f);  // +Y up is undefined at 90
     requireRange("distance", options.distance, 0.0f, 1000.0f);

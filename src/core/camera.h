@@ -14,8 +14,8 @@ struct OrbitCamera {
     float azimuthDeg = 30.0f;
     float elevationDeg = 20.0f;
     float distance = 3.2f;
-    float fovDeg = 30.0f;       // vertical field of view, perspective only
-    float orthoHeight = 1.5f;   // visible height, orthographic only
+    float fovDeg = 30.0f;      // vertical field of view, perspective only
+    float orthoHeight = 1.5f;  // visible height, orthographic only
     Projection projection = Projection::Perspective;
     glm::vec3 target{0.0f};
 

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
-#include <vector>
-
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <thread>
+#include <vector>
 
 #include "ray_march_constants.glsl"
 
@@ -122,9 +121,10 @@ glm::vec3 shade(const PhongMaterial& phong, glm::vec3 colour, glm::vec3 gradient
     const glm::vec3 toLight = -rayDirection;
     const float cosine = std::abs(glm::dot(gradient / length, toLight));
     // With the light at the eye, the reflected light meets the eye at cos = 2 cos^2 - 1.
-    const float highlight = std::pow(std::max(2.0f * cosine * cosine - 1.0f, 0.0f), phong.shininess);
-    const glm::vec3 lit = colour * (phong.ambient + phong.diffuse * cosine) +
-                          glm::vec3(phong.specular * highlight);
+    const float highlight =
+        std::pow(std::max(2.0f * cosine * cosine - 1.0f, 0.0f), phong.shininess);
+    const glm::vec3 lit =
+        colour * (phong.ambient + phong.diffuse * cosine) + glm::vec3(phong.specular * highlight);
     return glm::min(lit, glm::vec3(1.0f));
 }
 
@@ -150,7 +150,8 @@ void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
 
 // C = C (1 - a) + a c, A = A (1 - a) + a.
 void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
-    accumulated = accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+    accumulated =
+        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
 }
 
 // The ray's span is cut into round(length / step) segments of one step each, sampled at
@@ -228,8 +229,8 @@ float jitterFraction(unsigned column, unsigned row) {
     return float(h >> 8) / 16777216.0f;
 }
 
-Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera,
-                const RenderSettings& settings, int width, int height, int threads) {
+Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
+                int width, int height, int threads) {
     const MarchContext context = makeContext(scene, settings);
     const float aspect = float(width) / float(height);
     const glm::mat4 worldFromClip =

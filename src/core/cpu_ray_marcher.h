@@ -26,8 +26,8 @@ struct VolumeScene {
 /// Each pixel's rgb is the volume composited over settings.background; its alpha is the
 /// volume's own accumulated opacity (0 where the ray missed), so tests can read both.
 /// Rows are shared out over `threads` threads (0: one per hardware thread).
-Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera,
-                const RenderSettings& settings, int width, int height, int threads = 0);
+Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
+                int width, int height, int threads = 0);
 
 /// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
 /// fixed integer hash, so jittered images are reproducible and the GPU can use the same one.

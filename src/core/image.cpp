@@ -1,11 +1,11 @@
 #include "core/image.h"
 
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
-
-#include <png.h>
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -36,8 +36,8 @@ void writePng(const std::filesystem::path& path, const Image& image) {
     std::string encoded(sized ? bytes : 0, '\0');
     if (!sized ||
         !png_image_write_to_memory(&png, encoded.data(), &bytes, 0, rgba.data(), 0, nullptr)) {
-        throw InputError(path.string() + ": expected to encode a PNG, found an error: " +
-                         png.message);
+        throw InputError(path.string() +
+                         ": expected to encode a PNG, found an error: " + png.message);
     }
     encoded.resize(bytes);
     writeFileAtomically(path, encoded);

@@ -2,9 +2,8 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <vector>
-
 #include <glm/vec4.hpp>
+#include <vector>
 
 namespace voxscope::core {
 

@@ -1,4 +1,8 @@
-# render: OpenGL through libepoxy, no Qt. It has no sources until the ray-marcher issue (#3)
-# adds them; the target exists now so the layer graph (app -> ui/cli -> render -> core) is fixed.
-add_library(voxscope_render INTERFACE)
-target_link_libraries(voxscope_render INTERFACE voxscope_core)
+# render: OpenGL 3.3 core through libepoxy, EGL for headless contexts. No Qt.
+add_library(voxscope_render
+    gl_object.cpp
+    headless_context.cpp
+)
+target_include_directories(voxscope_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(voxscope_render PUBLIC voxscope_core PkgConfig::EPOXY)
+voxscope_warnings(voxscope_render)

@@ -1,6 +1,7 @@
 #include "core/camera.h"
 
 #include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 

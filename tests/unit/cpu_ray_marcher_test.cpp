@@ -1,9 +1,9 @@
 // Analytic checks of the CPU reference ray marcher: cases whose answer a person can work out.
 #include "core/cpu_ray_marcher.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/phantom.h"
 

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace voxscope::render {
+
+/// An OpenGL 3.3 core context with no window and no display server, made with EGL: first
+/// Mesa's surfaceless platform (llvmpipe on machines without a GPU), then the EGL device
+/// platform (NVIDIA without X), then the default display. It is current on the creating thread
+/// from construction until destruction. Throws core::InputError when none can be made, saying
+/// what each platform answered.
+class HeadlessContext {
+public:
+    HeadlessContext();
+    ~HeadlessContext();
+    HeadlessContext(const HeadlessContext&) = delete;
+    HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+    /// Which platform gave the context: "surfaceless", "device" or "default".
+    const std::string& platform() const;
+    /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    std::string renderer() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> m_state;
+};
+
+}  // namespace voxscope::render
