@@ -1,6 +1,8 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace voxscope::core {
 
@@ -10,6 +12,26 @@ namespace voxscope::core {
 class InputError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+};
+
+/// Throws the InputErrors of one input, all in the form "SOURCE: WHERE: expected X, found Y"
+/// (WHERE may be empty), so every loader reports which file, what was expected, what was found.
+class InputErrorSource {
+public:
+    explicit InputErrorSource(std::string_view source) : m_source(source) {}
+
+    [[noreturn]] void fail(std::string_view where, std::string_view expected,
+                           std::string_view found) const {
+        std::string message = m_source + ": ";
+        if (!where.empty()) {
+            message.append(where).append(": ");
+        }
+        message.append("expected ").append(expected).append(", found ").append(found);
+        throw InputError(message);
+    }
+
+private:
+    std::string m_source;
 };
 
 }  // namespace voxscope::core

@@ -27,24 +27,6 @@ struct Header {
     std::uint64_t byteCount;  // bytes before the payload, both newlines included
 };
 
-class RawError {
-public:
-    explicit RawError(const std::filesystem::path& path) : m_file(path.string()) {}
-
-    [[noreturn]] void fail(std::string_view where, std::string_view expected,
-                           std::string_view found) const {
-        std::string message = m_file + ": ";
-        if (!where.empty()) {
-            message.append(where).append(": ");
-        }
-        message.append("expected ").append(expected).append(", found ").append(found);
-        throw InputError(message);
-    }
-
-private:
-    std::string m_file;
-};
-
 // The text quoted in a message, with control bytes shown as '?', and cut to a readable length.
 std::string quoted(std::string_view text) {
     constexpr std::size_t kShown = 48;
@@ -73,7 +55,8 @@ std::vector<std::string_view> splitFields(std::string_view line) {
     return fields;
 }
 
-std::uint64_t parseDimension(std::string_view field, std::string_view line, const RawError& err) {
+std::uint64_t parseDimension(std::string_view field, std::string_view line,
+                             const InputErrorSource& err) {
     std::uint64_t value = 0;
     const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
     const bool whole = ec == std::errc() && end == field.data() + field.size();
@@ -87,7 +70,7 @@ std::uint64_t parseDimension(std::string_view field, std::string_view line, cons
     return value;
 }
 
-float parseSpacing(std::string_view field, std::string_view line, const RawError& err) {
+float parseSpacing(std::string_view field, std::string_view line, const InputErrorSource& err) {
     float value = 0.0f;
     const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
     const bool whole = ec == std::errc() && end == field.data() + field.size();
@@ -98,7 +81,7 @@ float parseSpacing(std::string_view field, std::string_view line, const RawError
     return value;
 }
 
-glm::ivec3 parseDimensions(std::string_view line, const RawError& err) {
+glm::ivec3 parseDimensions(std::string_view line, const InputErrorSource& err) {
     const auto fields = splitFields(line);
     if (fields.size() != 3) {
         err.fail("line 1", "three positive integers 'X Y Z'", quoted(line));
@@ -125,7 +108,7 @@ glm::ivec3 parseDimensions(std::string_view line, const RawError& err) {
     return {int(dims[0]), int(dims[1]), int(dims[2])};
 }
 
-glm::vec3 parseSpacings(std::string_view line, const RawError& err) {
+glm::vec3 parseSpacings(std::string_view line, const InputErrorSource& err) {
     const auto fields = splitFields(line);
     if (fields.size() != 3) {
         err.fail("line 2", "three positive numbers 'sx sy sz'", quoted(line));
@@ -134,7 +117,7 @@ glm::vec3 parseSpacings(std::string_view line, const RawError& err) {
             parseSpacing(fields[2], line, err)};
 }
 
-Header parseHeader(std::string_view head, const RawError& err) {
+Header parseHeader(std::string_view head, const InputErrorSource& err) {
     const std::size_t end1 = head.find('\n');
     if (end1 == std::string_view::npos) {
         err.fail("line 1", "'X Y Z' ending in a newline",
@@ -154,7 +137,7 @@ Header parseHeader(std::string_view head, const RawError& err) {
 }
 
 VoxelType voxelTypeForPayload(const Header& header, std::uint64_t payloadBytes,
-                              const RawError& err) {
+                              const InputErrorSource& err) {
     const glm::ivec3 d = header.dims;
     const std::uint64_t voxels = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z);
     if (payloadBytes == voxels) {
@@ -184,7 +167,7 @@ void swapBytesOnBigEndianHosts(Volume& volume) {
 }  // namespace
 
 Volume loadRaw(const std::filesystem::path& path) {
-    const RawError err(path);
+    const InputErrorSource err(path.string());
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) {

@@ -24,29 +24,12 @@ struct ControlPoint {
     std::array<double, 3> values;  // r, g, b for RGBPoints; alpha in [0] for Points
 };
 
-class PresetError {
-public:
-    explicit PresetError(std::string_view source) : m_source(source) {}
-
-    [[noreturn]] void fail(std::string_view where, std::string_view expected,
-                           std::string_view found) const {
-        std::string message = m_source + ": ";
-        if (!where.empty()) {
-            message.append(where).append(": ");
-        }
-        message.append("expected ").append(expected).append(", found ").append(found);
-        throw InputError(message);
-    }
-
-private:
-    std::string m_source;
-};
-
 std::string describe(const Json& value) {
     return std::string(value.type_name()) + " " + value.dump().substr(0, 40);
 }
 
-const Json& selectPreset(const Json& root, std::string_view presetName, const PresetError& err) {
+const Json& selectPreset(const Json& root, std::string_view presetName,
+                         const InputErrorSource& err) {
     if (!root.is_array() || root.empty()) {
         err.fail("", "a JSON array of ParaView presets", describe(root));
     }
@@ -70,7 +53,7 @@ const Json& selectPreset(const Json& root, std::string_view presetName, const Pr
 // Reads a flat list of (x, v0, v1, ...) groups of `stride` numbers; `valuesInUnit` of the
 // values after x must lie in [0, 1] (the others, midpoint and sharpness, only be numbers).
 std::vector<ControlPoint> readControlPoints(const Json& list, const std::string& key, int stride,
-                                            int valuesInUnit, const PresetError& err) {
+                                            int valuesInUnit, const InputErrorSource& err) {
     if (!list.is_array()) {
         err.fail(key, "an array of numbers", describe(list));
     }
@@ -148,7 +131,7 @@ void appendNumber(std::string& out, double value) {
 
 NamedTransferFunction parseTransferFunction(std::string_view json, std::string_view sourceName,
                                             std::string_view presetName) {
-    const PresetError err(sourceName);
+    const InputErrorSource err(sourceName);
     Json root;
     try {
         root = Json::parse(json);

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <utility>
-
 #include <epoxy/gl.h>
+
+#include <utility>
 
 namespace voxscope::render {
 

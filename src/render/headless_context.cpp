@@ -1,10 +1,10 @@
 #include "render/headless_context.h"
 
-#include <cstdio>
-#include <string>
-
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+
+#include <cstdio>
+#include <string>
 
 #include "core/input_error.h"
 
@@ -18,9 +18,7 @@ struct HeadlessContext::State {
 
 namespace {
 
-bool hasClientExtension(const char* name) {
-    return epoxy_has_egl_extension(EGL_NO_DISPLAY, name);
-}
+bool hasClientExtension(const char* name) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, name); }
 
 EGLDisplay surfacelessDisplay() {
     if (!hasClientExtension("EGL_MESA_platform_surfaceless")) {
@@ -59,8 +57,10 @@ EGLContext makeCurrentContext(EGLDisplay display) {
             config = EGL_NO_CONFIG_KHR;
         }
     }
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
-                                        EGL_CONTEXT_MINOR_VERSION, 3,
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        3,
                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                         EGL_NONE};
@@ -106,8 +106,10 @@ HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {
                  }(eglGetError()) +
                  ")";
     }
-    throw core::InputError("OpenGL: expected a headless OpenGL 3.3 core context through EGL, "
-                           "found none: tried " + tried);
+    throw core::InputError(
+        "OpenGL: expected a headless OpenGL 3.3 core context through EGL, "
+        "found none: tried " +
+        tried);
 }
 
 HeadlessContext::~HeadlessContext() {

@@ -1,7 +1,7 @@
 // Needs a GL context: EGL on Mesa's llvmpipe in CI, any driver elsewhere.
-#include <array>
-
 #include <gtest/gtest.h>
+
+#include <array>
 
 #include "render/gl_object.h"
 #include "render/headless_context.h"

@@ -2,9 +2,9 @@
 // needs no context (destroying it calls no GL function, which would crash without one).
 #include "render/gl_object.h"
 
-#include <type_traits>
-
 #include <gtest/gtest.h>
+
+#include <type_traits>
 
 namespace voxscope::render {
 namespace {
