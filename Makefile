@@ -4,7 +4,8 @@ BUILD_DIR ?= build
 SANITIZE_DIR ?= build-sanitize
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOXSCOPE_WERROR=ON
-SOURCES = $(shell git ls-files '*.cpp' '*.h')
+# Tracked files and new ones git does not ignore, so a file is formatted before its first commit.
+SOURCES = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.h')
 
 .PHONY: all deps build run test sanitize bench format format-check clean
 
