@@ -22,14 +22,20 @@ target_link_libraries(voxscope_unit_tests PRIVATE
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(voxscope_unit_tests PRIVATE common)
 voxscope_warnings(voxscope_unit_tests)
 gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Tests that need an OpenGL context (headless EGL: Mesa's llvmpipe in CI).
 add_executable(voxscope_gl_tests
     gl/context_test.cpp
+    gl/volume_renderer_test.cpp
 )
 target_link_libraries(voxscope_gl_tests PRIVATE voxscope_render GTest::gtest_main)
+target_include_directories(voxscope_gl_tests PRIVATE common)
+target_compile_definitions(voxscope_gl_tests PRIVATE
+    VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_gl_tests)
 gtest_discover_tests(voxscope_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 

@@ -1,5 +1,6 @@
 # cli: the info, render and bench commands. No Qt widgets.
 add_library(voxscope_cli
+    bench_command.cpp
     cli_main.cpp
     info_command.cpp
     render_command.cpp

@@ -6,6 +6,7 @@
 #include <new>
 #include <vector>
 
+#include "cli/bench_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
 #include "core/input_error.h"
@@ -39,6 +40,12 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     addRenderOptions(*render, renderOptions);
     render->add_option("-o,--output", renderOutput, "The PNG to write")->required();
 
+    RenderOptions benchOptions;
+    int benchFrames = 20;
+    CLI::App* bench = app.add_subcommand("bench", "Time rendering; print one JSON object");
+    addRenderOptions(*bench, benchOptions);
+    bench->add_option("--frames", benchFrames, "Timed frames after one warm-up frame");
+
     // CLI11 parses the arguments in reverse order when given a vector.
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -57,6 +64,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     }
     if (*render) {
         runRender(renderOptions, renderOutput);
+        return 0;
+    }
+    if (*bench) {
+        runBench(benchOptions, benchFrames, out);
         return 0;
     }
     if (!openSource.empty()) {

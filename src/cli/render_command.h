@@ -3,8 +3,19 @@
 #include <string>
 
 #include "cli/render_options.h"
+#include "core/image.h"
+#include "core/transfer_function.h"
+#include "core/volume.h"
 
 namespace voxscope::cli {
+
+/// The ramp for an empty name, else the preset file. Throws core::InputError.
+core::TransferFunction loadTransferFunction(const std::string& file);
+
+/// One picture with the job's renderer (GPU: a fresh headless context). Pixels as the CPU
+/// reference gives them: rgb over the background, alpha the volume's own opacity.
+core::Image renderImage(const RenderJob& job, const core::Volume& volume,
+                        const core::TransferFunction& transferFunction);
 
 /// `voxscope render FILE -o OUT.png [options]`. Throws core::InputError on bad input.
 void runRender(const RenderOptions& options, const std::string& outputPng);

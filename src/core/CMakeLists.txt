@@ -11,6 +11,7 @@ add_library(voxscope_core
     transfer_function_io.cpp
     value_domain.cpp
     volume.cpp
+    volume_geometry.cpp
     volume_source.cpp
 )
 target_include_directories(voxscope_core

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/volume_geometry.h"
 #include "ray_march_constants.glsl"
 
 namespace voxscope::core {
@@ -21,30 +22,19 @@ struct MarchContext {
     const TransferFunction& transferFunction;
     ValueDomain domain;
     RenderSettings settings;
-    glm::vec3 extent;
-    glm::vec3 dims;
-    glm::vec3 spacingInMinSpacings;  // spacing / smallest spacing: 1 on the finest axis
-    float voxelLocal;                // one voxel of the smallest spacing, in local units
-    float stepLocal;                 // the sample distance, in local units
+    VolumeGeometry geometry;
+    float stepLocal;  // the sample distance, in local units
     glm::mat4 localFromWorld;
 };
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
-    const Volume& volume = scene.volume;
-    const glm::vec3 spacing = volume.spacing();
-    const float minSpacing = std::min({spacing.x, spacing.y, spacing.z});
-    const glm::vec3 physical = glm::vec3(volume.dims()) * spacing;
-    const float longest = std::max({physical.x, physical.y, physical.z});
-    const float voxelLocal = minSpacing / longest;
-    return {volume,
+    const VolumeGeometry geometry(scene.volume);
+    return {scene.volume,
             scene.transferFunction,
             scene.domain,
             settings,
-            volume.normalizedExtent(),
-            glm::vec3(volume.dims()),
-            spacing / minSpacing,
-            voxelLocal,
-            settings.stepVoxels * voxelLocal,
+            geometry,
+            settings.stepVoxels * geometry.voxelLocal,
             glm::inverse(scene.worldFromLocal)};
 }
 
@@ -77,7 +67,7 @@ float sampleVoxel(const Volume& volume, glm::vec3 voxel) {
 // Local position to voxel coordinate: texture coordinate local / extent + 0.5 spans whole
 // voxels, so voxel i's centre (texture (i + 0.5) / X) lands on i.
 glm::vec3 voxelFromLocal(const MarchContext& context, glm::vec3 local) {
-    return (local / context.extent + 0.5f) * context.dims - 0.5f;
+    return (local / context.geometry.extent + 0.5f) * context.geometry.dims - 0.5f;
 }
 
 float sampleVolume(const MarchContext& context, glm::vec3 local) {
@@ -105,7 +95,7 @@ glm::vec3 gradientAt(const MarchContext& context, glm::vec3 local) {
         offset[axis] = h;
         const float difference = sampleVoxel(context.volume, voxel + offset) -
                                  sampleVoxel(context.volume, voxel - offset);
-        gradient[axis] = difference / (2.0f * h * context.spacingInMinSpacings[axis]);
+        gradient[axis] = difference / (2.0f * h * context.geometry.spacingInMinSpacings[axis]);
     }
     return gradient / (context.domain.high - context.domain.low);
 }
@@ -203,7 +193,7 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     const glm::vec3 direction =
         glm::normalize(glm::mat3(context.localFromWorld) * worldRay.direction);
     const Ray ray{origin, direction};
-    glm::vec2 span = intersectBox(ray, context.extent);
+    glm::vec2 span = intersectBox(ray, context.geometry.extent);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {

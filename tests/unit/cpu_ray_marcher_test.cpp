@@ -6,39 +6,19 @@
 #include <cmath>
 
 #include "core/phantom.h"
+#include "test_volumes.h"
 
 namespace voxscope::core {
 namespace {
 
-Volume constantVolume(glm::ivec3 dims, std::uint8_t value, glm::vec3 spacing = glm::vec3(1.0f)) {
-    Volume volume(dims, spacing, VoxelType::UInt8);
-    std::fill(volume.voxels8().begin(), volume.voxels8().end(), value);
-    volume.updateValueRange();
-    return volume;
-}
-
-TransferFunction constantFunction(glm::vec4 rgba) {
-    TransferFunction function;
-    for (int i = 0; i < kTransferEntryCount; ++i) {
-        function.setEntry(i, rgba);
-    }
-    return function;
-}
-
-// Head-on from +Z, orthographic, unshaded: each ray runs straight along z through the volume.
-OrbitCamera headOn() {
-    OrbitCamera camera;
-    camera.azimuthDeg = 0.0f;
-    camera.elevationDeg = 0.0f;
-    camera.projection = Projection::Orthographic;
-    return camera;
-}
-
-RenderSettings unshaded() {
-    RenderSettings settings;
-    settings.shading = false;
-    return settings;
-}
+using voxscope::test::ballVolume;
+using voxscope::test::constantFunction;
+using voxscope::test::constantVolume;
+using voxscope::test::faintRamp;
+using voxscope::test::gaussianBlob;
+using voxscope::test::headOn;
+using voxscope::test::insideCamera;
+using voxscope::test::unshaded;
 
 float maxDifference(const Image& a, const Image& b) {
     float difference = 0.0f;
@@ -108,18 +88,7 @@ TEST(CpuRayMarcher, SingleNonZeroEntryIsReadExactlyFor16BitData) {
 }
 
 TEST(CpuRayMarcher, MipOfABrightBallShowsTheTransferFunctionOfItsMaximum) {
-    Volume volume = constantVolume({32, 32, 32}, 10);
-    for (int z = 0; z < 32; ++z) {
-        for (int y = 0; y < 32; ++y) {
-            for (int x = 0; x < 32; ++x) {
-                const glm::vec3 d = glm::vec3(x, y, z) - 15.5f;
-                if (glm::dot(d, d) <= 8.0f * 8.0f) {
-                    volume.voxels8()[volume.index(x, y, z)] = 200;
-                }
-            }
-        }
-    }
-    volume.updateValueRange();
+    const Volume volume = ballVolume(200, 10);
     RenderSettings settings;
     settings.mode = RenderMode::MaximumIntensityProjection;
     const TransferFunction ramp;
@@ -166,12 +135,8 @@ TEST(CpuRayMarcher, CameraInsideTheVolumeSeesWhatLiesAhead) {
     const Volume volume = constantVolume({16, 16, 16}, 50);
     const float a = 0.05f;
     const TransferFunction function = constantFunction({1.0f, 1.0f, 1.0f, a});
-    OrbitCamera inside;
-    inside.azimuthDeg = 0.0f;
-    inside.elevationDeg = 0.0f;
-    inside.distance = 0.2f;
     const Image image =
-        renderCpu({volume, function, defaultValueDomain(volume)}, inside, unshaded(), 9, 9);
+        renderCpu({volume, function, defaultValueDomain(volume)}, insideCamera(), unshaded(), 9, 9);
     EXPECT_NEAR(image.at(4, 4).a, 1.0f - std::pow(1.0f - a, 11.0f), 1e-5f);
 }
 
@@ -188,28 +153,9 @@ TEST(CpuRayMarcher, FrontToBackAndBackToFrontAgree) {
     EXPECT_LT(maxDifference(a, b), 2.0f / 255.0f);
 }
 
-// A smooth blob: 255 exp(-r^2 / (2 * 8^2)) voxels about the centre of a 32^3 grid.
-Volume gaussianBlob() {
-    Volume volume({32, 32, 32}, glm::vec3(1.0f), VoxelType::UInt8);
-    for (int z = 0; z < 32; ++z) {
-        for (int y = 0; y < 32; ++y) {
-            for (int x = 0; x < 32; ++x) {
-                const glm::vec3 d = glm::vec3(x, y, z) - 15.5f;
-                const float value = 255.0f * std::exp(-glm::dot(d, d) / 128.0f);
-                volume.voxels8()[volume.index(x, y, z)] = std::uint8_t(std::lround(value));
-            }
-        }
-    }
-    volume.updateValueRange();
-    return volume;
-}
-
 TEST(CpuRayMarcher, OpacityCorrectionMakesTheStepChangeNoiseNotThePicture) {
     const Volume volume = gaussianBlob();
-    TransferFunction faint;  // the ramp at a tenth of its opacity, so rays go deep
-    for (int i = 0; i < kTransferEntryCount; ++i) {
-        faint.setEntry(i, {TransferFunction::rampEntry(i).r, 0.5f, 0.5f, 0.1f * i / 255.0f});
-    }
+    const TransferFunction faint = faintRamp();
     const VolumeScene scene{volume, faint, defaultValueDomain(volume)};
     RenderSettings fine = unshaded(), coarse = unshaded();
     fine.stepVoxels = 0.25f;

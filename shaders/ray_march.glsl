@@ -1,0 +1,143 @@
+// The ray marcher, function for function the twin of src/core/cpu_ray_marcher.cpp: change one,
+// change the other (the GL tests compare their pictures). Needs ray_march_constants.glsl.
+
+uniform sampler3D volumeTexture;     // R8 or R16, linear, clamp to edge
+uniform sampler1D transferTexture;   // 256 RGBA32F texels, linear, clamp to edge
+uniform float valueScale;            // 255 or 65535: texture value to raw voxel value
+uniform vec2 valueDomain;            // raw values of entry 0 and entry 255
+uniform vec3 extent;                 // the box's size in local space
+uniform vec3 dims;                   // voxels per axis
+uniform vec3 spacingInMinSpacings;   // spacing / smallest spacing
+uniform float stepLocal;             // sample distance in local units
+uniform float stepVoxels;            // sample distance in voxels of the smallest spacing
+uniform float gradientStepVoxels;    // h of the central differences, voxels per axis
+uniform bool shading;
+uniform vec4 phong;                  // ambient, diffuse, specular, shininess
+uniform int mode;                    // 0: DVR, 1: MIP
+uniform int compositing;             // 0: front to back, 1: back to front
+
+struct Ray {
+    vec3 origin;
+    vec3 direction;
+};
+
+// Slab test against [-extent / 2, extent / 2]: entry and exit parameters, entry > exit on a miss.
+vec2 intersectBox(Ray ray) {
+    vec3 inverse = 1.0 / ray.direction;
+    vec3 t0 = (-0.5 * extent - ray.origin) * inverse;
+    vec3 t1 = (0.5 * extent - ray.origin) * inverse;
+    vec3 tNear = min(t0, t1);
+    vec3 tFar = max(t0, t1);
+    return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
+}
+
+// Texture coordinate local / extent + 0.5 spans whole voxels: voxel i's centre is (i + 0.5) / X.
+vec3 textureFromLocal(vec3 local) { return local / extent + 0.5; }
+
+float sampleTexture(vec3 texel) { return texture(volumeTexture, texel).r * valueScale; }
+
+float sampleVolume(vec3 local) { return sampleTexture(textureFromLocal(local)); }
+
+// Entry position 0..255, then the half-texel mapping into [1/512, 1 - 1/512] for linear filtering.
+vec4 classify(float value) {
+    float position = (value - valueDomain.x) / (valueDomain.y - valueDomain.x) * kLastTransferEntry;
+    position = clamp(position, 0.0, kLastTransferEntry);
+    return texture(transferTexture, (position + 0.5) / kTransferEntries);
+}
+
+float correctOpacity(float alpha) { return 1.0 - pow(1.0 - alpha, stepVoxels); }
+
+vec3 gradientAt(vec3 local) {
+    vec3 texel = textureFromLocal(local);
+    float h = gradientStepVoxels;
+    vec3 gradient;
+    for (int axis = 0; axis < 3; ++axis) {
+        vec3 offset = vec3(0.0);
+        offset[axis] = h / dims[axis];
+        float difference = sampleTexture(texel + offset) - sampleTexture(texel - offset);
+        gradient[axis] = difference / (2.0 * h * spacingInMinSpacings[axis]);
+    }
+    return gradient / (valueDomain.y - valueDomain.x);
+}
+
+// Phong with a white headlight, two-sided.
+vec3 shade(vec3 colour, vec3 gradient, vec3 rayDirection) {
+    float len = length(gradient);
+    if (len < kMinGradientLength) {
+        return colour;
+    }
+    float cosine = abs(dot(gradient / len, -rayDirection));
+    float highlight = pow(max(2.0 * cosine * cosine - 1.0, 0.0), phong.w);
+    vec3 lit = colour * (phong.x + phong.y * cosine) + vec3(phong.z * highlight);
+    return min(lit, vec3(1.0));
+}
+
+vec4 sampleColour(vec3 local, vec3 direction) {
+    vec4 rgba = classify(sampleVolume(local));
+    float alpha = correctOpacity(rgba.a);
+    if (alpha <= 0.0) {
+        return vec4(0.0);
+    }
+    vec3 colour = rgba.rgb;
+    if (shading) {
+        colour = shade(colour, gradientAt(local), direction);
+    }
+    return vec4(colour, alpha);
+}
+
+void compositeFrontToBack(inout vec4 accumulated, vec4 samp) {
+    float weight = (1.0 - accumulated.a) * samp.a;
+    accumulated += vec4(weight * samp.rgb, weight);
+}
+
+void compositeBackToFront(inout vec4 accumulated, vec4 samp) {
+    accumulated = accumulated * (1.0 - samp.a) + vec4(samp.a * samp.rgb, samp.a);
+}
+
+int sampleCount(vec2 span) { return max(0, int(floor((span.y - span.x) / stepLocal + 0.5))); }
+
+vec4 marchDvr(Ray ray, vec2 span, float offset) {
+    int count = sampleCount(span);
+    vec4 accumulated = vec4(0.0);
+    if (compositing == 0) {
+        for (int k = 0; k < count && accumulated.a < kTerminationAlpha; ++k) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            compositeFrontToBack(accumulated, sampleColour(local, ray.direction));
+        }
+    } else {
+        for (int k = count - 1; k >= 0; --k) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            compositeBackToFront(accumulated, sampleColour(local, ray.direction));
+        }
+    }
+    return accumulated;
+}
+
+vec4 marchMip(Ray ray, vec2 span, float offset) {
+    int count = sampleCount(span);
+    if (count == 0) {
+        return vec4(0.0);
+    }
+    float maximum = -1.0;
+    for (int k = 0; k < count; ++k) {
+        float t = span.x + (float(k) + offset) * stepLocal;
+        maximum = max(maximum, sampleVolume(ray.origin + t * ray.direction));
+    }
+    vec4 rgba = classify(maximum);
+    return vec4(rgba.rgb * rgba.a, rgba.a);
+}
+
+// The same integer hash as jitterFraction() in the CPU reference.
+float jitterFraction(uint column, uint row) {
+    uint h = column * 1973u + row * 9277u + 26699u;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return float(h >> 8) / 16777216.0;
+}
+
+vec4 march(Ray ray, vec2 span, float offset) {
+    return mode == 1 ? marchMip(ray, span, offset) : marchDvr(ray, span, offset);
+}

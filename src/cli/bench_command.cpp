@@ -1,0 +1,105 @@
+#include "cli/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+#include "cli/render_command.h"
+#include "core/cpu_ray_marcher.h"
+#include "core/input_error.h"
+#include "core/volume_source.h"
+#include "render/headless_volume_renderer.h"
+
+namespace voxscope::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+nlohmann::json summary(const std::vector<double>& times) {
+    return {{"median", median(times)},
+            {"mean", std::accumulate(times.begin(), times.end(), 0.0) / double(times.size())},
+            {"min", *std::min_element(times.begin(), times.end())},
+            {"max", *std::max_element(times.begin(), times.end())}};
+}
+
+}  // namespace
+
+void runBench(const RenderOptions& options, int frames, std::ostream& out) {
+    if (frames < 1 || frames > 100000) {
+        throw core::InputError("--frames: expected a count from 1 to 100000, found " +
+                               std::to_string(frames));
+    }
+    const RenderJob job = makeRenderJob(options);
+    const core::TransferFunction transferFunction =
+        loadTransferFunction(options.transferFunctionFile);
+
+    auto start = Clock::now();
+    const core::Volume volume = core::openVolume(options.source);
+    const double loadMs = millisecondsSince(start);
+
+    std::optional<render::HeadlessVolumeRenderer> gpu;
+    double uploadMs = 0.0;
+    std::function<void(const core::OrbitCamera&)> renderFrame;
+    if (job.cpuRenderer) {
+        const core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        renderFrame = [&job, scene](const core::OrbitCamera& camera) {
+            core::renderCpu(scene, camera, job.settings, job.width, job.height);
+        };
+    } else {
+        gpu.emplace(job.width, job.height);
+        start = Clock::now();
+        gpu->upload(volume, transferFunction);
+        gpu->finish();
+        uploadMs = millisecondsSince(start);
+        renderFrame = [&](const core::OrbitCamera& camera) {
+            gpu->draw(camera, job.settings);
+            gpu->finish();
+        };
+    }
+
+    start = Clock::now();
+    renderFrame(job.camera);  // the warm-up: shader variants, texture residency, caches
+    const double firstFrameMs = millisecondsSince(start);
+    std::vector<double> times;
+    for (int frame = 0; frame < frames; ++frame) {
+        core::OrbitCamera camera = job.camera;
+        camera.azimuthDeg += 360.0f * float(frame) / float(frames);
+        start = Clock::now();
+        renderFrame(camera);
+        times.push_back(millisecondsSince(start));
+    }
+
+    const bool dvr = job.settings.mode == core::RenderMode::DirectVolumeRendering;
+    const nlohmann::json result = {
+        {"file", options.source},
+        {"renderer", job.cpuRenderer ? "cpu" : "gpu"},
+        {"gl_renderer", gpu ? gpu->glRenderer() : "none"},
+        {"size", {job.width, job.height}},
+        {"mode", dvr ? "dvr" : "mip"},
+        {"shading", dvr && job.settings.shading},
+        {"step", job.settings.stepVoxels},
+        {"frames", frames},
+        {"first_frame_ms", firstFrameMs},
+        {"ms_per_frame", summary(times)},
+        {"load_ms", loadMs},
+        {"upload_ms", uploadMs},
+    };
+    out << result.dump() << '\n';
+}
+
+}  // namespace voxscope::cli

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "core/render_settings.h"
+#include "core/transfer_function.h"
+#include "core/volume.h"
+#include "render/headless_context.h"
+#include "render/offscreen_target.h"
+#include "render/volume_renderer.h"
+
+namespace voxscope::render {
+
+/// The GPU ray marcher without a window: its own headless context, the volume renderer and an
+/// offscreen target. What `voxscope render` and `bench` and the GL tests use.
+class HeadlessVolumeRenderer {
+public:
+    HeadlessVolumeRenderer(int width, int height);
+
+    void upload(const core::Volume& volume, const core::TransferFunction& transferFunction);
+    /// Replaces the default domain setVolume chose (a user window).
+    void setValueDomain(core::ValueDomain domain) { m_renderer.setValueDomain(domain); }
+    /// Clears to the background (alpha 0) and draws one frame; returns without waiting.
+    void draw(const core::OrbitCamera& camera, const core::RenderSettings& settings);
+    /// Waits until the GPU has finished every command so far.
+    void finish() const;
+    /// The last frame: rgb composited over the background, alpha the volume's opacity (as the
+    /// CPU reference gives it).
+    core::Image read() const { return m_target.readColour(); }
+
+    std::string glRenderer() const { return m_context.renderer(); }
+
+private:
+    HeadlessContext m_context;
+    OffscreenTarget m_target;
+    VolumeRenderer m_renderer;
+};
+
+}  // namespace voxscope::render

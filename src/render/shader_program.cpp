@@ -1,0 +1,66 @@
+#include "render/shader_program.h"
+
+#include <string>
+#include <vector>
+
+#include "core/input_error.h"
+#include "render/shader_library.h"
+
+namespace voxscope::render {
+
+namespace {
+
+std::string withDefines(std::string source, std::string_view defines) {
+    const std::size_t versionEnd = source.find('\n');
+    if (source.starts_with("#version") && versionEnd != std::string::npos) {
+        source.insert(versionEnd + 1, defines);
+    }
+    return source;
+}
+
+template <class Get, class GetLog>
+std::string infoLog(GLuint id, Get get, GetLog getLog) {
+    GLint length = 0;
+    get(id, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(std::size_t(std::max(length, 1)), '\0');
+    getLog(id, length, nullptr, log.data());
+    return log.data();
+}
+
+Shader compile(GLenum stage, std::string_view file, std::string_view defines) {
+    const std::string source = withDefines(shaderSource(file), defines);
+    Shader shader(glCreateShader(stage));
+    const char* text = source.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint compiled = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &compiled);
+    if (!compiled) {
+        throw core::InputError("shader " + std::string(file) +
+                               ": expected it to compile, found errors: " +
+                               infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog));
+    }
+    return shader;
+}
+
+}  // namespace
+
+Program buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
+                     std::string_view defines) {
+    const Shader vertex = compile(GL_VERTEX_SHADER, vertexFile, defines);
+    const Shader fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
+    Program program(glCreateProgram());
+    glAttachShader(program.id(), vertex.id());
+    glAttachShader(program.id(), fragment.id());
+    glLinkProgram(program.id());
+    GLint linked = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
+    if (!linked) {
+        throw core::InputError("shaders " + std::string(vertexFile) + " + " +
+                               std::string(fragmentFile) + ": expected them to link, found: " +
+                               infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
+    }
+    return program;
+}
+
+}  // namespace voxscope::render

@@ -1,0 +1,230 @@
+// The GPU ray marcher on the cases the CPU reference is checked on analytically, then against
+// the CPU reference itself. Small images (9 to 96 px) keep llvmpipe fast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "core/cpu_ray_marcher.h"
+#include "core/phantom.h"
+#include "core/raw_loader.h"
+#include "image_compare.h"
+#include "render/headless_volume_renderer.h"
+#include "test_volumes.h"
+
+namespace voxscope::render {
+namespace {
+
+using core::Image;
+using core::RenderSettings;
+using core::TransferFunction;
+using core::Volume;
+using namespace voxscope::test;
+
+// One 8-bit step: the GPU's output is RGBA8, so a value can be off by rounding alone.
+constexpr float kOneStep = 1.0f / 255.0f;
+
+Image renderGpu(const Volume& volume, const TransferFunction& function,
+                const core::OrbitCamera& camera, const RenderSettings& settings, int width,
+                int height, std::optional<core::ValueDomain> domain = std::nullopt) {
+    HeadlessVolumeRenderer gpu(width, height);
+    gpu.upload(volume, function);
+    if (domain) {
+        gpu.setValueDomain(*domain);
+    }
+    gpu.draw(camera, settings);
+    return gpu.read();
+}
+
+TEST(GpuRayMarcher, TransparentVolumeLeavesTheBackgroundExactly) {
+    const Volume volume = constantVolume({8, 8, 8}, 100);
+    RenderSettings settings;
+    settings.background = {0.2f, 0.4f, 0.6f};
+    const Image image = renderGpu(volume, constantFunction({1.0f, 1.0f, 1.0f, 0.0f}),
+                                  core::OrbitCamera(), settings, 32, 32);
+    for (const glm::vec4& pixel : image.pixels) {
+        EXPECT_EQ(core::toByte(pixel.r), 51);
+        EXPECT_EQ(core::toByte(pixel.g), 102);
+        EXPECT_EQ(core::toByte(pixel.b), 153);
+        EXPECT_EQ(core::toByte(pixel.a), 0);
+    }
+}
+
+TEST(GpuRayMarcher, ConstantVolumeHeadOnGivesTheClosedFormOpacity) {
+    // 16 x 16 x 8 voxels: each centre ray crosses Z = 8 voxels of opacity a.
+    const Volume volume = constantVolume({16, 16, 8}, 50);
+    const float a = 0.1f;
+    const glm::vec3 colour{0.8f, 0.5f, 0.25f};
+    const float expected = 1.0f - std::pow(1.0f - a, 8.0f);
+    for (const float step : {0.5f, 1.0f, 0.25f}) {
+        RenderSettings settings = unshaded();
+        settings.stepVoxels = step;
+        const Image image =
+            renderGpu(volume, constantFunction({colour, a}), headOn(), settings, 9, 9);
+        const glm::vec4 centre = image.at(4, 4);
+        EXPECT_NEAR(centre.a, expected, kOneStep) << "step " << step;
+        EXPECT_NEAR(centre.r, colour.r * expected, kOneStep);
+        EXPECT_NEAR(centre.g, colour.g * expected, kOneStep);
+        EXPECT_NEAR(centre.b, colour.b * expected, kOneStep);
+    }
+}
+
+TEST(GpuRayMarcher, SingleNonZeroEntryIsReadExactly) {
+    // The half-texel test: every other entry is opaque white, so a lookup off by half a texel
+    // would blend in white and show at once.
+    const int k = 77;
+    TransferFunction function = constantFunction(glm::vec4(1.0f));
+    function.setEntry(k, {0.2f, 0.6f, 0.9f, 1.0f});
+    const Image image =
+        renderGpu(constantVolume({8, 8, 8}, std::uint8_t(k)), function, headOn(), unshaded(), 9, 9);
+    EXPECT_EQ(core::toByte(image.at(4, 4).r), core::toByte(0.2f));
+    EXPECT_EQ(core::toByte(image.at(4, 4).g), core::toByte(0.6f));
+    EXPECT_EQ(core::toByte(image.at(4, 4).b), core::toByte(0.9f));
+    EXPECT_EQ(core::toByte(image.at(4, 4).a), 255);
+}
+
+TEST(GpuRayMarcher, SingleNonZeroEntryIsReadExactlyFor16BitData) {
+    // Domain [1000, 3550]: entry i sits at 1000 + 10 i. The R16 texture returns value / 65535
+    // as a float, so the entry position is 200 within about 1e-4, not exactly: the colours are
+    // chosen away from the 8-bit rounding boundaries (0.3 would be 76.5).
+    const int k = 200;
+    TransferFunction function = constantFunction(glm::vec4(1.0f));
+    function.setEntry(k, {0.9f, 0.1f, 0.25f, 1.0f});
+    Volume volume({8, 8, 8}, glm::vec3(1.0f), core::VoxelType::UInt16);
+    std::fill(volume.voxels16().begin(), volume.voxels16().end(), std::uint16_t(1000 + 10 * k));
+    volume.updateValueRange();
+    const Image image = renderGpu(volume, function, headOn(), unshaded(), 9, 9,
+                                  core::ValueDomain{1000.0f, 3550.0f});
+    EXPECT_EQ(core::toByte(image.at(4, 4).r), core::toByte(0.9f));
+    EXPECT_EQ(core::toByte(image.at(4, 4).g), core::toByte(0.1f));
+    EXPECT_EQ(core::toByte(image.at(4, 4).b), core::toByte(0.25f));
+}
+
+TEST(GpuRayMarcher, MipOfABrightBallShowsTheTransferFunctionOfItsMaximum) {
+    RenderSettings settings;
+    settings.mode = core::RenderMode::MaximumIntensityProjection;
+    const Image image =
+        renderGpu(ballVolume(200, 10), TransferFunction(), headOn(), settings, 15, 15);
+    const float v = 200.0f / 255.0f;  // the ramp's entry 200, premultiplied by itself
+    EXPECT_NEAR(image.at(6, 6).r, v * v, kOneStep);
+    EXPECT_NEAR(image.at(6, 6).a, v, kOneStep);
+    EXPECT_NEAR(image.at(3, 3).a, 10.0f / 255.0f, kOneStep);  // misses the ball
+    EXPECT_EQ(core::toByte(image.at(0, 0).a), 0);             // misses the box
+}
+
+TEST(GpuRayMarcher, AnisotropicSpacingGivesASquareSilhouetteHeadOn) {
+    const Volume volume = constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f});
+    const Image image =
+        renderGpu(volume, constantFunction(glm::vec4(1.0f)), headOn(), unshaded(), 90, 90);
+    int left = 90, right = -1, top = 90, bottom = -1;
+    for (int row = 0; row < 90; ++row) {
+        for (int column = 0; column < 90; ++column) {
+            if (image.at(column, row).a > 0.5f) {
+                left = std::min(left, column), right = std::max(right, column);
+                top = std::min(top, row), bottom = std::max(bottom, row);
+            }
+        }
+    }
+    EXPECT_EQ(right - left + 1, 60);
+    EXPECT_EQ(bottom - top + 1, 60);
+    EXPECT_EQ(left, 15);
+    EXPECT_EQ(top, 15);
+}
+
+TEST(GpuRayMarcher, CameraInsideTheVolumeSeesWhatLiesAhead) {
+    // As on the CPU: 22 half-voxel steps from the near plane to the face at z = -0.5.
+    const float a = 0.05f;
+    const Image image =
+        renderGpu(constantVolume({16, 16, 16}, 50), constantFunction({1.0f, 1.0f, 1.0f, a}),
+                  insideCamera(), unshaded(), 9, 9);
+    EXPECT_NEAR(image.at(4, 4).a, 1.0f - std::pow(1.0f - a, 11.0f), kOneStep);
+    EXPECT_NEAR(image.at(0, 0).a, image.at(4, 4).a, 0.05f);  // every pixel sees the volume
+}
+
+TEST(GpuRayMarcher, FrontToBackAndBackToFrontAgree) {
+    const Volume volume = core::makeMarschnerLobb(32);
+    RenderSettings backToFront;
+    backToFront.compositing = core::Compositing::BackToFront;
+    const Image a =
+        renderGpu(volume, TransferFunction(), core::OrbitCamera(), RenderSettings(), 48, 48);
+    const Image b = renderGpu(volume, TransferFunction(), core::OrbitCamera(), backToFront, 48, 48);
+    EXPECT_LE(maxByteDifference(a, b), 2);
+}
+
+TEST(GpuRayMarcher, OpacityCorrectionMakesTheStepChangeNoiseNotThePicture) {
+    RenderSettings fine = unshaded(), coarse = unshaded();
+    fine.stepVoxels = 0.25f;
+    coarse.stepVoxels = 1.0f;
+    const Volume volume = gaussianBlob();
+    const Image a = renderGpu(volume, faintRamp(), core::OrbitCamera(), fine, 48, 48);
+    const Image b = renderGpu(volume, faintRamp(), core::OrbitCamera(), coarse, 48, 48);
+    EXPECT_LE(maxByteDifference(a, b), 2);
+}
+
+// GPU against the CPU reference on the real volumes. The metric is the PSNR of the RGB bytes;
+// the bound is 40 dB (an RMS error of 2.5 steps of 255). They cannot be bit-equal: the GPU
+// filters the 3D texture with its own fixed-point weights and rounds the result to 8 bits.
+struct ReferenceCase {
+    const char* file;
+    core::Projection projection;
+    core::RenderMode mode;
+};
+
+class GpuMatchesCpuReference : public testing::TestWithParam<ReferenceCase> {};
+
+TEST_P(GpuMatchesCpuReference, WithinFortyDecibels) {
+    const ReferenceCase& c = GetParam();
+    const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / c.file;
+    if (!std::filesystem::exists(path)) {
+        GTEST_SKIP() << "real data not found at " << path;
+    }
+    const Volume volume = core::loadRaw(path);
+    core::OrbitCamera camera;
+    camera.projection = c.projection;
+    RenderSettings settings;
+    settings.mode = c.mode;
+    const TransferFunction ramp;
+    const Image gpu = renderGpu(volume, ramp, camera, settings, 96, 96);
+    const Image cpu =
+        core::renderCpu({volume, ramp, core::defaultValueDomain(volume)}, camera, settings, 96, 96);
+    const double decibels = psnr(gpu, cpu);
+    RecordProperty("psnr_db", std::to_string(decibels));
+    std::printf("%s: PSNR %.1f dB, largest difference %d/255\n",
+                testing::UnitTest::GetInstance()->current_test_info()->name(), decibels,
+                maxByteDifference(gpu, cpu));
+    if (decibels < 40.0) {
+        const std::string name =
+            std::string(c.file) +
+            (c.projection == core::Projection::Perspective ? "-persp" : "-ortho") +
+            (c.mode == core::RenderMode::MaximumIntensityProjection ? "-mip" : "-dvr");
+        ADD_FAILURE() << "PSNR " << decibels << " dB < 40 dB; images in "
+                      << writeComparison(name, gpu, cpu);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RealData, GpuMatchesCpuReference,
+    testing::Values(ReferenceCase{"lobster.raw", core::Projection::Perspective,
+                                  core::RenderMode::DirectVolumeRendering},
+                    ReferenceCase{"lobster.raw", core::Projection::Orthographic,
+                                  core::RenderMode::MaximumIntensityProjection},
+                    ReferenceCase{"head.raw", core::Projection::Orthographic,
+                                  core::RenderMode::DirectVolumeRendering},
+                    ReferenceCase{"head.raw", core::Projection::Perspective,
+                                  core::RenderMode::MaximumIntensityProjection},
+                    ReferenceCase{"cthead16.raw", core::Projection::Perspective,
+                                  core::RenderMode::DirectVolumeRendering},
+                    ReferenceCase{"cthead16.raw", core::Projection::Orthographic,
+                                  core::RenderMode::MaximumIntensityProjection}),
+    [](const testing::TestParamInfo<ReferenceCase>& param) {
+        std::string name = param.param.file;
+        name = name.substr(0, name.find('.'));
+        name += param.param.projection == core::Projection::Perspective ? "Perspective"
+                                                                        : "Orthographic";
+        name +=
+            param.param.mode == core::RenderMode::MaximumIntensityProjection ? "Mip" : "ShadedDvr";
+        return name;
+    });
+
+}  // namespace
+}  // namespace voxscope::render
