@@ -28,10 +28,12 @@ gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 
 # Tests that need an OpenGL context (headless EGL: Mesa's llvmpipe in CI).
 add_executable(voxscope_gl_tests
+    gl/cli_gpu_test.cpp
     gl/context_test.cpp
     gl/volume_renderer_test.cpp
 )
-target_link_libraries(voxscope_gl_tests PRIVATE voxscope_render GTest::gtest_main)
+target_link_libraries(voxscope_gl_tests PRIVATE
+    voxscope_render voxscope_cli nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(voxscope_gl_tests PRIVATE common)
 target_compile_definitions(voxscope_gl_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"

@@ -11,7 +11,8 @@ void HeadlessVolumeRenderer::upload(const core::Volume& volume,
 }
 
 void HeadlessVolumeRenderer::draw(const core::OrbitCamera& camera,
-                                  const core::RenderSettings& settings) {
+                                  const core::RenderSettings& settings,
+                                  const glm::mat4& worldFromLocal, GLuint sceneDepthTexture) {
     m_target.bind();
     const glm::vec3 background = settings.background;
     glClearColor(background.r, background.g, background.b, 0.0f);
@@ -20,6 +21,8 @@ void HeadlessVolumeRenderer::draw(const core::OrbitCamera& camera,
     view.view = camera.viewMatrix();
     view.projection = camera.projectionMatrix(float(m_target.width()) / float(m_target.height()));
     view.viewport = {0, 0, m_target.width(), m_target.height()};
+    view.worldFromLocal = worldFromLocal;
+    view.sceneDepthTexture = sceneDepthTexture;
     m_renderer.draw(view, settings);
 }
 

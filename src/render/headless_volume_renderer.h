@@ -24,7 +24,10 @@ public:
     /// Replaces the default domain setVolume chose (a user window).
     void setValueDomain(core::ValueDomain domain) { m_renderer.setValueDomain(domain); }
     /// Clears to the background (alpha 0) and draws one frame; returns without waiting.
-    void draw(const core::OrbitCamera& camera, const core::RenderSettings& settings);
+    /// worldFromLocal: the volume node's transform. sceneDepthTexture: a target-sized depth
+    /// texture of opaque geometry, or 0 for none.
+    void draw(const core::OrbitCamera& camera, const core::RenderSettings& settings,
+              const glm::mat4& worldFromLocal = glm::mat4(1.0f), GLuint sceneDepthTexture = 0);
     /// Waits until the GPU has finished every command so far.
     void finish() const;
     /// The last frame: rgb composited over the background, alpha the volume's opacity (as the
@@ -32,6 +35,8 @@ public:
     core::Image read() const { return m_target.readColour(); }
 
     std::string glRenderer() const { return m_context.renderer(); }
+    int width() const { return m_target.width(); }
+    int height() const { return m_target.height(); }
 
 private:
     HeadlessContext m_context;

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
+#include <vector>
 
 #include "core/cpu_ray_marcher.h"
 #include "core/phantom.h"
@@ -202,29 +204,107 @@ TEST_P(GpuMatchesCpuReference, WithinFortyDecibels) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RealData, GpuMatchesCpuReference,
-    testing::Values(ReferenceCase{"lobster.raw", core::Projection::Perspective,
-                                  core::RenderMode::DirectVolumeRendering},
-                    ReferenceCase{"lobster.raw", core::Projection::Orthographic,
-                                  core::RenderMode::MaximumIntensityProjection},
-                    ReferenceCase{"head.raw", core::Projection::Orthographic,
-                                  core::RenderMode::DirectVolumeRendering},
-                    ReferenceCase{"head.raw", core::Projection::Perspective,
-                                  core::RenderMode::MaximumIntensityProjection},
-                    ReferenceCase{"cthead16.raw", core::Projection::Perspective,
-                                  core::RenderMode::DirectVolumeRendering},
-                    ReferenceCase{"cthead16.raw", core::Projection::Orthographic,
-                                  core::RenderMode::MaximumIntensityProjection}),
-    [](const testing::TestParamInfo<ReferenceCase>& param) {
-        std::string name = param.param.file;
-        name = name.substr(0, name.find('.'));
-        name += param.param.projection == core::Projection::Perspective ? "Perspective"
-                                                                        : "Orthographic";
-        name +=
-            param.param.mode == core::RenderMode::MaximumIntensityProjection ? "Mip" : "ShadedDvr";
-        return name;
-    });
+std::vector<ReferenceCase> allReferenceCases() {
+    std::vector<ReferenceCase> cases;
+    for (const char* file : {"lobster.raw", "head.raw", "cthead16.raw"}) {
+        for (const auto projection :
+             {core::Projection::Perspective, core::Projection::Orthographic}) {
+            for (const auto mode : {core::RenderMode::DirectVolumeRendering,
+                                    core::RenderMode::MaximumIntensityProjection}) {
+                cases.push_back({file, projection, mode});
+            }
+        }
+    }
+    return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, GpuMatchesCpuReference, testing::ValuesIn(allReferenceCases()),
+                         [](const testing::TestParamInfo<ReferenceCase>& param) {
+                             std::string name = param.param.file;
+                             name = name.substr(0, name.find('.'));
+                             name += param.param.projection == core::Projection::Perspective
+                                         ? "Perspective"
+                                         : "Orthographic";
+                             name +=
+                                 param.param.mode == core::RenderMode::MaximumIntensityProjection
+                                     ? "Mip"
+                                     : "ShadedDvr";
+                             return name;
+                         });
+
+TEST(GpuRayMarcher, JitterUsesTheSameHashAsTheCpu) {
+    const Volume volume = core::makeSheppLogan(48, core::SheppLoganContrast::Modified);
+    RenderSettings settings;
+    settings.jitter = true;
+    const TransferFunction ramp;
+    const Image gpu = renderGpu(volume, ramp, core::OrbitCamera(), settings, 64, 64);
+    const Image cpu = core::renderCpu({volume, ramp, core::defaultValueDomain(volume)},
+                                      core::OrbitCamera(), settings, 64, 64);
+    RenderSettings unjittered;
+    const Image plain = renderGpu(volume, ramp, core::OrbitCamera(), unjittered, 64, 64);
+    EXPECT_GT(psnr(gpu, cpu), 40.0);
+    EXPECT_GT(maxByteDifference(gpu, plain), 0);  // jitter did move the samples
+}
+
+TEST(GpuRayMarcher, FollowsTheNodeTransformAsTheCpuDoes) {
+    // Rotated 40 degrees about (1, 2, 0.5), scaled by 0.8 and moved off centre: the GPU and the
+    // CPU must agree, and the picture must differ from the untransformed one.
+    const Volume volume = core::makeSheppLogan(48, core::SheppLoganContrast::Modified);
+    const TransferFunction ramp;
+    const glm::mat4 worldFromLocal =
+        glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), {0.2f, -0.1f, 0.1f}),
+                               glm::radians(40.0f), glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f))),
+                   glm::vec3(0.8f));
+    HeadlessVolumeRenderer gpu(64, 64);
+    gpu.upload(volume, ramp);
+    gpu.draw(core::OrbitCamera(), RenderSettings(), worldFromLocal);
+    const Image moved = gpu.read();
+    gpu.draw(core::OrbitCamera(), RenderSettings());
+    const Image still = gpu.read();
+    const Image cpu =
+        core::renderCpu({volume, ramp, core::defaultValueDomain(volume), worldFromLocal},
+                        core::OrbitCamera(), RenderSettings(), 64, 64);
+    EXPECT_GT(psnr(moved, cpu), 40.0);
+    EXPECT_LT(psnr(moved, still), 30.0);
+}
+
+// A depth texture of the target's size holding one window depth everywhere.
+Texture constantDepthTexture(int width, int height, float depth) {
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    const std::vector<float> depths(std::size_t(width) * height, depth);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, width, height, 0, GL_DEPTH_COMPONENT,
+                 GL_FLOAT, depths.data());
+    return texture;
+}
+
+TEST(GpuRayMarcher, OpaqueSceneDepthEndsRaysAndHidesTheVolumeBehindIt) {
+    // Head-on orthographic at distance 3.2, near 0.01, far 13.2: a plane at world z has the
+    // window depth (3.2 - z - 0.01) / (13.2 - 0.01). The 16^3 box spans z in [-0.5, 0.5].
+    const auto windowDepth = [](float z) { return (3.2f - z - 0.01f) / (13.2f - 0.01f); };
+    const float a = 0.1f;
+    const Volume volume = constantVolume({16, 16, 16}, 50);
+    const TransferFunction function = constantFunction({1.0f, 1.0f, 1.0f, a});
+    HeadlessVolumeRenderer gpu(9, 9);
+    gpu.upload(volume, function);
+
+    // A plane through the middle: the rays stop after 8 of the 16 voxels.
+    const Texture middle = constantDepthTexture(9, 9, windowDepth(0.0f));
+    gpu.draw(headOn(), unshaded(), glm::mat4(1.0f), middle.id());
+    EXPECT_NEAR(gpu.read().at(4, 4).a, 1.0f - std::pow(1.0f - a, 8.0f), kOneStep);
+
+    // A plane in front of the box hides it entirely.
+    const Texture front = constantDepthTexture(9, 9, windowDepth(0.6f));
+    gpu.draw(headOn(), unshaded(), glm::mat4(1.0f), front.id());
+    EXPECT_EQ(core::toByte(gpu.read().at(4, 4).a), 0);
+
+    // A plane behind the box changes nothing: all 16 voxels.
+    const Texture behind = constantDepthTexture(9, 9, windowDepth(-0.6f));
+    gpu.draw(headOn(), unshaded(), glm::mat4(1.0f), behind.id());
+    EXPECT_NEAR(gpu.read().at(4, 4).a, 1.0f - std::pow(1.0f - a, 16.0f), kOneStep);
+}
 
 }  // namespace
 }  // namespace voxscope::render
