@@ -21,7 +21,8 @@ target_link_libraries(voxscope_unit_tests PRIVATE
     GTest::gmock GTest::gtest_main)
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
-    VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_include_directories(voxscope_unit_tests PRIVATE common)
 voxscope_warnings(voxscope_unit_tests)
 gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

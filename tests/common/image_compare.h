@@ -37,6 +37,28 @@ inline double psnr(const core::Image& a, const core::Image& b) {
                       : 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
+/// The smallest rectangle holding every pixel whose alpha is above one half.
+struct PixelBounds {
+    int left, top, right, bottom;  // inclusive
+    int width() const { return right - left + 1; }
+    int height() const { return bottom - top + 1; }
+};
+
+inline PixelBounds opaqueBounds(const core::Image& image) {
+    PixelBounds bounds{image.width, image.height, -1, -1};
+    for (int row = 0; row < image.height; ++row) {
+        for (int column = 0; column < image.width; ++column) {
+            if (image.at(column, row).a > 0.5f) {
+                bounds.left = std::min(bounds.left, column);
+                bounds.right = std::max(bounds.right, column);
+                bounds.top = std::min(bounds.top, row);
+                bounds.bottom = std::max(bounds.bottom, row);
+            }
+        }
+    }
+    return bounds;
+}
+
 /// Writes NAME-actual.png, NAME-expected.png and NAME-diff.png (|difference| x 8, so small
 /// errors show) into the test output folder, for a person to look at after a failure.
 inline std::filesystem::path writeComparison(const std::string& name, const core::Image& actual,

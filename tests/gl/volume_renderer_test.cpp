@@ -118,19 +118,11 @@ TEST(GpuRayMarcher, AnisotropicSpacingGivesASquareSilhouetteHeadOn) {
     const Volume volume = constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f});
     const Image image =
         renderGpu(volume, constantFunction(glm::vec4(1.0f)), headOn(), unshaded(), 90, 90);
-    int left = 90, right = -1, top = 90, bottom = -1;
-    for (int row = 0; row < 90; ++row) {
-        for (int column = 0; column < 90; ++column) {
-            if (image.at(column, row).a > 0.5f) {
-                left = std::min(left, column), right = std::max(right, column);
-                top = std::min(top, row), bottom = std::max(bottom, row);
-            }
-        }
-    }
-    EXPECT_EQ(right - left + 1, 60);
-    EXPECT_EQ(bottom - top + 1, 60);
-    EXPECT_EQ(left, 15);
-    EXPECT_EQ(top, 15);
+    const PixelBounds square = opaqueBounds(image);
+    EXPECT_EQ(square.width(), 60);
+    EXPECT_EQ(square.height(), 60);
+    EXPECT_EQ(square.left, 15);
+    EXPECT_EQ(square.top, 15);
 }
 
 TEST(GpuRayMarcher, CameraInsideTheVolumeSeesWhatLiesAhead) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/phantom.h"
+#include "image_compare.h"
 #include "test_volumes.h"
 
 namespace voxscope::core {
@@ -18,17 +19,9 @@ using voxscope::test::faintRamp;
 using voxscope::test::gaussianBlob;
 using voxscope::test::headOn;
 using voxscope::test::insideCamera;
+using voxscope::test::opaqueBounds;
+using voxscope::test::PixelBounds;
 using voxscope::test::unshaded;
-
-float maxDifference(const Image& a, const Image& b) {
-    float difference = 0.0f;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-            difference = std::max(difference, std::abs(a.pixels[i][c] - b.pixels[i][c]));
-        }
-    }
-    return difference;
-}
 
 TEST(CpuRayMarcher, TransparentVolumeLeavesTheBackgroundExactly) {
     const Volume volume = constantVolume({8, 8, 8}, 100);
@@ -113,19 +106,11 @@ TEST(CpuRayMarcher, AnisotropicSpacingGivesASquareSilhouetteHeadOn) {
     const TransferFunction opaque = constantFunction(glm::vec4(1.0f));
     const Image image =
         renderCpu({volume, opaque, defaultValueDomain(volume)}, headOn(), unshaded(), 90, 90);
-    int left = 90, right = -1, top = 90, bottom = -1;
-    for (int row = 0; row < 90; ++row) {
-        for (int column = 0; column < 90; ++column) {
-            if (image.at(column, row).a > 0.5f) {
-                left = std::min(left, column), right = std::max(right, column);
-                top = std::min(top, row), bottom = std::max(bottom, row);
-            }
-        }
-    }
-    EXPECT_EQ(right - left + 1, 60);
-    EXPECT_EQ(bottom - top + 1, 60);
-    EXPECT_EQ(left, 15);
-    EXPECT_EQ(top, 15);
+    const PixelBounds square = opaqueBounds(image);
+    EXPECT_EQ(square.width(), 60);
+    EXPECT_EQ(square.height(), 60);
+    EXPECT_EQ(square.left, 15);
+    EXPECT_EQ(square.top, 15);
 }
 
 TEST(CpuRayMarcher, CameraInsideTheVolumeSeesWhatLiesAhead) {
@@ -150,7 +135,7 @@ TEST(CpuRayMarcher, FrontToBackAndBackToFrontAgree) {
     const Image a = renderCpu(scene, OrbitCamera(), frontToBack, 48, 48);
     const Image b = renderCpu(scene, OrbitCamera(), backToFront, 48, 48);
     // They differ only by what early termination leaves out behind an opacity of 0.99.
-    EXPECT_LT(maxDifference(a, b), 2.0f / 255.0f);
+    EXPECT_LE(voxscope::test::maxByteDifference(a, b), 2);
 }
 
 TEST(CpuRayMarcher, OpacityCorrectionMakesTheStepChangeNoiseNotThePicture) {
@@ -162,7 +147,7 @@ TEST(CpuRayMarcher, OpacityCorrectionMakesTheStepChangeNoiseNotThePicture) {
     coarse.stepVoxels = 1.0f;
     const Image a = renderCpu(scene, OrbitCamera(), fine, 48, 48);
     const Image b = renderCpu(scene, OrbitCamera(), coarse, 48, 48);
-    EXPECT_LT(maxDifference(a, b), 2.0f / 255.0f);
+    EXPECT_LE(voxscope::test::maxByteDifference(a, b), 2);
 }
 
 TEST(CpuRayMarcher, JitterIsAReproducibleFractionPerPixel) {
