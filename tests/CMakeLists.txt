@@ -10,8 +10,10 @@ add_executable(voxscope_unit_tests
     unit/histogram_test.cpp
     unit/image_test.cpp
     unit/phantom_test.cpp
+    unit/picking_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp
+    unit/scene_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
     unit/volume_test.cpp

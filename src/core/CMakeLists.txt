@@ -5,10 +5,15 @@ add_library(voxscope_core
     cpu_ray_marcher.cpp
     histogram.cpp
     image.cpp
+    mesh.cpp
     phantom.cpp
+    picking.cpp
+    primitive_shape.cpp
     raw_loader.cpp
+    scene.cpp
     transfer_function.cpp
     transfer_function_io.cpp
+    transform.cpp
     value_domain.cpp
     volume.cpp
     volume_geometry.cpp
