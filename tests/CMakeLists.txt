@@ -13,9 +13,11 @@ add_executable(voxscope_unit_tests
     unit/picking_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp
+    unit/scene_io_test.cpp
     unit/scene_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
+    unit/view_camera_test.cpp
     unit/volume_test.cpp
 )
 target_link_libraries(voxscope_unit_tests PRIVATE

@@ -11,10 +11,12 @@ add_library(voxscope_core
     primitive_shape.cpp
     raw_loader.cpp
     scene.cpp
+    scene_io.cpp
     transfer_function.cpp
     transfer_function_io.cpp
     transform.cpp
     value_domain.cpp
+    view_camera.cpp
     volume.cpp
     volume_geometry.cpp
     volume_source.cpp

@@ -1,0 +1,90 @@
+#include "core/scene_io.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+#include "test_files.h"
+
+namespace voxscope::core {
+namespace {
+
+using testing::HasSubstr;
+
+SceneDocument sampleDocument() {
+    SceneDocument document;
+    Scene& scene = document.scene;
+    Transform t;
+    t.translation = {1.5f, -2.0f, 0.25f};
+    t.rotation = glm::normalize(glm::quat(0.9f, 0.1f, 0.3f, -0.2f));
+    t.scale = {2.0f, 1.0f, 0.5f};
+    const NodeId group = scene.add(NodeKind::Group, "group", kNoNode, t);
+    const NodeId cone = scene.add(NodeKind::Cone, "cone \"quoted\"", group);
+    scene.node(cone).material.colour = {0.9f, 0.2f, 0.1f};
+    scene.node(cone).material.shininess = 64.0f;
+    scene.add(NodeKind::Torus, "torus", kNoNode);
+    const NodeId volume = scene.add(NodeKind::Volume, "lobster", kNoNode);
+    scene.node(volume).boxExtent = {0.93f, 1.0f, 0.24f};
+    document.views = {ViewCamera::standard(ViewKind::Perspective),
+                      ViewCamera::standard(ViewKind::Top)};
+    document.views[0].orbit.azimuthDeg = 12.5f;
+    document.views[1].orbit.target = {0.5f, 0.0f, -1.0f};
+    return document;
+}
+
+TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
+    voxscope::test::ScratchDir dir;
+    const SceneDocument saved = sampleDocument();
+    writeScene(dir.file("scene.json"), saved);
+    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    const auto savedOrder = saved.scene.depthFirst(), loadedOrder = loaded.scene.depthFirst();
+    ASSERT_EQ(loadedOrder.size(), savedOrder.size());
+    for (std::size_t i = 0; i < savedOrder.size(); ++i) {
+        const SceneNode& a = saved.scene.node(savedOrder[i]);
+        const SceneNode& b = loaded.scene.node(loadedOrder[i]);
+        EXPECT_EQ(b.name, a.name);
+        EXPECT_EQ(b.kind, a.kind);
+        EXPECT_EQ(b.transform, a.transform);
+        EXPECT_EQ(b.material, a.material);
+        EXPECT_EQ(b.boxExtent, a.boxExtent);
+        EXPECT_EQ(b.children.size(), a.children.size());
+    }
+    ASSERT_EQ(loaded.views.size(), 2u);
+    EXPECT_EQ(loaded.views[0].kind, ViewKind::Perspective);
+    EXPECT_EQ(loaded.views[0].orbit.azimuthDeg, 12.5f);
+    EXPECT_EQ(loaded.views[1].kind, ViewKind::Top);
+    EXPECT_EQ(loaded.views[1].orbit.target, glm::vec3(0.5f, 0.0f, -1.0f));
+}
+
+std::string refusal(std::string_view json) {
+    try {
+        parseScene(json, "bad.scene.json");
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("bad.scene.json"));
+        return e.what();
+    }
+    ADD_FAILURE() << "accepted " << json;
+    return {};
+}
+
+TEST(SceneFile, RefusesWhatIsNotAScene) {
+    EXPECT_THAT(refusal("{"), HasSubstr("not JSON"));
+    EXPECT_THAT(refusal("[]"), HasSubstr("voxscope-scene"));
+    EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 9, "nodes": []})"),
+                HasSubstr("version"));
+    EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 1})"), HasSubstr("nodes"));
+    EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 1, "nodes": [
+        {"name": "x", "kind": "teapot", "transform": {}}]})"),
+                HasSubstr("teapot"));
+    EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 1, "nodes": [
+        {"name": "x", "kind": "cube", "transform": {"translation": [1, 2],
+         "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]})"),
+                HasSubstr("3 numbers"));
+    EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 1, "nodes": [
+        {"name": 5, "kind": "cube", "transform": {"translation": [1, 2, 3],
+         "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]})"),
+                HasSubstr("string"));
+}
+
+}  // namespace
+}  // namespace voxscope::core
