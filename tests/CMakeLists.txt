@@ -35,6 +35,7 @@ gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 add_executable(voxscope_gl_tests
     gl/cli_gpu_test.cpp
     gl/context_test.cpp
+    gl/scene_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )
 target_link_libraries(voxscope_gl_tests PRIVATE

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <array>
+#include <glm/mat4x4.hpp>
+
+#include "core/scene.h"
+#include "render/gl_object.h"
+
+namespace voxscope::render {
+
+/// Draws a scene's primitives as lit meshes, with the selected node outlined. Opaque, with depth
+/// test and depth writes, so the volume renderer can read the depth afterwards. One per GL
+/// context (vertex arrays are not shared); every method needs that context current.
+class SceneRenderer {
+public:
+    SceneRenderer();
+
+    /// The colour of the selection outline.
+    static constexpr glm::vec3 kSelectionColour{1.0f, 0.55f, 0.1f};
+
+    void draw(const core::Scene& scene, const glm::mat4& view, const glm::mat4& projection,
+              bool orthographic, core::NodeId selected) const;
+
+private:
+    struct GpuMesh {
+        VertexArray array;
+        Buffer vertices, indices;
+        GLsizei indexCount = 0;
+    };
+    void drawNode(const core::SceneNode& node, const glm::mat4& worldFromLocal,
+                  const glm::mat4& view, const glm::mat4& projection, bool outline) const;
+
+    Program m_program;
+    std::array<GpuMesh, 8> m_meshes;  // indexed by NodeKind
+};
+
+}  // namespace voxscope::render
