@@ -29,7 +29,7 @@ test: build
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="-O1" \
 	    -DVOXSCOPE_SANITIZE=ON -DVOXSCOPE_WERROR=ON -DVOXSCOPE_BUILD_BENCH=OFF
-	cmake --build $(SANITIZE_DIR) -j$(JOBS)
+	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target voxscope_unit_tests voxscope
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    ctest --test-dir $(SANITIZE_DIR) -L unit --output-on-failure -j$(JOBS)
 

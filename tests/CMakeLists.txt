@@ -57,3 +57,16 @@ set_tests_properties(layering.includes PROPERTIES LABELS unit)
 add_test(NAME cli.executable
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/executable_test.sh $<TARGET_FILE:voxscope>)
 set_tests_properties(cli.executable PROPERTIES LABELS unit)
+
+# Widget tests on the real main window. They need a display: xvfb-run starts a private X
+# server for the run (-a picks a free display number).
+add_executable(voxscope_ui_tests
+    ui/main_window_test.cpp
+    ui/ui_test_main.cpp
+)
+target_link_libraries(voxscope_ui_tests PRIVATE voxscope_ui Qt6::Test GTest::gtest)
+voxscope_warnings(voxscope_ui_tests)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME ui.main_window
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>)
+set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300)

@@ -1,4 +1,5 @@
-# Fails when a file in src/core includes Qt or GL headers, or a file in src/render includes Qt.
+# Fails when a file in src/core includes Qt or GL headers, a file in src/render includes Qt, or
+# a file in src/ui calls OpenGL itself.
 # Run with: cmake -DSOURCE_DIR=<repo>/src -P check_layers.cmake
 set(forbidden_in_core "#include[ \t]*[<\"](Q[A-Za-z]*|Qt[A-Za-z]*/|epoxy/|GL/|EGL/|GLES)")
 set(forbidden_in_render "#include[ \t]*[<\"](Q[A-Za-z]*|Qt[A-Za-z]*/)")
@@ -14,7 +15,15 @@ foreach(layer core render)
         endforeach()
     endforeach()
 endforeach()
+# ui draws only through render: no gl* calls of its own.
+file(GLOB_RECURSE ui_sources "${SOURCE_DIR}/ui/*.cpp" "${SOURCE_DIR}/ui/*.h")
+foreach(source ${ui_sources})
+    file(STRINGS "${source}" gl_calls REGEX "(^|[^A-Za-z0-9_:.>])gl[A-Z][A-Za-z0-9]*[ \t]*\\(")
+    foreach(line ${gl_calls})
+        string(APPEND violations "\n  ${source}: ${line}")
+    endforeach()
+endforeach()
 if(violations)
     message(FATAL_ERROR "layer rule broken (architecture.md):${violations}")
 endif()
-message(STATUS "layer rule holds: core has no Qt or GL includes, render has no Qt includes")
+message(STATUS "layer rule holds: core has no Qt or GL includes, render no Qt includes, ui no GL calls")

@@ -35,8 +35,13 @@ glm::mat4 OrbitCamera::projectionMatrix(float aspect) const {
 }
 
 Ray rayThroughPixel(const glm::mat4& worldFromClip, int column, int row, int width, int height) {
-    const float x = 2.0f * (float(column) + 0.5f) / float(width) - 1.0f;
-    const float y = 1.0f - 2.0f * (float(row) + 0.5f) / float(height);
+    return rayThroughPoint(worldFromClip, {float(column) + 0.5f, float(row) + 0.5f},
+                           {float(width), float(height)});
+}
+
+Ray rayThroughPoint(const glm::mat4& worldFromClip, glm::vec2 point, glm::vec2 size) {
+    const float x = 2.0f * point.x / size.x - 1.0f;
+    const float y = 1.0f - 2.0f * point.y / size.y;
     const glm::vec4 nearPoint = worldFromClip * glm::vec4(x, y, -1.0f, 1.0f);
     const glm::vec4 farPoint = worldFromClip * glm::vec4(x, y, 1.0f, 1.0f);
     const glm::vec3 origin = glm::vec3(nearPoint) / nearPoint.w;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace voxscope::core {
@@ -37,5 +38,9 @@ struct Ray {
 /// inverse of projection * view): so the same code serves perspective and orthographic cameras.
 /// The origin lies on the near plane.
 Ray rayThroughPixel(const glm::mat4& worldFromClip, int column, int row, int width, int height);
+
+/// The same for a point anywhere in the image: `point` in pixels from the top-left corner of
+/// an image of `size` pixels (a mouse position; pixel centres are at .5).
+Ray rayThroughPoint(const glm::mat4& worldFromClip, glm::vec2 point, glm::vec2 size);
 
 }  // namespace voxscope::core

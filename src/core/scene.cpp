@@ -75,7 +75,11 @@ bool Scene::reparent(NodeId id, NodeId newParent, int index) {
     }
     const glm::mat4 world = worldMatrix(id);
     auto& oldSiblings = siblingsOf(node(id).parent);
-    oldSiblings.erase(std::find(oldSiblings.begin(), oldSiblings.end(), id));
+    const auto oldPosition = std::find(oldSiblings.begin(), oldSiblings.end(), id);
+    if (node(id).parent == newParent && index > oldPosition - oldSiblings.begin()) {
+        --index;  // `index` counted the node itself, which is taken out first
+    }
+    oldSiblings.erase(oldPosition);
     auto& newSiblings = siblingsOf(newParent);
     const std::size_t at =
         index < 0 ? newSiblings.size() : std::min(std::size_t(index), newSiblings.size());

@@ -51,7 +51,8 @@ public:
                const Transform& transform = {});
     /// Removes the node and its whole subtree.
     void remove(NodeId id);
-    /// Moves a node under a new parent at `index` among its children (-1: last), keeping its
+    /// Moves a node under a new parent to position `index` of its children as they are before
+    /// the move (-1: last; so moving a node down among its siblings works too), keeping its
     /// world transform where the new parent's allows it (exactly so without shear). Refuses,
     /// returning false, to move a node under itself or its own descendant.
     bool reparent(NodeId id, NodeId newParent, int index = -1);

@@ -46,8 +46,8 @@ ViewCamera ViewCamera::standard(ViewKind kind) {
     ViewCamera camera;
     camera.kind = kind;
     // Orthographic eyes stand far back so that nothing in the scene is behind them.
-    camera.orbit.distance = kind == ViewKind::Perspective ? 5.0f : 50.0f;
-    camera.orbit.orthoHeight = 3.0f;
+    camera.orbit.distance = kind == ViewKind::Perspective ? 7.0f : 50.0f;
+    camera.orbit.orthoHeight = 4.0f;
     camera.orbit.projection =
         kind == ViewKind::Perspective ? Projection::Perspective : Projection::Orthographic;
     return camera;

@@ -15,6 +15,7 @@ add_custom_command(
     VERBATIM)
 
 add_library(voxscope_render
+    frame.cpp
     gl_object.cpp
     gl_state_scope.cpp
     headless_context.cpp

@@ -1,3 +1,14 @@
-# ui: Qt Widgets. It has no sources until the modelling-application issue (#4) adds them.
-add_library(voxscope_ui INTERFACE)
-target_link_libraries(voxscope_ui INTERFACE voxscope_render voxscope_core)
+# ui: Qt Widgets. Edits the core models; draws only through render.
+set(CMAKE_AUTOMOC ON)
+add_library(voxscope_ui
+    application.cpp
+    main_window.cpp
+    outliner_panel.cpp
+    properties_panel.cpp
+    scene_document.cpp
+    viewport_widget.cpp
+)
+target_include_directories(voxscope_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(voxscope_ui
+    PUBLIC voxscope_render voxscope_core Qt6::Widgets Qt6::OpenGLWidgets)
+voxscope_warnings(voxscope_ui)

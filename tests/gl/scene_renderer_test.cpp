@@ -49,7 +49,8 @@ TEST(SceneRenderer, NearerShapesHideFartherOnesAndTheSelectionIsOutlined) {
     back.scale = glm::vec3(2.0f);
     const core::NodeId cube = scene.add(core::NodeKind::Cube, "cube", core::kNoNode, back);
     scene.node(cube).material.colour = {0.0f, 0.0f, 1.0f};
-    const auto camera = core::ViewCamera::standard(core::ViewKind::Front);
+    auto camera = core::ViewCamera::standard(core::ViewKind::Front);
+    camera.orbit.orthoHeight = 3.0f;  // 16 pixels per unit: the cube spans pixels 8 to 40
     const core::Image plain = drawScene(scene, camera, core::kNoNode, 48);
     // The sphere is in front at the centre: green there, blue cube around it.
     EXPECT_GT(plain.at(24, 24).g, 0.5f);

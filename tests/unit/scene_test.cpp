@@ -86,6 +86,9 @@ TEST(Scene, DepthFirstListsParentsBeforeChildrenInOrder) {
     EXPECT_EQ(scene.depthFirst(), (std::vector<NodeId>{a, a1, a2, b, b1}));
     ASSERT_TRUE(scene.reparent(b1, a, 0));
     EXPECT_EQ(scene.depthFirst(), (std::vector<NodeId>{a, b1, a1, a2, b}));
+    // Down among its own siblings: "before a2" as the list stands is index 2.
+    ASSERT_TRUE(scene.reparent(b1, a, 2));
+    EXPECT_EQ(scene.childrenOf(a), (std::vector<NodeId>{a1, b1, a2}));
 }
 
 TEST(Scene, DecomposeRecoversTranslationRotationAndScale) {

@@ -26,32 +26,32 @@ TEST(ViewCamera, OrthographicViewsShowTheirAxes) {
     const ViewCamera side = ViewCamera::standard(ViewKind::Side);
     EXPECT_GT(project(side, {0, 0, -1}).x, 0.0f);
     EXPECT_GT(project(side, {0, 1, 0}).y, 0.0f);
-    // The ortho height of 3 maps y = 1.5 to the top edge.
-    EXPECT_NEAR(project(front, {0, 1.5f, 0}).y, 1.0f, 1e-5f);
+    // The ortho height of 4 maps y = 2 to the top edge.
+    EXPECT_NEAR(project(front, {0, 2.0f, 0}).y, 1.0f, 1e-5f);
 }
 
 TEST(ViewCamera, PanMovesTheSceneWithTheMouse) {
     ViewCamera front = ViewCamera::standard(ViewKind::Front);
     const glm::vec2 before = project(front, {0, 0, 0});
-    // 100 pixels right in a 300-pixel-tall view of height 3 is one world unit.
-    front.panByPixels({100.0f, 0.0f}, 300.0f);
+    // 100 pixels right in a 400-pixel-tall view of height 4 is one world unit.
+    front.panByPixels({100.0f, 0.0f}, 400.0f);
     EXPECT_NEAR(front.orbit.target.x, -1.0f, 1e-5f);
     EXPECT_GT(project(front, {0, 0, 0}).x, before.x);
     // Dragging down moves the scene down.
-    front.panByPixels({0.0f, 100.0f}, 300.0f);
+    front.panByPixels({0.0f, 100.0f}, 400.0f);
     EXPECT_NEAR(front.orbit.target.y, 1.0f, 1e-5f);
 }
 
 TEST(ViewCamera, ZoomAndOrbit) {
     ViewCamera top = ViewCamera::standard(ViewKind::Top);
     top.zoomBy(2.0f);
-    EXPECT_FLOAT_EQ(top.orbit.orthoHeight, 1.5f);
+    EXPECT_FLOAT_EQ(top.orbit.orthoHeight, 2.0f);
     top.orbitBy(30, 30);  // orthographic views do not orbit
     EXPECT_EQ(top.orbit.azimuthDeg, ViewCamera::standard(ViewKind::Top).orbit.azimuthDeg);
 
     ViewCamera perspective = ViewCamera::standard(ViewKind::Perspective);
     perspective.zoomBy(2.0f);
-    EXPECT_FLOAT_EQ(perspective.orbit.distance, 2.5f);
+    EXPECT_FLOAT_EQ(perspective.orbit.distance, 3.5f);
     perspective.orbitBy(10.0f, 100.0f);
     EXPECT_FLOAT_EQ(perspective.orbit.elevationDeg, 89.0f);  // clamped short of the pole
 }

@@ -1,0 +1,422 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "core/input_error.h"
+#include "ui/outliner_panel.h"
+#include "ui/properties_panel.h"
+#include "ui/scene_document.h"
+
+namespace voxscope::ui {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+constexpr const char* kSceneFilter = "Voxscope scenes (*.json);;All files (*)";
+
+struct PrimitiveEntry {
+    core::NodeKind kind;
+    const char* label;
+};
+constexpr PrimitiveEntry kPrimitives[] = {
+    {core::NodeKind::Cube, QT_TRANSLATE_NOOP("MainWindow", "Cube")},
+    {core::NodeKind::Sphere, QT_TRANSLATE_NOOP("MainWindow", "Sphere")},
+    {core::NodeKind::Cylinder, QT_TRANSLATE_NOOP("MainWindow", "Cylinder")},
+    {core::NodeKind::Cone, QT_TRANSLATE_NOOP("MainWindow", "Cone")},
+    {core::NodeKind::Torus, QT_TRANSLATE_NOOP("MainWindow", "Torus")},
+    {core::NodeKind::Plane, QT_TRANSLATE_NOOP("MainWindow", "Plane")},
+};
+
+const QString kMouseHint = QObject::tr(
+    "Left: select, drag to move or turn (W / E) | Right: orbit (pan in 2D views) | "
+    "Middle or Shift+Right: pan | Wheel: zoom | F: frame selection");
+
+}  // namespace
+
+MainWindow::MainWindow() : m_document(new SceneDocument(this)) {
+    buildViewports();
+    buildDocks();
+    buildMenus();
+    m_frameTime = new QLabel;
+    statusBar()->addPermanentWidget(m_frameTime);
+    statusBar()->showMessage(kMouseHint);
+    connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
+    updateTitle();
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    if (!settings.contains("window/geometry")) {
+        resize(1280, 860);
+    }
+    rebuildRecentMenu();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildViewports() {
+    auto* grid = new QWidget;
+    auto* layout = new QGridLayout(grid);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->setSpacing(2);
+    const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
+                                    core::ViewKind::Front, core::ViewKind::Side};
+    for (int i = 0; i < 4; ++i) {
+        m_viewports[i] = new ViewportWidget(*m_document, kinds[i]);
+        layout->addWidget(m_viewports[i], i / 2, i % 2);
+        connect(m_viewports[i], &ViewportWidget::frameTimed, this,
+                [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
+    }
+    m_viewports[0]->setFocus();
+    setCentralWidget(grid);
+}
+
+void MainWindow::buildDocks() {
+    m_outliner = new OutlinerPanel(*m_document);
+    auto* outlinerDock = new QDockWidget(tr("Scene"), this);
+    outlinerDock->setObjectName("sceneDock");
+    outlinerDock->setWidget(m_outliner);
+    addDockWidget(Qt::LeftDockWidgetArea, outlinerDock);
+
+    m_properties = new PropertiesPanel(*m_document);
+    auto* propertiesDock = new QDockWidget(tr("Properties"), this);
+    propertiesDock->setObjectName("propertiesDock");
+    propertiesDock->setWidget(m_properties);
+    addDockWidget(Qt::RightDockWidgetArea, propertiesDock);
+}
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+        if (maybeSave()) {
+            m_document->clear();
+            resetCameras();
+        }
+    });
+    file->addAction(tr("&Open scene..."), QKeySequence::Open, this, &MainWindow::chooseAndOpen);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &as..."), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addAction(tr("Save scree&nshot..."), QKeySequence(Qt::Key_F12), this,
+                    &MainWindow::chooseScreenshot);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->undoStack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Duplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this,
+                    [this] { m_document->duplicateNode(m_document->selected()); });
+    edit->addAction(tr("De&lete"), QKeySequence::Delete, this,
+                    [this] { m_document->removeNode(m_document->selected()); });
+
+    QToolBar* toolbar = addToolBar(tr("Tools"));
+    toolbar->setObjectName("toolsToolbar");
+    QMenu* add = menuBar()->addMenu(tr("&Add"));
+    for (const PrimitiveEntry& entry : kPrimitives) {
+        QAction* action = add->addAction(tr(entry.label), this,
+                                         [this, kind = entry.kind] { addPrimitive(kind); });
+        toolbar->addAction(action);
+    }
+    toolbar->addSeparator();
+
+    m_tools = new QActionGroup(this);
+    const std::pair<Tool, QString> tools[] = {{Tool::Select, tr("Select (Q)")},
+                                              {Tool::Translate, tr("Move (W)")},
+                                              {Tool::Rotate, tr("Turn (E)")}};
+    const Qt::Key keys[] = {Qt::Key_Q, Qt::Key_W, Qt::Key_E};
+    for (int i = 0; i < 3; ++i) {
+        QAction* action = toolbar->addAction(tools[i].second);
+        action->setCheckable(true);
+        action->setShortcut(keys[i]);
+        action->setData(int(tools[i].first));
+        m_tools->addAction(action);
+        connect(action, &QAction::triggered, this,
+                [this, tool = tools[i].first] { setTool(tool); });
+    }
+    m_tools->actions().front()->setChecked(true);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* single = view->addAction(tr("&One large view"));
+    single->setCheckable(true);
+    single->setShortcut(Qt::Key_F4);
+    connect(single, &QAction::toggled, this, &MainWindow::setSingleView);
+    view->addAction(tr("&Reset cameras"), QKeySequence(Qt::Key_Home), this,
+                    &MainWindow::resetCameras);
+    view->addAction(tr("&Frame selection"), QKeySequence(Qt::Key_F), this,
+                    &MainWindow::frameSelection);
+    view->addSeparator();
+    view->addAction(tr("Look from the fr&ont"), QKeySequence(Qt::Key_1), this,
+                    [this] { lookFrom(0, 0); });
+    view->addAction(tr("Look from the &side"), QKeySequence(Qt::Key_3), this,
+                    [this] { lookFrom(90, 0); });
+    view->addAction(tr("Look from the &top"), QKeySequence(Qt::Key_7), this,
+                    [this] { lookFrom(0, 89); });
+}
+
+void MainWindow::setTool(Tool tool) {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setTool(tool);
+    }
+    for (QAction* action : m_tools->actions()) {
+        action->setChecked(action->data().toInt() == int(tool));
+    }
+}
+
+void MainWindow::setSingleView(bool single) {
+    m_singleView = single;
+    ViewportWidget* active = activeViewport();
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setVisible(!single || viewport == active);
+    }
+}
+
+ViewportWidget* MainWindow::activeViewport() const {
+    for (ViewportWidget* viewport : m_viewports) {
+        if (viewport->hasFocus()) {
+            return viewport;
+        }
+    }
+    return m_viewports[0];
+}
+
+void MainWindow::addPrimitive(core::NodeKind kind) {
+    for (const PrimitiveEntry& entry : kPrimitives) {
+        if (entry.kind == kind) {
+            // Numbered names ("Cube 2") so that the outliner tells nodes apart.
+            int count = 1;
+            for (const core::NodeId id : m_document->scene().depthFirst()) {
+                count += m_document->scene().node(id).kind == kind;
+            }
+            m_document->addNode(kind, QString("%1 %2").arg(tr(entry.label)).arg(count));
+        }
+    }
+}
+
+namespace {
+
+// A sphere around a node's shape: the unit shapes fit in radius sqrt(3) / 2, scaled by the
+// longest axis of the node's world transform.
+std::pair<glm::vec3, float> boundingSphere(const core::Scene& scene, core::NodeId id) {
+    const glm::mat4 world = scene.worldMatrix(id);
+    const float longestAxis =
+        std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
+                  glm::length(glm::vec3(world[2]))});
+    return {glm::vec3(world * glm::vec4(0, 0, 0, 1)), 0.87f * longestAxis};
+}
+
+}  // namespace
+
+void MainWindow::frameSelection() {
+    const core::NodeId id = m_document->selected();
+    if (id == core::kNoNode) {
+        frameAll();
+        return;
+    }
+    const auto [centre, radius] = boundingSphere(m_document->scene(), id);
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->camera().frame(centre, radius);
+        viewport->update();
+    }
+}
+
+void MainWindow::frameAll() {
+    const core::Scene& scene = m_document->scene();
+    if (scene.empty()) {
+        resetCameras();
+        return;
+    }
+    // The centre of the nodes' bounding spheres' box, and the radius that takes them all in.
+    glm::vec3 low(std::numeric_limits<float>::max()), high(-std::numeric_limits<float>::max());
+    for (const core::NodeId id : scene.depthFirst()) {
+        const auto [centre, radius] = boundingSphere(scene, id);
+        low = glm::min(low, centre - radius);
+        high = glm::max(high, centre + radius);
+    }
+    const glm::vec3 centre = 0.5f * (low + high);
+    const float radius = 0.5f * glm::length(high - low);
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->camera().frame(centre, radius);
+        viewport->update();
+    }
+}
+
+void MainWindow::resetCameras() {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setCamera(core::ViewCamera::standard(viewport->camera().kind));
+    }
+}
+
+void MainWindow::lookFrom(float azimuth, float elevation) {
+    core::ViewCamera camera = m_viewports[0]->camera();
+    camera.orbit.azimuthDeg = azimuth;
+    camera.orbit.elevationDeg = elevation;
+    m_viewports[0]->setCamera(camera);
+}
+
+std::vector<core::ViewCamera> MainWindow::cameras() const {
+    std::vector<core::ViewCamera> views;
+    for (const ViewportWidget* viewport : m_viewports) {
+        views.push_back(viewport->camera());
+    }
+    return views;
+}
+
+bool MainWindow::openScene(const QString& path) {
+    std::vector<core::ViewCamera> views;
+    try {
+        m_document->load(path, &views);
+    } catch (const core::InputError& e) {
+        QMessageBox::warning(this, tr("Cannot open scene"), QString::fromStdString(e.what()));
+        return false;
+    }
+    if (views.size() == m_viewports.size()) {
+        for (std::size_t i = 0; i < views.size(); ++i) {
+            m_viewports[i]->setCamera(views[i]);
+        }
+    } else {
+        frameAll();  // a scene written by hand, or by another tool: show all of it
+    }
+    rememberRecent(path);
+    return true;
+}
+
+void MainWindow::chooseAndOpen() {
+    if (!maybeSave()) {
+        return;
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {}, tr(kSceneFilter));
+    if (!path.isEmpty()) {
+        openScene(path);
+    }
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty()) {
+        return saveAs();
+    }
+    try {
+        m_document->save(m_document->filePath(), cameras());
+    } catch (const core::InputError& e) {
+        QMessageBox::warning(this, tr("Cannot save scene"), QString::fromStdString(e.what()));
+        return false;
+    }
+    rememberRecent(m_document->filePath());
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), m_document->filePath(),
+                                                tr(kSceneFilter));
+    if (path.isEmpty()) {
+        return false;
+    }
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += ".json";
+    }
+    try {
+        m_document->save(path, cameras());
+    } catch (const core::InputError& e) {
+        QMessageBox::warning(this, tr("Cannot save scene"), QString::fromStdString(e.what()));
+        return false;
+    }
+    rememberRecent(path);
+    return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+    if (!grab().save(path)) {
+        QMessageBox::warning(this, tr("Cannot save screenshot"),
+                             tr("%1: expected a writable PNG file, found an error").arg(path));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::chooseScreenshot() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "voxscope.png",
+                                                      tr("PNG images (*.png)"));
+    if (!path.isEmpty()) {
+        saveScreenshot(path);
+    }
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_document->isModified()) {
+        return true;
+    }
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"), tr("The scene has unsaved changes. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) {
+        return save();
+    }
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value("recentFiles").toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > kMaxRecentFiles) {
+        recent.removeLast();
+    }
+    settings.setValue("recentFiles", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    for (const QString& path : recent) {
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave()) {
+                openScene(path);
+            }
+        });
+    }
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::updateTitle() {
+    const QString name = m_document->filePath().isEmpty()
+                             ? tr("untitled")
+                             : QFileInfo(m_document->filePath()).fileName();
+    setWindowTitle(QString("%1[*] - Voxscope").arg(name));
+    setWindowModified(m_document->isModified());
+}
+
+}  // namespace voxscope::ui

@@ -1,0 +1,144 @@
+#include "ui/properties_panel.h"
+
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <glm/gtc/quaternion.hpp>
+
+#include "ui/scene_document.h"
+
+namespace voxscope::ui {
+
+namespace {
+
+// Merge keys: one per field of one node (see SceneDocument::setTransform).
+int mergeKeyFor(int field, core::NodeId id) { return 10 + field * 1000000 + int(id); }
+
+QDoubleSpinBox* makeBox(double low, double high, double step, int decimals) {
+    auto* box = new QDoubleSpinBox;
+    box->setRange(low, high);
+    box->setSingleStep(step);
+    box->setDecimals(decimals);
+    box->setKeyboardTracking(false);  // one edit per finished number, not per keystroke
+    return box;
+}
+
+QColor toQColor(glm::vec3 c) { return QColor::fromRgbF(c.r, c.g, c.b); }
+
+}  // namespace
+
+PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
+    : QWidget(parent), m_document(document), m_name(new QLineEdit), m_colour(new QPushButton) {
+    auto* form = new QFormLayout(this);
+    form->addRow(tr("Name"), m_name);
+    const char* groupNames[] = {QT_TR_NOOP("Translation"), QT_TR_NOOP("Rotation (deg)"),
+                                QT_TR_NOOP("Scale")};
+    for (int group = 0; group < 3; ++group) {
+        auto* row = new QHBoxLayout;
+        for (int axis = 0; axis < 3; ++axis) {
+            QDoubleSpinBox* box = group == 1   ? makeBox(-360, 360, 5, 1)
+                                  : group == 0 ? makeBox(-1000, 1000, 0.1, 3)
+                                               : makeBox(0.001, 1000, 0.1, 3);
+            m_transform[group][axis] = box;
+            row->addWidget(box);
+            connect(box, &QDoubleSpinBox::valueChanged, this, [this, group] {
+                if (!m_refreshing) {
+                    applyTransform(group);
+                }
+            });
+        }
+        form->addRow(tr(groupNames[group]), row);
+    }
+    form->addRow(tr("Colour"), m_colour);
+    const char* phongNames[] = {QT_TR_NOOP("Ambient"), QT_TR_NOOP("Diffuse"),
+                                QT_TR_NOOP("Specular"), QT_TR_NOOP("Shininess")};
+    for (int i = 0; i < 4; ++i) {
+        m_phong[i] = i < 3 ? makeBox(0, 1, 0.05, 2) : makeBox(1, 256, 4, 0);
+        form->addRow(tr(phongNames[i]), m_phong[i]);
+        connect(m_phong[i], &QDoubleSpinBox::valueChanged, this, [this] {
+            if (!m_refreshing) {
+                applyMaterial();
+            }
+        });
+    }
+    connect(m_name, &QLineEdit::editingFinished, this,
+            [this] { m_document.rename(m_document.selected(), m_name->text()); });
+    connect(m_colour, &QPushButton::clicked, this, &PropertiesPanel::chooseColour);
+    connect(&m_document, &SceneDocument::sceneChanged, this, &PropertiesPanel::refresh);
+    connect(&m_document, &SceneDocument::selectionChanged, this, &PropertiesPanel::refresh);
+    refresh();
+}
+
+void PropertiesPanel::refresh() {
+    const core::NodeId id = m_document.selected();
+    setEnabled(id != core::kNoNode);
+    if (id == core::kNoNode) {
+        return;
+    }
+    m_refreshing = true;
+    const core::SceneNode& node = m_document.scene().node(id);
+    m_name->setText(QString::fromStdString(node.name));
+    const glm::vec3 euler = glm::degrees(glm::eulerAngles(node.transform.rotation));
+    const glm::vec3 values[3] = {node.transform.translation, euler, node.transform.scale};
+    for (int group = 0; group < 3; ++group) {
+        for (int axis = 0; axis < 3; ++axis) {
+            m_transform[group][axis]->setValue(values[group][axis]);
+        }
+    }
+    const core::Material& m = node.material;
+    m_colour->setStyleSheet(QString("background-color: %1").arg(toQColor(m.colour).name()));
+    const float phong[4] = {m.ambient, m.diffuse, m.specular, m.shininess};
+    for (int i = 0; i < 4; ++i) {
+        m_phong[i]->setValue(phong[i]);
+    }
+    m_refreshing = false;
+}
+
+void PropertiesPanel::applyTransform(int group) {
+    const core::NodeId id = m_document.selected();
+    if (id == core::kNoNode) {
+        return;
+    }
+    core::Transform transform = m_document.scene().node(id).transform;
+    const glm::vec3 v{float(m_transform[group][0]->value()), float(m_transform[group][1]->value()),
+                      float(m_transform[group][2]->value())};
+    if (group == 0) {
+        transform.translation = v;
+    } else if (group == 1) {
+        transform.rotation = glm::quat(glm::radians(v));
+    } else {
+        transform.scale = v;
+    }
+    m_document.setTransform(id, transform, mergeKeyFor(group, id));
+}
+
+void PropertiesPanel::applyMaterial() {
+    const core::NodeId id = m_document.selected();
+    if (id == core::kNoNode) {
+        return;
+    }
+    core::Material material = m_document.scene().node(id).material;
+    material.ambient = float(m_phong[0]->value());
+    material.diffuse = float(m_phong[1]->value());
+    material.specular = float(m_phong[2]->value());
+    material.shininess = float(m_phong[3]->value());
+    m_document.setMaterial(id, material, mergeKeyFor(3, id));
+}
+
+void PropertiesPanel::chooseColour() {
+    const core::NodeId id = m_document.selected();
+    if (id == core::kNoNode) {
+        return;
+    }
+    core::Material material = m_document.scene().node(id).material;
+    const QColor chosen = QColorDialog::getColor(toQColor(material.colour), this, tr("Colour"));
+    if (chosen.isValid()) {
+        material.colour = {float(chosen.redF()), float(chosen.greenF()), float(chosen.blueF())};
+        m_document.setMaterial(id, material);
+    }
+}
+
+}  // namespace voxscope::ui

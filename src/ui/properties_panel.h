@@ -1,0 +1,43 @@
+#pragma once
+
+#include <QWidget>
+#include <array>
+
+#include "core/scene.h"
+
+class QDoubleSpinBox;
+class QLineEdit;
+class QPushButton;
+
+namespace voxscope::ui {
+
+class SceneDocument;
+
+/// The selected node's numbers: name, translation, rotation (Euler angles in degrees, applied
+/// x then y then z), scale, colour and Phong material. Every change is an undoable edit;
+/// successive changes of one field of one node merge into one undo step.
+class PropertiesPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit PropertiesPanel(SceneDocument& document, QWidget* parent = nullptr);
+
+    /// For tests and the main window: the spin box of a transform component.
+    /// group 0 translation, 1 rotation, 2 scale; axis 0..2.
+    QDoubleSpinBox* transformBox(int group, int axis) const { return m_transform[group][axis]; }
+
+private:
+    void refresh();
+    void applyTransform(int group);
+    void applyMaterial();
+    void chooseColour();
+
+    SceneDocument& m_document;
+    QLineEdit* m_name;
+    std::array<std::array<QDoubleSpinBox*, 3>, 3> m_transform;
+    QPushButton* m_colour;
+    std::array<QDoubleSpinBox*, 4> m_phong;  // ambient, diffuse, specular, shininess
+    bool m_refreshing = false;
+};
+
+}  // namespace voxscope::ui

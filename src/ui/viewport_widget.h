@@ -1,0 +1,91 @@
+#pragma once
+
+// libepoxy must come before any Qt OpenGL header, which would otherwise pull in the system's
+// GL/gl.h and clash with epoxy's own declarations (render's headers include epoxy).
+#include <epoxy/gl.h>
+
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <memory>
+#include <optional>
+
+#include "core/camera.h"
+#include "core/scene.h"
+#include "core/view_camera.h"
+
+class QLabel;
+
+namespace voxscope::render {
+class SceneRenderer;
+}
+
+namespace voxscope::ui {
+
+class SceneDocument;
+
+/// What a left drag on a node does.
+enum class Tool { Select, Translate, Rotate };
+
+/// One view of the scene. Left click picks; a left drag moves (Translate) or turns (Rotate)
+/// the selected node; right drag orbits (perspective) or pans (orthographic); middle drag or
+/// Shift + right drag pans; the wheel zooms.
+class ViewportWidget : public QOpenGLWidget {
+    Q_OBJECT
+
+public:
+    ViewportWidget(SceneDocument& document, core::ViewKind kind, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    core::ViewCamera& camera() { return m_camera; }
+    const core::ViewCamera& camera() const { return m_camera; }
+    void setCamera(const core::ViewCamera& camera);
+    void setTool(Tool tool) { m_tool = tool; }
+
+    /// The world ray under a point of the widget (logical pixels from its top-left corner).
+    core::Ray rayAt(QPointF point) const;
+    /// Where a world point appears in the widget, in logical pixels.
+    QPointF project(glm::vec3 world) const;
+
+signals:
+    /// Milliseconds the last frame took, GPU work included.
+    void frameTimed(double milliseconds);
+    void cameraChanged();
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    struct NodeDrag {
+        core::NodeId node;
+        core::Transform start;  // the node's local transform at the press
+        glm::mat4 parentWorld;  // worldFromParent
+        glm::vec3 pivotWorld;   // the node's origin in the world
+        glm::vec3 grabWorld;    // where the press ray met the drag plane
+        QPointF pressPosition;
+        int mergeKey;
+    };
+    glm::mat4 worldFromClip() const;
+    float aspect() const;
+    void releaseGl();
+    void beginNodeDrag(core::NodeId id, QPointF position);
+    void dragTranslate(QPointF position);
+    void dragRotate(QPointF position);
+    /// Where the ray under `position` meets the plane through `point` facing the camera.
+    std::optional<glm::vec3> onViewPlane(QPointF position, glm::vec3 point) const;
+
+    SceneDocument& m_document;
+    core::ViewCamera m_camera;
+    Tool m_tool = Tool::Select;
+    std::unique_ptr<render::SceneRenderer> m_renderer;
+    QLabel* m_label;
+    std::optional<NodeDrag> m_nodeDrag;
+    std::optional<QPointF> m_cameraDragFrom;
+    Qt::MouseButton m_cameraButton = Qt::NoButton;
+};
+
+}  // namespace voxscope::ui
