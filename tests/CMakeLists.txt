@@ -65,6 +65,8 @@ add_executable(voxscope_ui_tests
     ui/ui_test_main.cpp
 )
 target_link_libraries(voxscope_ui_tests PRIVATE voxscope_ui Qt6::Test GTest::gtest)
+target_compile_definitions(voxscope_ui_tests PRIVATE
+    VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_ui_tests)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME ui.main_window

@@ -107,10 +107,11 @@ void ViewCamera::frame(glm::vec3 centre, float radius) {
     orbit.target = centre;
     const float r = std::max(radius, 0.01f);
     if (kind == ViewKind::Perspective) {
-        orbit.distance = 1.2f * r / std::sin(glm::radians(orbit.fovDeg) / 2.0f);
+        // The sphere just fits the vertical field of view, with 5% to spare.
+        orbit.distance = 1.05f * r / std::sin(glm::radians(orbit.fovDeg) / 2.0f);
     } else {
         orbit.distance = std::max(orbit.distance, 2.0f * r + 1.0f);
-        orbit.orthoHeight = 2.4f * r;
+        orbit.orthoHeight = 2.1f * r;
     }
 }
 

@@ -53,6 +53,7 @@ MainWindow::MainWindow() : m_document(new SceneDocument(this)) {
     buildDocks();
     buildMenus();
     m_frameTime = new QLabel;
+    m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") + 8);
     statusBar()->addPermanentWidget(m_frameTime);
     statusBar()->showMessage(kMouseHint);
     connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -246,15 +247,16 @@ void MainWindow::frameAll() {
         resetCameras();
         return;
     }
-    // The centre of the nodes' bounding spheres' box, and the radius that takes them all in.
-    glm::vec3 low(std::numeric_limits<float>::max()), high(-std::numeric_limits<float>::max());
+    // Centre on the mean of the nodes' centres; the radius reaches the farthest sphere's edge.
+    glm::vec3 centre(0.0f);
     for (const core::NodeId id : scene.depthFirst()) {
-        const auto [centre, radius] = boundingSphere(scene, id);
-        low = glm::min(low, centre - radius);
-        high = glm::max(high, centre + radius);
+        centre += boundingSphere(scene, id).first / float(scene.size());
     }
-    const glm::vec3 centre = 0.5f * (low + high);
-    const float radius = 0.5f * glm::length(high - low);
+    float radius = 0.0f;
+    for (const core::NodeId id : scene.depthFirst()) {
+        const auto [nodeCentre, nodeRadius] = boundingSphere(scene, id);
+        radius = std::max(radius, glm::length(nodeCentre - centre) + nodeRadius);
+    }
     for (ViewportWidget* viewport : m_viewports) {
         viewport->camera().frame(centre, radius);
         viewport->update();

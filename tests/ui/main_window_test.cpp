@@ -169,6 +169,12 @@ TEST_F(MainWindowTest, LoadsAScenePaintsAndQuitsWithoutWarnings) {
     }
     QTest::qWait(50);
     std::filesystem::remove(path);
+    // A picture for people to look at (not compared): the window with the cylinder selected.
+    document().select(document().scene().topLevel().front());
+    const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(folder);
+    EXPECT_TRUE(
+        m_window->saveScreenshot(QString::fromStdString((folder / "main-window.png").string())));
     // TearDown closes the window and checks that Qt printed nothing.
 }
 
