@@ -25,6 +25,7 @@ add_library(voxscope_render
     shader_library.cpp
     shader_program.cpp
     volume_renderer.cpp
+    volume_textures.cpp
     ${embedded_shaders}
 )
 target_include_directories(voxscope_render PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -6,8 +6,8 @@ HeadlessVolumeRenderer::HeadlessVolumeRenderer(int width, int height) : m_target
 
 void HeadlessVolumeRenderer::upload(const core::Volume& volume,
                                     const core::TransferFunction& transferFunction) {
-    m_renderer.setVolume(volume);
-    m_renderer.setTransferFunction(transferFunction);
+    m_renderer.textures().setVolume(volume);
+    m_renderer.textures().setTransferFunction(transferFunction);
 }
 
 void HeadlessVolumeRenderer::draw(const core::OrbitCamera& camera,

@@ -22,7 +22,7 @@ public:
 
     void upload(const core::Volume& volume, const core::TransferFunction& transferFunction);
     /// Replaces the default domain setVolume chose (a user window).
-    void setValueDomain(core::ValueDomain domain) { m_renderer.setValueDomain(domain); }
+    void setValueDomain(core::ValueDomain domain) { m_renderer.textures().setValueDomain(domain); }
     /// Clears to the background (alpha 0) and draws one frame; returns without waiting.
     /// worldFromLocal: the volume node's transform. sceneDepthTexture: a target-sized depth
     /// texture of opaque geometry, or 0 for none.

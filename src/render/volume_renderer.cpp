@@ -32,14 +32,6 @@ constexpr std::array<GLubyte, 36> kTriangles{
     3, 7, 6, 3, 6, 2,  // +y
 };
 
-// An empty 1x1x1 volume, so that a renderer without a volume still draws well-defined nothing.
-core::Volume placeholderVolume() {
-    core::Volume volume({1, 1, 1}, glm::vec3(1.0f), core::VoxelType::UInt8);
-    volume.voxels8()[0] = 0;
-    volume.updateValueRange();
-    return volume;
-}
-
 void setUniform(GLuint program, const char* name, float value) {
     glUniform1f(glGetUniformLocation(program, name), value);
 }
@@ -61,13 +53,12 @@ void setUniform(GLuint program, const char* name, const glm::mat4& value) {
 
 }  // namespace
 
-VolumeRenderer::VolumeRenderer()
-    : m_program(buildProgram("volume.vert", "volume.frag")),
+VolumeRenderer::VolumeRenderer(std::shared_ptr<VolumeTextures> textures)
+    : m_textures(textures ? std::move(textures) : std::make_shared<VolumeTextures>()),
+      m_program(buildProgram("volume.vert", "volume.frag")),
       m_boxArray(createVertexArray()),
       m_boxVertices(createBuffer()),
-      m_boxIndices(createBuffer()),
-      m_transferTexture(createTexture()),
-      m_geometry(placeholderVolume()) {
+      m_boxIndices(createBuffer()) {
     glBindVertexArray(m_boxArray.id());
     glBindBuffer(GL_ARRAY_BUFFER, m_boxVertices.id());
     glBufferData(GL_ARRAY_BUFFER, sizeof kCorners, kCorners.data(), GL_STATIC_DRAW);
@@ -76,47 +67,6 @@ VolumeRenderer::VolumeRenderer()
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_boxIndices.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof kTriangles, kTriangles.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
-
-    glBindTexture(GL_TEXTURE_1D, m_transferTexture.id());
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA32F, core::kTransferEntryCount, 0, GL_RGBA, GL_FLOAT,
-                 core::TransferFunction().data());
-    setVolume(placeholderVolume());
-}
-
-void VolumeRenderer::setVolume(const core::Volume& volume) {
-    GLint maxSize = 0;
-    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-    const glm::ivec3 dims = volume.dims();
-    if (dims.x > maxSize || dims.y > maxSize || dims.z > maxSize) {
-        throw core::InputError("volume: expected at most " + std::to_string(maxSize) +
-                               " voxels a side (GL_MAX_3D_TEXTURE_SIZE), found " +
-                               std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
-                               std::to_string(dims.z));
-    }
-    const bool eightBit = volume.type() == core::VoxelType::UInt8;
-    Texture texture = createTexture();
-    glBindTexture(GL_TEXTURE_3D, texture.id());
-    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    }
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd byte counts are packed tight
-    glTexImage3D(GL_TEXTURE_3D, 0, eightBit ? GL_R8 : GL_R16, dims.x, dims.y, dims.z, 0, GL_RED,
-                 eightBit ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, volume.bytes().data());
-    m_volumeTexture = std::move(texture);
-    m_geometry = core::VolumeGeometry(volume);
-    m_valueScale = eightBit ? 255.0f : 65535.0f;
-    m_domain = core::defaultValueDomain(volume);
-}
-
-void VolumeRenderer::setTransferFunction(const core::TransferFunction& transferFunction) {
-    glBindTexture(GL_TEXTURE_1D, m_transferTexture.id());
-    glTexSubImage1D(GL_TEXTURE_1D, 0, 0, core::kTransferEntryCount, GL_RGBA, GL_FLOAT,
-                    transferFunction.data());
 }
 
 // True when part of the box lies nearer than the near plane: its front faces are then clipped,
@@ -124,7 +74,7 @@ void VolumeRenderer::setTransferFunction(const core::TransferFunction& transferF
 bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
     const glm::mat4 clipFromLocal = view.projection * view.view * view.worldFromLocal;
     for (const glm::vec3& corner : kCorners) {
-        const glm::vec4 clip = clipFromLocal * glm::vec4(corner * m_geometry.extent, 1.0f);
+        const glm::vec4 clip = clipFromLocal * glm::vec4(corner * m_textures->geometry().extent, 1.0f);
         if (clip.w <= 0.0f || clip.z < -clip.w) {
             return true;
         }
@@ -136,7 +86,7 @@ void VolumeRenderer::setUniforms(const VolumeView& view,
                                  const core::RenderSettings& settings) const {
     const GLuint p = m_program.id();
     const glm::mat4 clipFromWorld = view.projection * view.view;
-    const glm::mat4 scaleToExtent = glm::scale(glm::mat4(1.0f), m_geometry.extent);
+    const glm::mat4 scaleToExtent = glm::scale(glm::mat4(1.0f), m_textures->geometry().extent);
     setUniform(p, "clipFromLocal", clipFromWorld * view.worldFromLocal * scaleToExtent);
     setUniform(p, "worldFromClip", glm::inverse(clipFromWorld));
     setUniform(p, "localFromWorld", glm::inverse(view.worldFromLocal));
@@ -145,12 +95,14 @@ void VolumeRenderer::setUniforms(const VolumeView& view,
     setUniform(p, "transferTexture", 1);
     setUniform(p, "sceneDepth", 2);
     setUniform(p, "hasSceneDepth", view.sceneDepthTexture != 0 ? 1 : 0);
-    setUniform(p, "valueScale", m_valueScale);
-    setUniform(p, "valueDomain", glm::vec2(m_domain.low, m_domain.high));
-    setUniform(p, "extent", m_geometry.extent);
-    setUniform(p, "dims", m_geometry.dims);
-    setUniform(p, "spacingInMinSpacings", m_geometry.spacingInMinSpacings);
-    setUniform(p, "stepLocal", settings.stepVoxels * m_geometry.voxelLocal);
+    const core::VolumeGeometry& geometry = m_textures->geometry();
+    const core::ValueDomain domain = m_textures->domain();
+    setUniform(p, "valueScale", m_textures->valueScale());
+    setUniform(p, "valueDomain", glm::vec2(domain.low, domain.high));
+    setUniform(p, "extent", geometry.extent);
+    setUniform(p, "dims", geometry.dims);
+    setUniform(p, "spacingInMinSpacings", geometry.spacingInMinSpacings);
+    setUniform(p, "stepLocal", settings.stepVoxels * geometry.voxelLocal);
     setUniform(p, "stepVoxels", settings.stepVoxels);
     setUniform(p, "gradientStepVoxels", settings.gradientStepVoxels);
     setUniform(p, "shading", settings.shading ? 1 : 0);
@@ -166,9 +118,9 @@ void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& se
     glUseProgram(m_program.id());
     setUniforms(view, settings);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, m_volumeTexture.id());
+    glBindTexture(GL_TEXTURE_3D, m_textures->volumeTexture());
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_1D, m_transferTexture.id());
+    glBindTexture(GL_TEXTURE_1D, m_textures->transferTexture());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, view.sceneDepthTexture);
     glActiveTexture(GL_TEXTURE0);

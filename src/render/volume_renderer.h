@@ -1,14 +1,13 @@
 #pragma once
 
+#include <memory>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include "core/render_settings.h"
-#include "core/transfer_function.h"
-#include "core/value_domain.h"
-#include "core/volume.h"
-#include "core/volume_geometry.h"
 #include "render/gl_object.h"
+#include "render/volume_textures.h"
 
 namespace voxscope::render {
 
@@ -21,19 +20,15 @@ struct VolumeView {
     GLuint sceneDepthTexture = 0;     // window-sized depth of opaque geometry, or 0 for none
 };
 
-/// The single-pass GPU ray marcher (shaders/volume.frag + ray_march.glsl). The volume is a 3D
-/// texture uploaded once by setVolume; a transfer-function change re-uploads only its 1D
-/// texture. Every method needs the same current context as the constructor.
+/// The single-pass GPU ray marcher (shaders/volume.frag + ray_march.glsl), drawing the volume
+/// and transfer function of its VolumeTextures, which several renderers (one per viewport
+/// context) may share. Every method needs the same current context as the constructor.
 class VolumeRenderer {
 public:
-    VolumeRenderer();
+    /// textures: shared with other renderers of the share group, or null for its own.
+    explicit VolumeRenderer(std::shared_ptr<VolumeTextures> textures = nullptr);
 
-    /// Uploads the volume (R8 or R16, linear, clamp to edge) and takes its default domain.
-    /// Throws core::InputError when a side exceeds GL_MAX_3D_TEXTURE_SIZE.
-    void setVolume(const core::Volume& volume);
-    void setTransferFunction(const core::TransferFunction& transferFunction);
-    void setValueDomain(core::ValueDomain domain) { m_domain = domain; }
-    bool hasVolume() const { return static_cast<bool>(m_volumeTexture); }
+    VolumeTextures& textures() { return *m_textures; }
 
     /// Draws into the bound framebuffer, blending premultiplied colour with ONE,
     /// ONE_MINUS_SRC_ALPHA over what is there; restores the GL state it changes.
@@ -43,13 +38,10 @@ private:
     void setUniforms(const VolumeView& view, const core::RenderSettings& settings) const;
     bool nearPlaneCutsBox(const VolumeView& view) const;
 
+    std::shared_ptr<VolumeTextures> m_textures;
     Program m_program;
     VertexArray m_boxArray;
     Buffer m_boxVertices, m_boxIndices;
-    Texture m_volumeTexture, m_transferTexture;
-    core::VolumeGeometry m_geometry;
-    float m_valueScale = 255.0f;
-    core::ValueDomain m_domain;
 };
 
 }  // namespace voxscope::render

@@ -1,0 +1,64 @@
+#include "render/volume_textures.h"
+
+#include <string>
+
+#include "core/input_error.h"
+
+namespace voxscope::render {
+
+namespace {
+
+// An empty 1x1x1 volume, so that textures without a volume still draw well-defined nothing.
+core::Volume placeholderVolume() {
+    core::Volume volume({1, 1, 1}, glm::vec3(1.0f), core::VoxelType::UInt8);
+    volume.voxels8()[0] = 0;
+    volume.updateValueRange();
+    return volume;
+}
+
+}  // namespace
+
+VolumeTextures::VolumeTextures() : m_transfer(createTexture()), m_geometry(placeholderVolume()) {
+    glBindTexture(GL_TEXTURE_1D, m_transfer.id());
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA32F, core::kTransferEntryCount, 0, GL_RGBA, GL_FLOAT,
+                 core::TransferFunction().data());
+    setVolume(placeholderVolume());
+}
+
+void VolumeTextures::setVolume(const core::Volume& volume) {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+    const glm::ivec3 dims = volume.dims();
+    if (dims.x > maxSize || dims.y > maxSize || dims.z > maxSize) {
+        throw core::InputError("volume: expected at most " + std::to_string(maxSize) +
+                               " voxels a side (GL_MAX_3D_TEXTURE_SIZE), found " +
+                               std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
+                               std::to_string(dims.z));
+    }
+    const bool eightBit = volume.type() == core::VoxelType::UInt8;
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_3D, texture.id());
+    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    }
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd byte counts are packed tight
+    glTexImage3D(GL_TEXTURE_3D, 0, eightBit ? GL_R8 : GL_R16, dims.x, dims.y, dims.z, 0, GL_RED,
+                 eightBit ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, volume.bytes().data());
+    m_volume = std::move(texture);
+    m_geometry = core::VolumeGeometry(volume);
+    m_valueScale = eightBit ? 255.0f : 65535.0f;
+    m_domain = core::defaultValueDomain(volume);
+}
+
+void VolumeTextures::setTransferFunction(const core::TransferFunction& transferFunction) {
+    glBindTexture(GL_TEXTURE_1D, m_transfer.id());
+    glTexSubImage1D(GL_TEXTURE_1D, 0, 0, core::kTransferEntryCount, GL_RGBA, GL_FLOAT,
+                    transferFunction.data());
+}
+
+}  // namespace voxscope::render
