@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -164,9 +165,30 @@ void swapBytesOnBigEndianHosts(Volume& volume) {
     }
 }
 
+// Reads `bytes` into `destination` with as few read calls as the progress reports allow.
+void readPayload(std::ifstream& in, std::span<std::byte> destination, const LoadProgress& progress,
+                 const InputErrorSource& err) {
+    // Without a progress callback one read does it all; with one, 16 MiB chunks keep the
+    // progress bar and the cancel button responsive.
+    const std::size_t chunk = progress ? std::size_t{16} << 20 : destination.size();
+    for (std::size_t done = 0; done < destination.size();) {
+        const std::size_t count = std::min(chunk, destination.size() - done);
+        in.read(reinterpret_cast<char*>(destination.data() + done), std::streamsize(count));
+        if (static_cast<std::size_t>(in.gcount()) != count) {
+            err.fail("payload", std::to_string(destination.size()) + " readable bytes",
+                     std::to_string(done + std::size_t(in.gcount())) +
+                         " (the file changed or could not be read)");
+        }
+        done += count;
+        if (progress && !progress(double(done) / double(destination.size()))) {
+            throw LoadCancelled();
+        }
+    }
+}
+
 }  // namespace
 
-Volume loadRaw(const std::filesystem::path& path) {
+Volume loadRaw(const std::filesystem::path& path, const LoadProgress& progress) {
     const InputErrorSource err(path.string());
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
@@ -196,11 +218,7 @@ Volume loadRaw(const std::filesystem::path& path) {
     const auto buffer = volume.bytes();
     in.clear();
     in.seekg(static_cast<std::streamoff>(header.byteCount));
-    in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(buffer.size()));
-    if (static_cast<std::uint64_t>(in.gcount()) != buffer.size()) {
-        err.fail("payload", std::to_string(buffer.size()) + " readable bytes",
-                 std::to_string(in.gcount()) + " (the file changed or could not be read)");
-    }
+    readPayload(in, buffer, progress, err);
     swapBytesOnBigEndianHosts(volume);
     volume.updateValueRange();
     return volume;

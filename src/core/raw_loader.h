@@ -1,7 +1,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
+#include "core/input_error.h"
 #include "core/volume.h"
 
 namespace voxscope::core {
@@ -13,6 +15,15 @@ namespace voxscope::core {
 /// The payload is read with one read into the volume's own buffer, and only after its size has
 /// been checked against the header, so a lying header never causes a large allocation.
 /// Throws InputError naming the file, what was expected and what was found.
-Volume loadRaw(const std::filesystem::path& path);
+/// progress, when given, is called with the fraction read so far (0 to 1) between chunks; when
+/// it returns false the load stops and throws LoadCancelled.
+using LoadProgress = std::function<bool(double fraction)>;
+Volume loadRaw(const std::filesystem::path& path, const LoadProgress& progress = {});
+
+/// The user cancelled a load: not an error to report.
+class LoadCancelled : public InputError {
+public:
+    LoadCancelled() : InputError("loading cancelled") {}
+};
 
 }  // namespace voxscope::core

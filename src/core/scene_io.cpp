@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/transfer_function_io.h"
 
 namespace voxscope::core {
 
@@ -133,6 +134,41 @@ ViewCamera viewFromJson(const Json& json) {
     throw Json::other_error::create(501, "unknown view kind '" + kindName + "'", &json);
 }
 
+Json settingsToJson(const RenderSettings& s) {
+    return {{"mode", s.mode == RenderMode::MaximumIntensityProjection ? "mip" : "dvr"},
+            {"compositing",
+             s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
+            {"shading", s.shading},
+            {"ambient", s.phong.ambient},
+            {"diffuse", s.phong.diffuse},
+            {"specular", s.phong.specular},
+            {"shininess", s.phong.shininess},
+            {"step", s.stepVoxels},
+            {"gradient_step", s.gradientStepVoxels},
+            {"jitter", s.jitter},
+            {"background", toJson(s.background)}};
+}
+
+RenderSettings settingsFromJson(const Json& json) {
+    RenderSettings s;
+    s.mode = json.at("mode").get<std::string>() == "mip" ? RenderMode::MaximumIntensityProjection
+                                                         : RenderMode::DirectVolumeRendering;
+    s.compositing = json.at("compositing").get<std::string>() == "back-to-front"
+                        ? Compositing::BackToFront
+                        : Compositing::FrontToBack;
+    s.shading = json.at("shading").get<bool>();
+    s.phong = {json.at("ambient").get<float>(), json.at("diffuse").get<float>(),
+               json.at("specular").get<float>(), json.at("shininess").get<float>()};
+    s.stepVoxels = json.at("step").get<float>();
+    s.gradientStepVoxels = json.at("gradient_step").get<float>();
+    s.jitter = json.at("jitter").get<bool>();
+    s.background = vec3From(json.at("background"));
+    if (!(s.stepVoxels > 0.0f) || !(s.gradientStepVoxels > 0.0f)) {
+        throw Json::other_error::create(501, "step and gradient_step must be positive", &json);
+    }
+    return s;
+}
+
 }  // namespace
 
 std::string formatScene(const SceneDocument& document) {
@@ -144,8 +180,14 @@ std::string formatScene(const SceneDocument& document) {
     for (const ViewCamera& view : document.views) {
         views.push_back(viewToJson(view));
     }
-    const Json json = {
-        {"format", kFormat}, {"version", kVersion}, {"nodes", nodes}, {"views", views}};
+    Json json = {{"format", kFormat}, {"version", kVersion}, {"nodes", nodes}, {"views", views}};
+    if (document.volume) {
+        // The transfer function as the ParaView preset its own files hold (contracts section 2).
+        json["volume"] = {{"source", document.volume->source},
+                          {"transfer_function", Json::parse(formatTransferFunction(
+                                                    document.volume->transferFunction, "scene"))},
+                          {"settings", settingsToJson(document.volume->settings)}};
+    }
     return json.dump(2) + "\n";
 }
 
@@ -171,6 +213,15 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
         }
         for (const Json& view : json.value("views", Json::array())) {
             document.views.push_back(viewFromJson(view));
+        }
+        if (json.contains("volume")) {
+            const Json& volume = json.at("volume");
+            VolumeState state;
+            state.source = volume.at("source").get<std::string>();
+            state.transferFunction =
+                parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
+            state.settings = settingsFromJson(volume.at("settings"));
+            document.volume = std::move(state);
         }
     } catch (const Json::exception& e) {
         // nlohmann's messages start with "[json.exception.type_error.302] "; keep what follows.

@@ -1,19 +1,30 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/render_settings.h"
 #include "core/scene.h"
+#include "core/transfer_function.h"
 #include "core/view_camera.h"
 
 namespace voxscope::core {
 
-/// What a scene file holds: the node tree and the viewports' cameras.
+/// The volume node's data: where it came from and how it is drawn.
+struct VolumeState {
+    std::string source;  // a raw file's path or phantom:NAME[:N] (volume_source.h)
+    TransferFunction transferFunction;
+    RenderSettings settings;
+};
+
+/// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
 struct SceneDocument {
     Scene scene;
     std::vector<ViewCamera> views;
+    std::optional<VolumeState> volume;
 };
 
 /// The scene as JSON: {"format": "voxscope-scene", "version": 1, "nodes": [...], "views": [...]},

@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -54,12 +55,19 @@ SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag"
 void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& worldFromLocal,
                              const glm::mat4& view, const glm::mat4& projection,
                              bool outline) const {
-    const GpuMesh& mesh = m_meshes[std::size_t(node.kind)];
+    // A volume is drawn by the ray marcher; selected, its box is outlined as a cube's edges.
+    const bool volumeBox = node.kind == core::NodeKind::Volume;
+    if (volumeBox && !outline) {
+        return;
+    }
+    const GpuMesh& mesh = m_meshes[std::size_t(volumeBox ? core::NodeKind::Cube : node.kind)];
     if (mesh.indexCount == 0) {
-        return;  // groups, and volumes (the ray marcher draws those)
+        return;  // groups
     }
     const GLuint p = m_program.id();
-    const glm::mat4 viewFromLocal = view * worldFromLocal;
+    const glm::mat4 boxScale =
+        glm::scale(glm::mat4(1.0f), volumeBox ? node.boxExtent : glm::vec3(1.0f));
+    const glm::mat4 viewFromLocal = view * worldFromLocal * boxScale;
     const glm::mat3 normalViewFromLocal = glm::transpose(glm::inverse(glm::mat3(viewFromLocal)));
     glUniformMatrix4fv(location(p, "clipFromLocal"), 1, GL_FALSE,
                        glm::value_ptr(projection * viewFromLocal));

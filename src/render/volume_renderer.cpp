@@ -74,7 +74,8 @@ VolumeRenderer::VolumeRenderer(std::shared_ptr<VolumeTextures> textures)
 bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
     const glm::mat4 clipFromLocal = view.projection * view.view * view.worldFromLocal;
     for (const glm::vec3& corner : kCorners) {
-        const glm::vec4 clip = clipFromLocal * glm::vec4(corner * m_textures->geometry().extent, 1.0f);
+        const glm::vec4 clip =
+            clipFromLocal * glm::vec4(corner * m_textures->geometry().extent, 1.0f);
         if (clip.w <= 0.0f || clip.z < -clip.w) {
             return true;
         }

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <memory>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
 
 #include "core/render_settings.h"
 #include "render/gl_object.h"

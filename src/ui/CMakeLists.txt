@@ -2,11 +2,13 @@
 set(CMAKE_AUTOMOC ON)
 add_library(voxscope_ui
     application.cpp
+    gpu_share.cpp
     main_window.cpp
     outliner_panel.cpp
     properties_panel.cpp
     scene_document.cpp
     viewport_widget.cpp
+    volume_loader.cpp
 )
 target_include_directories(voxscope_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(voxscope_ui

@@ -6,8 +6,16 @@
 #include <QTimer>
 
 #include "ui/main_window.h"
+#include "ui/volume_loader.h"
 
 namespace voxscope::ui {
+
+namespace {
+
+// What the application shows when started without a file (contracts section 4).
+constexpr const char* kFirstVolume = "phantom:shepp-logan-modified";
+
+}  // namespace
 
 void prepareOpenGl() {
     QSurfaceFormat format;
@@ -33,6 +41,7 @@ int runApplication(int argc, char** argv) {
         "screenshot", "Save a picture of the window once it has drawn, then quit.", "OUT.png");
     parser.addOption(sceneOption);
     parser.addOption(screenshotOption);
+    parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
 
     MainWindow window;
@@ -40,13 +49,29 @@ int runApplication(int argc, char** argv) {
     bool ok = true;
     if (parser.isSet(sceneOption)) {
         ok = window.openScene(parser.value(sceneOption));
+    } else {
+        const QStringList files = parser.positionalArguments();
+        window.openStartupVolume(files.isEmpty() ? QString(kFirstVolume) : files.front());
     }
     if (parser.isSet(screenshotOption)) {
+        // The picture is taken once the volume (if any) has loaded and the window has drawn.
         const QString path = parser.value(screenshotOption);
-        QTimer::singleShot(300, &window, [&] {
-            ok = window.saveScreenshot(path) && ok;
-            app.quit();
-        });
+        const auto takeScreenshot = [&] {
+            QTimer::singleShot(300, &window, [&] {
+                ok = window.saveScreenshot(path) && ok;
+                // exit(), not quit(): quit() would close the window, and a window with unsaved
+                // edits asks first, which nobody is there to answer.
+                QApplication::exit(0);
+            });
+        };
+        if (window.volumeLoader()->isRunning()) {
+            QObject::connect(window.volumeLoader(), &VolumeLoader::finished, &window,
+                             takeScreenshot);
+            QObject::connect(window.volumeLoader(), &VolumeLoader::failed, &window,
+                             [&] { ok = false; });
+        } else {
+            takeScreenshot();
+        }
     }
     const int status = app.exec();
     return status != 0 ? status : (ok ? 0 : 1);

@@ -4,14 +4,19 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <algorithm>
 #include <glm/geometric.hpp>
@@ -21,6 +26,7 @@
 #include "ui/outliner_panel.h"
 #include "ui/properties_panel.h"
 #include "ui/scene_document.h"
+#include "ui/volume_loader.h"
 
 namespace voxscope::ui {
 
@@ -48,12 +54,25 @@ const QString kMouseHint = QObject::tr(
 
 }  // namespace
 
-MainWindow::MainWindow() : m_document(new SceneDocument(this)) {
+MainWindow::MainWindow() : m_document(new SceneDocument(this)), m_loader(new VolumeLoader(this)) {
+    setAcceptDrops(true);
+    connect(m_loader, &VolumeLoader::loaded, this, &MainWindow::volumeLoaded);
+    connect(m_loader, &VolumeLoader::failed, this, [this](const QString& message) {
+        QMessageBox::warning(this, tr("Cannot open volume"), message);
+    });
+    connect(m_loader, &VolumeLoader::finished, this, [this] {
+        m_startupLoad = false;
+        if (m_progress) {
+            m_progress->deleteLater();
+            m_progress = nullptr;
+        }
+    });
     buildViewports();
     buildDocks();
     buildMenus();
     m_frameTime = new QLabel;
-    m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") + 8);
+    m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") +
+                                 8);
     statusBar()->addPermanentWidget(m_frameTime);
     statusBar()->showMessage(kMouseHint);
     connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -78,7 +97,7 @@ void MainWindow::buildViewports() {
     const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
                                     core::ViewKind::Front, core::ViewKind::Side};
     for (int i = 0; i < 4; ++i) {
-        m_viewports[i] = new ViewportWidget(*m_document, kinds[i]);
+        m_viewports[i] = new ViewportWidget(*m_document, m_gpuShare, kinds[i]);
         layout->addWidget(m_viewports[i], i / 2, i % 2);
         connect(m_viewports[i], &ViewportWidget::frameTimed, this,
                 [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
@@ -134,6 +153,9 @@ void MainWindow::buildMenus() {
     QToolBar* toolbar = addToolBar(tr("Tools"));
     toolbar->setObjectName("toolsToolbar");
     QMenu* add = menuBar()->addMenu(tr("&Add"));
+    add->addAction(tr("&Volume..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
+                   &MainWindow::chooseVolume);
+    add->addSeparator();
     for (const PrimitiveEntry& entry : kPrimitives) {
         QAction* action = add->addAction(tr(entry.label), this,
                                          [this, kind = entry.kind] { addPrimitive(kind); });
@@ -286,8 +308,9 @@ std::vector<core::ViewCamera> MainWindow::cameras() const {
 
 bool MainWindow::openScene(const QString& path) {
     std::vector<core::ViewCamera> views;
+    std::optional<core::VolumeState> volume;
     try {
-        m_document->load(path, &views);
+        m_document->load(path, &views, &volume);
     } catch (const core::InputError& e) {
         QMessageBox::warning(this, tr("Cannot open scene"), QString::fromStdString(e.what()));
         return false;
@@ -298,6 +321,9 @@ bool MainWindow::openScene(const QString& path) {
         }
     } else {
         frameAll();  // a scene written by hand, or by another tool: show all of it
+    }
+    if (volume) {
+        openVolume(QString::fromStdString(volume->source));
     }
     rememberRecent(path);
     return true;
@@ -311,6 +337,81 @@ void MainWindow::chooseAndOpen() {
     if (!path.isEmpty()) {
         openScene(path);
     }
+}
+
+void MainWindow::chooseVolume() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open volume"), {}, tr("Raw volumes (*.raw *.dat);;All files (*)"));
+    if (!path.isEmpty()) {
+        openVolume(path, true);
+    }
+}
+
+void MainWindow::openVolume(const QString& source, bool askFirst) {
+    if (m_loader->isRunning()) {
+        return;
+    }
+    if (askFirst && m_document->volumeNode() != core::kNoNode) {
+        const auto answer = QMessageBox::question(
+            this, tr("Replace the volume?"),
+            tr("The scene holds a volume already, and it shows one at a time. Replace it with %1?")
+                .arg(QFileInfo(source).fileName()));
+        if (answer != QMessageBox::Yes) {
+            return;
+        }
+    }
+    m_progress = new QProgressDialog(tr("Loading %1...").arg(QFileInfo(source).fileName()),
+                                     tr("Cancel"), 0, 1000, this);
+    m_progress->setWindowModality(Qt::WindowModal);
+    m_progress->setMinimumDuration(400);  // small files load before it would show
+    connect(m_progress, &QProgressDialog::canceled, m_loader, &VolumeLoader::cancel);
+    auto* poll = new QTimer(m_progress);
+    connect(poll, &QTimer::timeout, this, [this] {
+        if (m_progress) {
+            m_progress->setValue(int(1000 * m_loader->progress()));
+        }
+    });
+    poll->start(50);
+    m_loader->start(source);
+}
+
+void MainWindow::openStartupVolume(const QString& source) {
+    m_startupLoad = true;
+    openVolume(source);
+}
+
+void MainWindow::volumeLoaded(const LoadedVolume& loaded) {
+    const bool firstNode = m_document->scene().empty();
+    m_document->setVolume(loaded);
+    if (firstNode) {
+        frameAll();
+    }
+    if (m_startupLoad) {
+        m_startupLoad = false;
+        m_document->undoStack().clear();
+    }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.front().isLocalFile()) {
+        return;
+    }
+    const QString path = urls.front().toLocalFile();
+    if (path.endsWith(".json", Qt::CaseInsensitive)) {
+        if (maybeSave()) {
+            openScene(path);
+        }
+    } else {
+        openVolume(path, true);
+    }
+    event->acceptProposedAction();
 }
 
 bool MainWindow::save() {

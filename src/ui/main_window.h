@@ -4,17 +4,21 @@
 #include <array>
 
 #include "core/scene.h"
+#include "ui/gpu_share.h"
+#include "ui/scene_document.h"
 #include "ui/viewport_widget.h"
 
 class QActionGroup;
 class QLabel;
 class QMenu;
+class QProgressDialog;
 
 namespace voxscope::ui {
 
 class OutlinerPanel;
 class PropertiesPanel;
 class SceneDocument;
+class VolumeLoader;
 
 /// The modelling application's window: four viewports (perspective, top, front, side) or one
 /// large one, the scene outliner and the properties docks, menus, a toolbar and a status bar.
@@ -32,6 +36,14 @@ public:
 
     /// Opens a scene file; on failure shows the message and keeps the current scene.
     bool openScene(const QString& path);
+    /// Loads a volume (a raw file or phantom:NAME[:N]) in the background with a progress
+    /// dialog that can cancel; on success it becomes the scene's volume node, on failure a
+    /// message says why and the scene stays as it was. askFirst: confirm replacing a volume.
+    void openVolume(const QString& source, bool askFirst = false);
+    /// The volume the application starts with: once loaded it is the document's unedited
+    /// state (no undo step, nothing to save).
+    void openStartupVolume(const QString& source);
+    VolumeLoader* volumeLoader() const { return m_loader; }
     /// Writes a PNG of the whole window; false (with a message box) on failure.
     bool saveScreenshot(const QString& path);
     void setTool(Tool tool);
@@ -40,6 +52,8 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void buildViewports();
@@ -50,6 +64,8 @@ private:
     bool save();
     bool saveAs();
     void chooseAndOpen();
+    void chooseVolume();
+    void volumeLoaded(const LoadedVolume& loaded);
     void chooseScreenshot();
     void frameSelection();
     /// Frames every view on the whole scene.
@@ -63,6 +79,9 @@ private:
     ViewportWidget* activeViewport() const;
 
     SceneDocument* m_document;
+    GpuShare m_gpuShare;
+    VolumeLoader* m_loader;
+    QProgressDialog* m_progress = nullptr;
     std::array<ViewportWidget*, 4> m_viewports{};
     OutlinerPanel* m_outliner = nullptr;
     PropertiesPanel* m_properties = nullptr;
@@ -70,6 +89,7 @@ private:
     QMenu* m_recentMenu = nullptr;
     QLabel* m_frameTime = nullptr;
     bool m_singleView = false;
+    bool m_startupLoad = false;
 };
 
 }  // namespace voxscope::ui

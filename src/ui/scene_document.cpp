@@ -1,5 +1,6 @@
 #include "ui/scene_document.h"
 
+#include <QFileInfo>
 #include <QUndoCommand>
 
 namespace voxscope::ui {
@@ -30,6 +31,31 @@ public:
 private:
     SceneDocument& m_document;
     core::Scene m_before, m_after;
+    int m_mergeKey;
+};
+
+class TransferFunctionCommand : public QUndoCommand {
+public:
+    TransferFunctionCommand(SceneDocument& document, const QString& text,
+                            core::TransferFunction before, core::TransferFunction after,
+                            int mergeKey)
+        : QUndoCommand(text),
+          m_document(document),
+          m_before(before),
+          m_after(after),
+          m_mergeKey(mergeKey) {}
+
+    void undo() override { m_document.restoreTransferFunction(m_before); }
+    void redo() override { m_document.restoreTransferFunction(m_after); }
+    int id() const override { return m_mergeKey == 0 ? -1 : m_mergeKey; }
+    bool mergeWith(const QUndoCommand* other) override {
+        m_after = static_cast<const TransferFunctionCommand*>(other)->m_after;
+        return true;
+    }
+
+private:
+    SceneDocument& m_document;
+    core::TransferFunction m_before, m_after;
     int m_mergeKey;
 };
 
@@ -136,24 +162,88 @@ bool SceneDocument::reparent(core::NodeId id, core::NodeId newParent, int index)
     return true;
 }
 
+core::NodeId SceneDocument::volumeNode() const {
+    for (const core::NodeId id : m_scene.depthFirst()) {
+        if (m_scene.node(id).kind == core::NodeKind::Volume) {
+            return id;
+        }
+    }
+    return core::kNoNode;
+}
+
+void SceneDocument::setVolume(LoadedVolume loaded) {
+    const glm::vec3 extent = loaded.volume->normalizedExtent();
+    const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();
+    m_loaded = std::move(loaded);
+    ++m_volumeVersion;
+    emit volumeChanged();
+    const core::NodeId existing = volumeNode();
+    if (existing != core::kNoNode && m_scene.node(existing).boxExtent == extent) {
+        return;  // the same box: reopening a scene's volume changes nothing in the scene
+    }
+    core::Scene after = m_scene;
+    core::NodeId id = existing;
+    if (id == core::kNoNode) {
+        id = after.add(core::NodeKind::Volume, name);
+    } else {
+        after.node(id).name = name;
+    }
+    after.node(id).boxExtent = extent;
+    apply(tr("Open volume %1").arg(QString::fromStdString(name)), std::move(after));
+    select(id);
+}
+
+void SceneDocument::setTransferFunction(const core::TransferFunction& function, const QString& text,
+                                        int mergeKey) {
+    if (function == m_transferFunction) {
+        return;
+    }
+    m_undoStack.push(
+        new TransferFunctionCommand(*this, text, m_transferFunction, function, mergeKey));
+}
+
+void SceneDocument::restoreTransferFunction(const core::TransferFunction& function) {
+    m_transferFunction = function;
+    ++m_transferVersion;
+    emit transferFunctionChanged();
+}
+
+void SceneDocument::setRenderSettings(const core::RenderSettings& settings) {
+    m_renderSettings = settings;
+    emit renderSettingsChanged();
+}
+
 void SceneDocument::clear() {
     m_undoStack.clear();
     restore(core::Scene());
     setFilePath({});
 }
 
-void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* views) {
+void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* views,
+                         std::optional<core::VolumeState>* volume) {
     core::SceneDocument loaded = core::readScene(path.toStdString());
     m_undoStack.clear();
     restore(loaded.scene);
+    if (loaded.volume) {
+        restoreTransferFunction(loaded.volume->transferFunction);
+        setRenderSettings(loaded.volume->settings);
+    }
     if (views) {
         *views = std::move(loaded.views);
+    }
+    if (volume) {
+        *volume = std::move(loaded.volume);
     }
     setFilePath(path);
 }
 
 void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera>& views) {
-    core::writeScene(path.toStdString(), {m_scene, views});
+    core::SceneDocument document{m_scene, views, std::nullopt};
+    if (m_loaded.volume && volumeNode() != core::kNoNode) {
+        document.volume =
+            core::VolumeState{m_loaded.source.toStdString(), m_transferFunction, m_renderSettings};
+    }
+    core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();
     setFilePath(path);
 }

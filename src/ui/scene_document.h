@@ -3,14 +3,27 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <memory>
 
+#include "core/histogram.h"
+#include "core/render_settings.h"
 #include "core/scene.h"
 #include "core/scene_io.h"
+#include "core/transfer_function.h"
+#include "core/volume.h"
 
 namespace voxscope::ui {
 
-/// The open scene: the node tree, the selection, the undo stack and the file it came from.
-/// Every edit goes through here as an undoable command, and every view listens to its signals.
+/// A volume as loaded, with what was computed from it once.
+struct LoadedVolume {
+    std::shared_ptr<const core::Volume> volume;
+    core::Histogram histogram;
+    QString source;  // the file's path, or phantom:NAME[:N]
+};
+
+/// The open scene: the node tree, the selection, the volume with its transfer function and
+/// render settings, the undo stack and the file it came from. Every edit goes through here as
+/// an undoable command, and every view listens to its signals.
 class SceneDocument : public QObject {
     Q_OBJECT
 
@@ -36,10 +49,33 @@ public:
     void rename(core::NodeId id, const QString& name);
     bool reparent(core::NodeId id, core::NodeId newParent, int index);
 
+    /// The volume data (one volume at a time); volume is null before the first load.
+    const LoadedVolume& loadedVolume() const { return m_loaded; }
+    /// The scene's volume node, or kNoNode.
+    core::NodeId volumeNode() const;
+    /// Takes a newly loaded volume: the existing volume node gets its extent (and name), or a
+    /// node is added. The node change is undoable; the data itself stays loaded.
+    void setVolume(LoadedVolume loaded);
+    /// Bumped whenever the data changes, so GPU copies know when to upload again.
+    quint64 volumeVersion() const { return m_volumeVersion; }
+
+    const core::TransferFunction& transferFunction() const { return m_transferFunction; }
+    /// Undoable; successive edits with the same mergeKey (one mouse stroke) are one step.
+    void setTransferFunction(const core::TransferFunction& function, const QString& text,
+                             int mergeKey = 0);
+    quint64 transferVersion() const { return m_transferVersion; }
+    /// For the undo commands only.
+    void restoreTransferFunction(const core::TransferFunction& function);
+
+    const core::RenderSettings& renderSettings() const { return m_renderSettings; }
+    void setRenderSettings(const core::RenderSettings& settings);
+
     /// File > New: an empty scene, no undo history.
     void clear();
-    /// Throws core::InputError; the current scene is kept on failure.
-    void load(const QString& path, std::vector<core::ViewCamera>* views);
+    /// Throws core::InputError; the current scene is kept on failure. The volume's source,
+    /// transfer function and settings come back through `volume`: the caller loads its data.
+    void load(const QString& path, std::vector<core::ViewCamera>* views,
+              std::optional<core::VolumeState>* volume);
     /// Throws core::InputError; a failed save keeps the old file and the modified state.
     void save(const QString& path, const std::vector<core::ViewCamera>& views);
 
@@ -48,6 +84,9 @@ public:
 
 signals:
     void sceneChanged();
+    void volumeChanged();
+    void transferFunctionChanged();
+    void renderSettingsChanged();
     void selectionChanged(core::NodeId id);
     void filePathChanged(const QString& path);
 
@@ -60,6 +99,11 @@ private:
 
     core::Scene m_scene;
     core::NodeId m_selected = core::kNoNode;
+    LoadedVolume m_loaded;
+    quint64 m_volumeVersion = 0;
+    core::TransferFunction m_transferFunction;
+    quint64 m_transferVersion = 1;
+    core::RenderSettings m_renderSettings;
     QUndoStack m_undoStack;
     QString m_filePath;
 };

@@ -12,7 +12,10 @@
 
 #include "core/picking.h"
 #include "render/frame.h"
+#include "render/scene_frame.h"
 #include "render/scene_renderer.h"
+#include "render/volume_renderer.h"
+#include "ui/gpu_share.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {
@@ -60,9 +63,11 @@ int nextMergeKey() {
 
 }  // namespace
 
-ViewportWidget::ViewportWidget(SceneDocument& document, core::ViewKind kind, QWidget* parent)
+ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core::ViewKind kind,
+                               QWidget* parent)
     : QOpenGLWidget(parent),
       m_document(document),
+      m_gpuShare(gpuShare),
       m_camera(core::ViewCamera::standard(kind)),
       m_label(new QLabel(viewTitle(kind), this)) {
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
@@ -85,6 +90,8 @@ void ViewportWidget::releaseGl() {
     if (m_renderer && context()) {
         makeCurrent();
         m_renderer.reset();
+        m_volumeRenderer.reset();  // the last viewport to let go deletes the shared textures
+        m_frame.reset();
         doneCurrent();
     }
 }
@@ -95,6 +102,8 @@ void ViewportWidget::initializeGL() {
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::releaseGl,
             Qt::UniqueConnection);
     m_renderer = std::make_unique<render::SceneRenderer>();
+    m_volumeRenderer = std::make_unique<render::VolumeRenderer>(m_gpuShare.acquire());
+    m_frame = std::make_unique<render::SceneFrame>();
 }
 
 float ViewportWidget::aspect() const { return float(width()) / float(std::max(height(), 1)); }
@@ -116,16 +125,44 @@ QPointF ViewportWidget::project(glm::vec3 world) const {
 }
 
 void ViewportWidget::paintGL() {
+    if (!m_renderer) {
+        return;
+    }
     QElapsedTimer timer;
     timer.start();
+    // The opaque scene into our own colour and depth textures, the volume over it reading
+    // that depth, then the picture into the widget's framebuffer.
+    const qreal ratio = devicePixelRatioF();
+    m_frame->resize(int(width() * ratio), int(height() * ratio));
+    m_frame->bindForScene();
     render::clearFrame(kBackground);
-    if (m_renderer) {
-        m_renderer->draw(m_document.scene(), m_camera.viewMatrix(),
-                         m_camera.projectionMatrix(aspect()),
-                         m_camera.kind != core::ViewKind::Perspective, m_document.selected());
-    }
+    m_renderer->draw(m_document.scene(), m_camera.viewMatrix(), m_camera.projectionMatrix(aspect()),
+                     m_camera.kind != core::ViewKind::Perspective, m_document.selected());
+    drawVolume();
+    m_frame->copyTo(defaultFramebufferObject());
     render::waitForGpu();  // so the time below is the frame's, not only the CPU's share of it
     emit frameTimed(double(timer.nsecsElapsed()) / 1e6);
+}
+
+void ViewportWidget::drawVolume() {
+    const core::NodeId node = m_document.volumeNode();
+    if (node == core::kNoNode || !m_document.loadedVolume().volume) {
+        return;
+    }
+    const QString error = m_gpuShare.update(m_document);
+    m_label->setText(error.isEmpty() ? viewTitle(m_camera.kind) : error);
+    if (!error.isEmpty()) {
+        return;
+    }
+    m_frame->bindForVolume();
+    render::VolumeView view;
+    view.view = m_camera.viewMatrix();
+    view.projection = m_camera.projectionMatrix(aspect());
+    view.worldFromLocal = m_document.scene().worldMatrix(node);
+    const qreal ratio = devicePixelRatioF();
+    view.viewport = {0, 0, int(width() * ratio), int(height() * ratio)};
+    view.sceneDepthTexture = m_frame->depthTexture();
+    m_volumeRenderer->draw(view, m_document.renderSettings());
 }
 
 std::optional<glm::vec3> ViewportWidget::onViewPlane(QPointF position, glm::vec3 point) const {

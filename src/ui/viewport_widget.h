@@ -16,11 +16,14 @@
 class QLabel;
 
 namespace voxscope::render {
+class SceneFrame;
 class SceneRenderer;
-}
+class VolumeRenderer;
+}  // namespace voxscope::render
 
 namespace voxscope::ui {
 
+class GpuShare;
 class SceneDocument;
 
 /// What a left drag on a node does.
@@ -33,7 +36,8 @@ class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
 
 public:
-    ViewportWidget(SceneDocument& document, core::ViewKind kind, QWidget* parent = nullptr);
+    ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core::ViewKind kind,
+                   QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
     core::ViewCamera& camera() { return m_camera; }
@@ -78,10 +82,15 @@ private:
     /// Where the ray under `position` meets the plane through `point` facing the camera.
     std::optional<glm::vec3> onViewPlane(QPointF position, glm::vec3 point) const;
 
+    void drawVolume();
+
     SceneDocument& m_document;
+    GpuShare& m_gpuShare;
     core::ViewCamera m_camera;
     Tool m_tool = Tool::Select;
     std::unique_ptr<render::SceneRenderer> m_renderer;
+    std::unique_ptr<render::VolumeRenderer> m_volumeRenderer;
+    std::unique_ptr<render::SceneFrame> m_frame;
     QLabel* m_label;
     std::optional<NodeDrag> m_nodeDrag;
     std::optional<QPointF> m_cameraDragFrom;

@@ -83,6 +83,20 @@ TEST(RawLoader, ToleratesCrlfAndExtraSpaces) {
     EXPECT_EQ(volume.at(1, 0, 0), 10);
 }
 
+TEST(RawLoader, ReportsProgressAndCanBeCancelled) {
+    ScratchDir dir;
+    const auto path = dir.write("tiny.raw", "2 2 1\n1 1 1\n" + bytes({1, 2, 3, 4}));
+    std::vector<double> reported;
+    const Volume volume = loadRaw(path, [&](double fraction) {
+        reported.push_back(fraction);
+        return true;
+    });
+    EXPECT_EQ(volume.at(1, 1, 0), 4);
+    ASSERT_FALSE(reported.empty());
+    EXPECT_EQ(reported.back(), 1.0);
+    EXPECT_THROW(loadRaw(path, [](double) { return false; }), LoadCancelled);
+}
+
 TEST_F(RawLoaderErrors, EmptyFile) { EXPECT_THAT(refuse(""), HasSubstr("empty file")); }
 
 TEST_F(RawLoaderErrors, OneHeaderLineOnly) { EXPECT_THAT(refuse("2 2 2\n"), HasSubstr("line 2")); }

@@ -29,6 +29,13 @@ SceneDocument sampleDocument() {
                       ViewCamera::standard(ViewKind::Top)};
     document.views[0].orbit.azimuthDeg = 12.5f;
     document.views[1].orbit.target = {0.5f, 0.0f, -1.0f};
+    VolumeState volumeState;
+    volumeState.source = "../shared/data/lobster.raw";
+    volumeState.transferFunction.drawLine(10, 0.25f, 90, 0.75f, Channels::all());
+    volumeState.settings.mode = RenderMode::MaximumIntensityProjection;
+    volumeState.settings.stepVoxels = 0.25f;
+    volumeState.settings.background = {0.1f, 0.2f, 0.3f};
+    document.volume = volumeState;
     return document;
 }
 
@@ -54,6 +61,13 @@ TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     EXPECT_EQ(loaded.views[0].orbit.azimuthDeg, 12.5f);
     EXPECT_EQ(loaded.views[1].kind, ViewKind::Top);
     EXPECT_EQ(loaded.views[1].orbit.target, glm::vec3(0.5f, 0.0f, -1.0f));
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_EQ(loaded.volume->source, saved.volume->source);
+    EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);  // bit-exact
+    EXPECT_EQ(loaded.volume->settings.mode, RenderMode::MaximumIntensityProjection);
+    EXPECT_EQ(loaded.volume->settings.stepVoxels, 0.25f);
+    EXPECT_EQ(loaded.volume->settings.background, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(loaded.volume->settings.shading, saved.volume->settings.shading);
 }
 
 std::string refusal(std::string_view json) {

@@ -1,0 +1,39 @@
+#include "ui/gpu_share.h"
+
+#include "core/input_error.h"
+#include "ui/scene_document.h"
+
+namespace voxscope::ui {
+
+std::shared_ptr<render::VolumeTextures> GpuShare::acquire() {
+    std::shared_ptr<State> state = m_state.lock();
+    if (!state) {
+        state = std::make_shared<State>();
+        m_state = state;
+    }
+    return {state, &state->textures};  // shares ownership of the whole state
+}
+
+QString GpuShare::update(const SceneDocument& document) {
+    const std::shared_ptr<State> state = m_state.lock();
+    if (!state) {
+        return {};
+    }
+    const LoadedVolume& loaded = document.loadedVolume();
+    if (loaded.volume && state->volumeVersion != document.volumeVersion()) {
+        state->volumeVersion = document.volumeVersion();
+        try {
+            state->textures.setVolume(*loaded.volume);
+            state->error.clear();
+        } catch (const core::InputError& e) {
+            state->error = QString::fromStdString(e.what());
+        }
+    }
+    if (state->transferVersion != document.transferVersion()) {
+        state->transferVersion = document.transferVersion();
+        state->textures.setTransferFunction(document.transferFunction());
+    }
+    return state->error;
+}
+
+}  // namespace voxscope::ui
