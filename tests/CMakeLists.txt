@@ -63,9 +63,14 @@ set_tests_properties(cli.executable PROPERTIES LABELS unit)
 add_executable(voxscope_ui_tests
     ui/main_window_test.cpp
     ui/ui_test_main.cpp
+    ui/volume_ui_test.cpp
 )
+target_include_directories(voxscope_ui_tests PRIVATE common)
+add_dependencies(voxscope_ui_tests voxscope)  # the tests run the executable
 target_link_libraries(voxscope_ui_tests PRIVATE voxscope_ui Qt6::Test GTest::gtest)
 target_compile_definitions(voxscope_ui_tests PRIVATE
+    VOXSCOPE_BINARY="$<TARGET_FILE:voxscope>"
+    VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_ui_tests)
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -6,7 +6,10 @@ add_library(voxscope_ui
     main_window.cpp
     outliner_panel.cpp
     properties_panel.cpp
+    render_settings_panel.cpp
     scene_document.cpp
+    transfer_function_editor.cpp
+    transfer_function_panel.cpp
     viewport_widget.cpp
     volume_loader.cpp
 )

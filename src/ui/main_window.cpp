@@ -25,7 +25,9 @@
 #include "core/input_error.h"
 #include "ui/outliner_panel.h"
 #include "ui/properties_panel.h"
+#include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
+#include "ui/transfer_function_panel.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -118,6 +120,18 @@ void MainWindow::buildDocks() {
     propertiesDock->setObjectName("propertiesDock");
     propertiesDock->setWidget(m_properties);
     addDockWidget(Qt::RightDockWidgetArea, propertiesDock);
+
+    m_transferFunction = new TransferFunctionPanel(*m_document);
+    auto* transferDock = new QDockWidget(tr("Transfer function"), this);
+    transferDock->setObjectName("transferFunctionDock");
+    transferDock->setWidget(m_transferFunction);
+    addDockWidget(Qt::RightDockWidgetArea, transferDock);
+
+    m_renderSettings = new RenderSettingsPanel(*m_document);
+    auto* settingsDock = new QDockWidget(tr("Render settings"), this);
+    settingsDock->setObjectName("renderSettingsDock");
+    settingsDock->setWidget(m_renderSettings);
+    addDockWidget(Qt::LeftDockWidgetArea, settingsDock);
 }
 
 void MainWindow::buildMenus() {

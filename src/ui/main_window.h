@@ -17,6 +17,8 @@ namespace voxscope::ui {
 
 class OutlinerPanel;
 class PropertiesPanel;
+class RenderSettingsPanel;
+class TransferFunctionPanel;
 class SceneDocument;
 class VolumeLoader;
 
@@ -33,6 +35,8 @@ public:
     ViewportWidget* viewport(int index) const { return m_viewports[index]; }
     OutlinerPanel* outliner() const { return m_outliner; }
     PropertiesPanel* properties() const { return m_properties; }
+    TransferFunctionPanel* transferFunctionPanel() const { return m_transferFunction; }
+    RenderSettingsPanel* renderSettingsPanel() const { return m_renderSettings; }
 
     /// Opens a scene file; on failure shows the message and keeps the current scene.
     bool openScene(const QString& path);
@@ -85,6 +89,8 @@ private:
     std::array<ViewportWidget*, 4> m_viewports{};
     OutlinerPanel* m_outliner = nullptr;
     PropertiesPanel* m_properties = nullptr;
+    TransferFunctionPanel* m_transferFunction = nullptr;
+    RenderSettingsPanel* m_renderSettings = nullptr;
     QActionGroup* m_tools = nullptr;
     QMenu* m_recentMenu = nullptr;
     QLabel* m_frameTime = nullptr;

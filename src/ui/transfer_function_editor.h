@@ -1,0 +1,58 @@
+#pragma once
+
+#include <QPoint>
+#include <QWidget>
+#include <optional>
+
+#include "core/transfer_function.h"
+
+namespace voxscope::ui {
+
+class SceneDocument;
+
+/// The assignment's editor: 256 x 256 logical pixels drawn with QPainter, the transfer
+/// function's domain from entry 0 at the left to 255 at the right, value 0 at the bottom to 1 at
+/// the top. The red, green, blue and alpha curves are drawn in red, green, blue and black over
+/// the volume's histogram, normalised so that its largest bin reaches the full height (or on a
+/// logarithmic scale). A left press or drag at (x, y) sets the chosen curves at x to y, with
+/// straight lines between successive mouse positions; each stroke is one undo step.
+class TransferFunctionEditor : public QWidget {
+    Q_OBJECT
+
+public:
+    static constexpr int kSize = 256;
+
+    explicit TransferFunctionEditor(SceneDocument& document, QWidget* parent = nullptr);
+
+    void setChannels(core::Channels channels) { m_channels = channels; }
+    core::Channels channels() const { return m_channels; }
+    void setLogarithmic(bool logarithmic);
+    bool logarithmic() const { return m_logarithmic; }
+
+    /// The height in pixels of histogram bin i's bar (0 to kSize).
+    int barHeight(int bin) const;
+    /// The widget position of entry i at value v, and back.
+    static QPoint toWidget(int entry, float value);
+    static int entryAt(QPoint position);
+    static float valueAt(QPoint position);
+
+    QSize sizeHint() const override { return {kSize, kSize}; }
+    QSize minimumSizeHint() const override { return {kSize, kSize}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+    void drawTo(QPoint position);
+
+    SceneDocument& m_document;
+    core::Channels m_channels = core::Channels::all();
+    bool m_logarithmic = true;  // CT histograms are dominated by air: see the tissue first
+    std::optional<QPoint> m_lastPosition;  // during a stroke
+    int m_strokeKey = 0;
+};
+
+}  // namespace voxscope::ui

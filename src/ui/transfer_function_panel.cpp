@@ -1,0 +1,118 @@
+#include "ui/transfer_function_panel.h"
+
+#include <QCheckBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "core/input_error.h"
+#include "core/transfer_function_io.h"
+#include "ui/scene_document.h"
+#include "ui/transfer_function_editor.h"
+
+namespace voxscope::ui {
+
+namespace {
+constexpr const char* kPresetFilter =
+    "Transfer functions (ParaView presets) (*.json);;All files (*)";
+}
+
+TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* parent)
+    : QWidget(parent),
+      m_document(document),
+      m_editor(new TransferFunctionEditor(document)),
+      m_logarithmic(new QCheckBox(tr("Log histogram"))) {
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(m_editor, 0, Qt::AlignHCenter);
+
+    auto* channels = new QHBoxLayout;
+    const char* names[4] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c) {
+        m_channelBoxes[c] = new QCheckBox(names[c]);
+        m_channelBoxes[c]->setChecked(true);
+        channels->addWidget(m_channelBoxes[c]);
+        connect(m_channelBoxes[c], &QCheckBox::toggled, this,
+                [this] { m_editor->setChannels(checkedChannels()); });
+    }
+    channels->addStretch();
+    channels->addWidget(m_logarithmic);
+    m_logarithmic->setChecked(m_editor->logarithmic());
+    connect(m_logarithmic, &QCheckBox::toggled, m_editor, &TransferFunctionEditor::setLogarithmic);
+    layout->addLayout(channels);
+
+    auto* buttons = new QGridLayout;
+    auto* save = new QPushButton(tr("Save..."));
+    auto* load = new QPushButton(tr("Load..."));
+    auto* smoothButton = new QPushButton(tr("Smooth"));
+    auto* resetButton = new QPushButton(tr("Reset"));
+    buttons->addWidget(save, 0, 0);
+    buttons->addWidget(load, 0, 1);
+    buttons->addWidget(smoothButton, 1, 0);
+    buttons->addWidget(resetButton, 1, 1);
+    layout->addLayout(buttons);
+    layout->addStretch();
+
+    connect(smoothButton, &QPushButton::clicked, this, &TransferFunctionPanel::smooth);
+    connect(resetButton, &QPushButton::clicked, this, &TransferFunctionPanel::reset);
+    connect(save, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save transfer function"), {}, tr(kPresetFilter));
+        if (!path.isEmpty()) {
+            saveTo(path);
+        }
+    });
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Load transfer function"), {}, tr(kPresetFilter));
+        if (!path.isEmpty()) {
+            loadFrom(path);
+        }
+    });
+}
+
+core::Channels TransferFunctionPanel::checkedChannels() const {
+    return {m_channelBoxes[0]->isChecked(), m_channelBoxes[1]->isChecked(),
+            m_channelBoxes[2]->isChecked(), m_channelBoxes[3]->isChecked()};
+}
+
+void TransferFunctionPanel::smooth() {
+    core::TransferFunction function = m_document.transferFunction();
+    function.smooth(checkedChannels());
+    m_document.setTransferFunction(function, tr("Smooth the transfer function"));
+}
+
+void TransferFunctionPanel::reset() {
+    core::TransferFunction function = m_document.transferFunction();
+    function.reset(checkedChannels());
+    m_document.setTransferFunction(function, tr("Reset the transfer function"));
+}
+
+bool TransferFunctionPanel::saveTo(const QString& path) {
+    try {
+        core::writeTransferFunction(path.toStdString(), m_document.transferFunction(),
+                                    QFileInfo(path).completeBaseName().toStdString());
+        return true;
+    } catch (const core::InputError& e) {
+        QMessageBox::warning(this, tr("Cannot save transfer function"),
+                             QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool TransferFunctionPanel::loadFrom(const QString& path) {
+    try {
+        const auto loaded = core::readTransferFunction(path.toStdString());
+        m_document.setTransferFunction(loaded.function, tr("Load transfer function"));
+        return true;
+    } catch (const core::InputError& e) {
+        QMessageBox::warning(this, tr("Cannot load transfer function"),
+                             QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+}  // namespace voxscope::ui

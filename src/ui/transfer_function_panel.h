@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QWidget>
+#include <array>
+
+#include "core/transfer_function.h"
+
+class QCheckBox;
+class QPushButton;
+
+namespace voxscope::ui {
+
+class SceneDocument;
+class TransferFunctionEditor;
+
+/// The editor with its controls: the R, G, B, A check boxes that choose the curves an edit
+/// touches, a logarithmic histogram switch, and Save, Load, Smooth and Reset (Smooth and Reset
+/// touch only the checked curves). Undo and redo are the Edit menu's.
+class TransferFunctionPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit TransferFunctionPanel(SceneDocument& document, QWidget* parent = nullptr);
+
+    TransferFunctionEditor* editor() const { return m_editor; }
+    QCheckBox* channelBox(int channel) const { return m_channelBoxes[channel]; }
+    QCheckBox* logarithmicBox() const { return m_logarithmic; }
+    core::Channels checkedChannels() const;
+
+    void smooth();
+    void reset();
+    /// false (with a message) when the file cannot be written or read; a failed load keeps
+    /// the current function.
+    bool saveTo(const QString& path);
+    bool loadFrom(const QString& path);
+
+private:
+    SceneDocument& m_document;
+    TransferFunctionEditor* m_editor;
+    std::array<QCheckBox*, 4> m_channelBoxes{};
+    QCheckBox* m_logarithmic;
+};
+
+}  // namespace voxscope::ui

@@ -1,0 +1,222 @@
+// The volume node in the application: the transfer-function editor, the render settings, and
+// a viewport's picture against `voxscope render`'s renderer.
+
+// libepoxy before any Qt OpenGL header (see viewport_widget.h).
+#include <epoxy/gl.h>
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QMouseEvent>
+#include <QOpenGLWidget>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "core/phantom.h"
+#include "image_compare.h"
+#include "ui/main_window.h"
+#include "ui/render_settings_panel.h"
+#include "ui/scene_document.h"
+#include "ui/transfer_function_editor.h"
+#include "ui/transfer_function_panel.h"
+#include "ui/volume_loader.h"
+
+namespace voxscope::ui {
+namespace {
+
+class VolumeUiTest : public testing::Test {
+protected:
+    void SetUp() override {
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1400, 1000);
+        m_window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void TearDown() override {
+        m_window->document().undoStack().setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    // Opens through the same code path as Add > Volume (the dialog itself bypassed) and waits.
+    void openVolume(const QString& source) {
+        QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+        m_window->openVolume(source);
+        ASSERT_TRUE(finished.wait(30000));
+        ASSERT_TRUE(document().loadedVolume().volume);
+    }
+
+    SceneDocument& document() { return m_window->document(); }
+    TransferFunctionPanel* panel() { return m_window->transferFunctionPanel(); }
+    TransferFunctionEditor* editor() { return panel()->editor(); }
+
+    void strokeEditor(QPoint from, QPoint to) {
+        QMouseEvent press(QEvent::MouseButtonPress, from, editor()->mapToGlobal(from),
+                          Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(editor(), &press);
+        QMouseEvent move(QEvent::MouseMove, to, editor()->mapToGlobal(to), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(editor(), &move);  // one big jump: the line must fill the gap
+        QMouseEvent release(QEvent::MouseButtonRelease, to, editor()->mapToGlobal(to),
+                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(editor(), &release);
+    }
+
+    void checkOnly(int channel) {
+        for (int c = 0; c < 4; ++c) {
+            panel()->channelBox(c)->setChecked(c == channel);
+        }
+    }
+
+    std::unique_ptr<MainWindow> m_window;
+};
+
+TEST_F(VolumeUiTest, EditorIs256By256AndItsTallestBarIsExactlyItsHeight) {
+    openVolume("phantom:marschner-lobb:32");
+    EXPECT_EQ(editor()->size(), QSize(256, 256));
+    for (const bool logarithmic : {false, true}) {
+        panel()->logarithmicBox()->setChecked(logarithmic);
+        const auto& counts = document().loadedVolume().histogram.counts;
+        const int tallest = int(std::max_element(counts.begin(), counts.end()) - counts.begin());
+        EXPECT_EQ(editor()->barHeight(tallest), editor()->height());
+        // And so it is drawn: the tallest bar's column is histogram grey up to the top row,
+        // unless a curve passes there.
+        const QImage picture = editor()->grab().toImage();
+        int greyRows = 0;
+        for (int row = 0; row < 256; ++row) {
+            greyRows += picture.pixelColor(tallest, row) == QColor(200, 200, 205);
+        }
+        EXPECT_GT(greyRows, 240) << "bin " << tallest;
+    }
+}
+
+TEST_F(VolumeUiTest, ADragWithOnlyRedCheckedChangesOnlyRedOverEveryEntryBetween) {
+    openVolume("phantom:marschner-lobb:16");
+    checkOnly(0);
+    const core::TransferFunction before = document().transferFunction();
+    // From entry 40 at value 1 (the top row) to entry 200 at value 0 (the bottom row).
+    strokeEditor({40, 0}, {200, 255});
+    const core::TransferFunction& after = document().transferFunction();
+    for (int i = 0; i < 256; ++i) {
+        for (int c = 1; c < 4; ++c) {
+            ASSERT_EQ(after.entry(i)[c], before.entry(i)[c]) << "entry " << i << " channel " << c;
+        }
+        if (i < 40 || i > 200) {
+            ASSERT_EQ(after.entry(i).r, before.entry(i).r) << "entry " << i;
+        } else {
+            ASSERT_NEAR(after.entry(i).r, 1.0f - float(i - 40) / 160.0f, 1e-5f) << "entry " << i;
+        }
+    }
+    // The stroke is one undo step.
+    document().undoStack().undo();
+    EXPECT_TRUE(document().transferFunction() == before);
+}
+
+TEST_F(VolumeUiTest, SmoothAndResetChangeOnlyTheCheckedCurves) {
+    openVolume("phantom:marschner-lobb:16");
+    strokeEditor({100, 0}, {100, 0});  // a spike at entry 100 in all four curves
+    const core::TransferFunction spiked = document().transferFunction();
+    checkOnly(1);
+    panel()->smooth();
+    const core::TransferFunction smoothed = document().transferFunction();
+    EXPECT_LT(smoothed.entry(100).g, 1.0f);
+    EXPECT_GT(smoothed.entry(99).g, spiked.entry(99).g);
+    for (const int c : {0, 2, 3}) {
+        for (int i = 0; i < 256; ++i) {
+            ASSERT_EQ(smoothed.entry(i)[c], spiked.entry(i)[c]);
+        }
+    }
+    checkOnly(3);
+    panel()->reset();
+    for (int i = 0; i < 256; ++i) {
+        ASSERT_EQ(document().transferFunction().entry(i).a, core::TransferFunction::rampEntry(i).a);
+        ASSERT_EQ(document().transferFunction().entry(i).g, smoothed.entry(i).g);
+    }
+}
+
+TEST_F(VolumeUiTest, SaveThenLoadRestoresTheCurvesExactly) {
+    openVolume("phantom:marschner-lobb:16");
+    strokeEditor({10, 30}, {250, 200});
+    checkOnly(2);
+    panel()->smooth();
+    const core::TransferFunction saved = document().transferFunction();
+    const QString path = QString::fromStdString(
+        (std::filesystem::temp_directory_path() / "voxscope-ui-tf.json").string());
+    ASSERT_TRUE(panel()->saveTo(path));
+    panel()->reset();
+    checkOnly(0);
+    panel()->reset();
+    ASSERT_FALSE(document().transferFunction() == saved);
+    ASSERT_TRUE(panel()->loadFrom(path));
+    EXPECT_TRUE(document().transferFunction() == saved);
+    std::filesystem::remove(path.toStdString());
+}
+
+TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
+    openVolume("phantom:marschner-lobb:16");
+    QCheckBox* mip = m_window->renderSettingsPanel()->mipBox();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
+    mip->click();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
+    mip->click();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
+}
+
+// The viewport's own framebuffer against the `voxscope render` executable, run with the
+// viewport's camera, transfer function, settings, size and background. Bound: 40 dB PSNR. Both
+// run the same shaders on the same driver, so only 8-bit rounding should differ.
+TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
+    const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / "lobster.raw";
+    if (!std::filesystem::exists(path)) {
+        GTEST_SKIP() << "real data not found at " << path;
+    }
+    openVolume(QString::fromStdString(path.string()));
+    ViewportWidget* perspective = m_window->viewport(0);
+    document().select(core::kNoNode);  // no selection outline in the picture
+    perspective->repaint();
+    const QImage grabbed = perspective->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
+    core::Image viewport(grabbed.width(), grabbed.height());
+    for (int row = 0; row < grabbed.height(); ++row) {
+        for (int column = 0; column < grabbed.width(); ++column) {
+            const QColor c = grabbed.pixelColor(column, row);
+            viewport.at(column, row) = {c.redF(), c.greenF(), c.blueF(), 1.0f};
+        }
+    }
+
+    const core::OrbitCamera& camera = perspective->camera().orbit;
+    ASSERT_EQ(camera.target, glm::vec3(0.0f));  // render always looks at the volume's centre
+    const auto png = std::filesystem::temp_directory_path() / "voxscope-ui-render.png";
+    QProcess render;
+    render.start(VOXSCOPE_BINARY,
+                 {"render", QString::fromStdString(path.string()), "-o",
+                  QString::fromStdString(png.string()), "--size",
+                  QString("%1x%2").arg(grabbed.width()).arg(grabbed.height()), "--azimuth",
+                  QString::number(camera.azimuthDeg, 'g', 9), "--elevation",
+                  QString::number(camera.elevationDeg, 'g', 9), "--distance",
+                  QString::number(camera.distance, 'g', 9), "--fov",
+                  QString::number(camera.fovDeg, 'g', 9), "--background", "0.17,0.18,0.2"});
+    ASSERT_TRUE(render.waitForFinished(60000));
+    ASSERT_EQ(render.exitCode(), 0) << render.readAllStandardError().toStdString();
+    const core::Image expected = core::readPng(png);
+    std::filesystem::remove(png);
+    // Two empty pictures would agree too: the lobster must cover a good part of the view.
+    int lobsterPixels = 0;
+    for (const glm::vec4& pixel : viewport.pixels) {
+        lobsterPixels += glm::length(glm::vec3(pixel) - glm::vec3(0.17f, 0.18f, 0.20f)) > 0.05f;
+    }
+    EXPECT_GT(lobsterPixels, int(viewport.pixels.size() / 20));
+    const double decibels = voxscope::test::psnr(viewport, expected);
+    std::printf(
+        "lobster covers %d pixels; viewport vs voxscope render: %.1f dB, largest difference "
+        "%d/255\n",
+        lobsterPixels, decibels, voxscope::test::maxByteDifference(viewport, expected));
+    if (decibels < 40.0) {
+        ADD_FAILURE() << "PSNR " << decibels << " dB; images in "
+                      << voxscope::test::writeComparison("viewport-lobster", viewport, expected);
+    }
+}
+
+}  // namespace
+}  // namespace voxscope::ui
