@@ -49,6 +49,29 @@ SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag"
                      GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
                      GL_STATIC_DRAW);
     }
+    // The unit cube's 12 edges as lines: a box outline without the faces' diagonals.
+    const std::vector<float> corners = {-0.5f, -0.5f, -0.5f, 0, 0, 1, 0.5f,  -0.5f, -0.5f, 0, 0, 1,
+                                        0.5f,  0.5f,  -0.5f, 0, 0, 1, -0.5f, 0.5f,  -0.5f, 0, 0, 1,
+                                        -0.5f, -0.5f, 0.5f,  0, 0, 1, 0.5f,  -0.5f, 0.5f,  0, 0, 1,
+                                        0.5f,  0.5f,  0.5f,  0, 0, 1, -0.5f, 0.5f,  0.5f,  0, 0, 1};
+    const std::vector<std::uint32_t> edges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6,
+                                              6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
+    m_boxEdges.array = createVertexArray();
+    m_boxEdges.vertices = createBuffer();
+    m_boxEdges.indices = createBuffer();
+    m_boxEdges.indexCount = GLsizei(edges.size());
+    glBindVertexArray(m_boxEdges.array.id());
+    glBindBuffer(GL_ARRAY_BUFFER, m_boxEdges.vertices.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(float)), corners.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_boxEdges.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(std::uint32_t)),
+                 edges.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
 }
 
@@ -60,7 +83,9 @@ void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& world
     if (volumeBox && !outline) {
         return;
     }
-    const GpuMesh& mesh = m_meshes[std::size_t(volumeBox ? core::NodeKind::Cube : node.kind)];
+    // Boxes are outlined by their edges; curved shapes by their triangles' edges.
+    const bool boxEdges = outline && (volumeBox || node.kind == core::NodeKind::Cube);
+    const GpuMesh& mesh = boxEdges ? m_boxEdges : m_meshes[std::size_t(node.kind)];
     if (mesh.indexCount == 0) {
         return;  // groups
     }
@@ -80,7 +105,7 @@ void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& world
     glUniform4f(location(p, "phong"), m.ambient, m.diffuse, m.specular, m.shininess);
     glUniform1i(location(p, "flatColour"), outline ? 1 : 0);
     glBindVertexArray(mesh.array.id());
-    glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(boxEdges ? GL_LINES : GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
 }
 
 void SceneRenderer::draw(const core::Scene& scene, const glm::mat4& view,

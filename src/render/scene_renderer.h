@@ -32,6 +32,7 @@ private:
 
     Program m_program;
     std::array<GpuMesh, 8> m_meshes;  // indexed by NodeKind
+    GpuMesh m_boxEdges;               // the 12 edges of the unit cube, for box outlines
 };
 
 }  // namespace voxscope::render

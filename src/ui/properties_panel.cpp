@@ -33,6 +33,7 @@ QColor toQColor(glm::vec3 c) { return QColor::fromRgbF(c.r, c.g, c.b); }
 PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
     : QWidget(parent), m_document(document), m_name(new QLineEdit), m_colour(new QPushButton) {
     auto* form = new QFormLayout(this);
+    m_form = form;
     form->addRow(tr("Name"), m_name);
     const char* groupNames[] = {QT_TR_NOOP("Translation"), QT_TR_NOOP("Rotation (deg)"),
                                 QT_TR_NOOP("Scale")};
@@ -87,6 +88,13 @@ void PropertiesPanel::refresh() {
         for (int axis = 0; axis < 3; ++axis) {
             m_transform[group][axis]->setValue(values[group][axis]);
         }
+    }
+    // A volume's look is its transfer function: the material rows are for primitives.
+    const bool primitive =
+        node.kind != core::NodeKind::Volume && node.kind != core::NodeKind::Group;
+    m_form->setRowVisible(m_colour, primitive);
+    for (QDoubleSpinBox* box : m_phong) {
+        m_form->setRowVisible(box, primitive);
     }
     const core::Material& m = node.material;
     m_colour->setStyleSheet(QString("background-color: %1").arg(toQColor(m.colour).name()));

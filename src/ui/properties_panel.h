@@ -6,6 +6,7 @@
 #include "core/scene.h"
 
 class QDoubleSpinBox;
+class QFormLayout;
 class QLineEdit;
 class QPushButton;
 
@@ -33,6 +34,7 @@ private:
     void chooseColour();
 
     SceneDocument& m_document;
+    QFormLayout* m_form;
     QLineEdit* m_name;
     std::array<std::array<QDoubleSpinBox*, 3>, 3> m_transform;
     QPushButton* m_colour;
