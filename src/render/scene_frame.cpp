@@ -42,12 +42,14 @@ void SceneFrame::bindForVolume() const {
     glViewport(0, 0, m_width, m_height);
 }
 
-void SceneFrame::copyTo(GLuint framebuffer) const {
+void SceneFrame::copyTo(GLuint framebuffer, int width, int height) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_volumeTarget.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    const bool same = width == m_width && height == m_height;
+    glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                      same ? GL_NEAREST : GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, width, height);
 }
 
 }  // namespace voxscope::render

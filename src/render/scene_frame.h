@@ -15,8 +15,11 @@ public:
     void bindForScene() const;
     void bindForVolume() const;
     GLuint depthTexture() const { return m_depth.id(); }
-    /// Copies the colour to `framebuffer` (the widget's), pixel for pixel.
-    void copyTo(GLuint framebuffer) const;
+    /// Copies the colour to `framebuffer` (the widget's) of width x height pixels, scaling
+    /// with linear filtering when the frame is smaller (a reduced-resolution frame).
+    void copyTo(GLuint framebuffer, int width, int height) const;
+    int width() const { return m_width; }
+    int height() const { return m_height; }
 
 private:
     int m_width = 0, m_height = 0;

@@ -27,6 +27,8 @@ constexpr float kOrbitDegreesPerPixel = 0.4f;
 // Zoom factor per wheel notch (120 units of angleDelta).
 constexpr float kZoomPerNotch = 1.15f;
 constexpr glm::vec3 kBackground{0.17f, 0.18f, 0.20f};
+// An interaction counts as paused after this long without a step.
+constexpr int kSettleMs = 200;
 
 QString viewTitle(core::ViewKind kind) {
     switch (kind) {
@@ -74,7 +76,16 @@ ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
     setMinimumSize(120, 90);
     setFocusPolicy(Qt::StrongFocus);
-    connect(&m_document, &SceneDocument::sceneChanged, this, qOverload<>(&ViewportWidget::update));
+    m_settle.setSingleShot(true);
+    m_settle.setInterval(kSettleMs);
+    connect(&m_settle, &QTimer::timeout, this, [this] {
+        m_interacting = false;
+        update();  // the full-quality frame
+    });
+    connect(&m_document, &SceneDocument::sceneChanged, this, [this] {
+        noteInteraction();  // a node dragged in another view arrives as a stream of changes
+        update();
+    });
     connect(&m_document, &SceneDocument::selectionChanged, this,
             qOverload<>(&ViewportWidget::update));
 }
@@ -124,6 +135,19 @@ QPointF ViewportWidget::project(glm::vec3 world) const {
     return {(ndc.x + 1.0) / 2.0 * width(), (1.0 - ndc.y) / 2.0 * height()};
 }
 
+float ViewportWidget::interactiveScale() const {
+    if (m_fullFrameMs <= m_smoothFrameMs) {
+        return 1.0f;
+    }
+    // The ray marcher's time goes with the pixel count: scale each side by the square root.
+    return std::max(kMinInteractiveScale, float(std::sqrt(m_smoothFrameMs / m_fullFrameMs)));
+}
+
+void ViewportWidget::noteInteraction() {
+    m_interacting = true;
+    m_settle.start();
+}
+
 void ViewportWidget::paintGL() {
     if (!m_renderer) {
         return;
@@ -131,17 +155,25 @@ void ViewportWidget::paintGL() {
     QElapsedTimer timer;
     timer.start();
     // The opaque scene into our own colour and depth textures, the volume over it reading
-    // that depth, then the picture into the widget's framebuffer.
+    // that depth, then the picture into the widget's framebuffer (scaled up from a reduced
+    // resolution while an interaction would otherwise stutter).
     const qreal ratio = devicePixelRatioF();
-    m_frame->resize(int(width() * ratio), int(height() * ratio));
+    const int fullWidth = int(width() * ratio), fullHeight = int(height() * ratio);
+    m_lastScale = m_interacting ? interactiveScale() : 1.0f;
+    m_frame->resize(std::max(1, int(fullWidth * m_lastScale)),
+                    std::max(1, int(fullHeight * m_lastScale)));
     m_frame->bindForScene();
     render::clearFrame(kBackground);
     m_renderer->draw(m_document.scene(), m_camera.viewMatrix(), m_camera.projectionMatrix(aspect()),
                      m_camera.kind != core::ViewKind::Perspective, m_document.selected());
     drawVolume();
-    m_frame->copyTo(defaultFramebufferObject());
+    m_frame->copyTo(defaultFramebufferObject(), fullWidth, fullHeight);
     render::waitForGpu();  // so the time below is the frame's, not only the CPU's share of it
-    emit frameTimed(double(timer.nsecsElapsed()) / 1e6);
+    const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
+    if (m_lastScale == 1.0f) {
+        m_fullFrameMs = milliseconds;
+    }
+    emit frameTimed(milliseconds);
 }
 
 void ViewportWidget::drawVolume() {
@@ -159,8 +191,7 @@ void ViewportWidget::drawVolume() {
     view.view = m_camera.viewMatrix();
     view.projection = m_camera.projectionMatrix(aspect());
     view.worldFromLocal = m_document.scene().worldMatrix(node);
-    const qreal ratio = devicePixelRatioF();
-    view.viewport = {0, 0, int(width() * ratio), int(height() * ratio)};
+    view.viewport = {0, 0, m_frame->width(), m_frame->height()};
     view.sceneDepthTexture = m_frame->depthTexture();
     m_volumeRenderer->draw(view, m_document.renderSettings());
 }
@@ -238,6 +269,9 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (event->buttons() != Qt::NoButton) {
+        noteInteraction();
+    }
     if (m_nodeDrag && (event->buttons() & Qt::LeftButton)) {
         if (m_tool == Tool::Translate) {
             dragTranslate(event->position());
@@ -275,6 +309,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
     const float notches = float(event->angleDelta().y()) / 120.0f;
+    noteInteraction();
     m_camera.zoomBy(std::pow(kZoomPerNotch, notches));
     emit cameraChanged();
     update();

@@ -6,6 +6,7 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 #include <memory>
 #include <optional>
 
@@ -50,6 +51,19 @@ public:
     /// Where a world point appears in the widget, in logical pixels.
     QPointF project(glm::vec3 world) const;
 
+    /// Called on every step of an interaction (a drag, the wheel, a transfer-function stroke):
+    /// frames then render at reduced resolution when full ones are slow, and one full frame
+    /// follows as soon as the interaction pauses.
+    void noteInteraction();
+    /// The fraction of the resolution (per side) the last frame was drawn at.
+    float lastFrameScale() const { return m_lastScale; }
+    static constexpr float kMinInteractiveScale = 0.25f;
+    /// The frame time (ms) interactive frames aim at: slower full frames drop to the
+    /// resolution that should meet it, down to a quarter per side.
+    void setSmoothFrameMs(double milliseconds) { m_smoothFrameMs = milliseconds; }
+    /// The last full-resolution frame's time in milliseconds.
+    double fullFrameMs() const { return m_fullFrameMs; }
+
 signals:
     /// Milliseconds the last frame took, GPU work included.
     void frameTimed(double milliseconds);
@@ -83,6 +97,7 @@ private:
     std::optional<glm::vec3> onViewPlane(QPointF position, glm::vec3 point) const;
 
     void drawVolume();
+    float interactiveScale() const;
 
     SceneDocument& m_document;
     GpuShare& m_gpuShare;
@@ -94,6 +109,11 @@ private:
     QLabel* m_label;
     std::optional<NodeDrag> m_nodeDrag;
     std::optional<QPointF> m_cameraDragFrom;
+    QTimer m_settle;  // fires when an interaction has paused
+    bool m_interacting = false;
+    double m_fullFrameMs = 0.0;  // the last full-resolution frame's time
+    double m_smoothFrameMs = 30.0;
+    float m_lastScale = 1.0f;
     Qt::MouseButton m_cameraButton = Qt::NoButton;
 };
 

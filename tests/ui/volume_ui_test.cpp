@@ -164,6 +164,35 @@ TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
 }
 
+// While the user interacts, slow frames drop to a lower resolution; a full frame follows as soon
+// as the interaction pauses. Also prints the frame times (a record, not an assertion).
+TEST_F(VolumeUiTest, InteractionDropsToReducedResolutionAndRecovers) {
+    for (const char* file : {"lobster.raw", "cthead16.raw"}) {
+        const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / file;
+        if (!std::filesystem::exists(path)) {
+            GTEST_SKIP() << "real data not found at " << path;
+        }
+        openVolume(QString::fromStdString(path.string()));
+        ViewportWidget* view = m_window->viewport(0);
+        std::vector<double> times;
+        const auto connection = QObject::connect(view, &ViewportWidget::frameTimed,
+                                                 [&](double ms) { times.push_back(ms); });
+        view->setSmoothFrameMs(0.0);  // every full frame is too slow: the lowest resolution
+        QTest::qWait(400);            // let the opening itself settle
+        view->repaint();
+        ASSERT_EQ(view->lastFrameScale(), 1.0f);
+        view->noteInteraction();
+        view->repaint();
+        EXPECT_EQ(view->lastFrameScale(), ViewportWidget::kMinInteractiveScale);
+        const double reduced = times.back();
+        QTest::qWait(400);  // the interaction pauses: the full frame is drawn by itself
+        EXPECT_EQ(view->lastFrameScale(), 1.0f);
+        std::printf("%s, %dx%d viewport: full frame %.1f ms, interactive (quarter size) %.1f ms\n",
+                    file, view->width(), view->height(), view->fullFrameMs(), reduced);
+        QObject::disconnect(connection);
+    }
+}
+
 // The viewport's own framebuffer against the `voxscope render` executable, run with the
 // viewport's camera, transfer function, settings, size and background. Bound: 40 dB PSNR. Both
 // run the same shaders on the same driver, so only 8-bit rounding should differ.
@@ -175,7 +204,8 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     openVolume(QString::fromStdString(path.string()));
     ViewportWidget* perspective = m_window->viewport(0);
     document().select(core::kNoNode);  // no selection outline in the picture
-    perspective->repaint();
+    QTest::qWait(400);                 // past the interactive frames that opening starts
+    ASSERT_EQ(perspective->lastFrameScale(), 1.0f);
     const QImage grabbed = perspective->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
     core::Image viewport(grabbed.width(), grabbed.height());
     for (int row = 0; row < grabbed.height(); ++row) {
