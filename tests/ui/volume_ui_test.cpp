@@ -154,6 +154,24 @@ TEST_F(VolumeUiTest, SaveThenLoadRestoresTheCurvesExactly) {
     std::filesystem::remove(path.toStdString());
 }
 
+TEST_F(VolumeUiTest, TheVolumeNodeIsPickedMovedAndUndoneLikeAnyNode) {
+    openVolume("phantom:shepp-logan-modified:32");
+    const core::NodeId volume = document().volumeNode();
+    ASSERT_NE(volume, core::kNoNode);
+    for (int i = 0; i < 4; ++i) {
+        ViewportWidget* view = m_window->viewport(i);
+        document().select(core::kNoNode);
+        QTest::mouseClick(view, Qt::LeftButton, {}, view->project({0, 0, 0}).toPoint());
+        EXPECT_EQ(document().selected(), volume) << "view " << i;
+    }
+    core::Transform moved = document().scene().node(volume).transform;
+    moved.translation = {0.5f, 0.0f, 0.0f};
+    document().setTransform(volume, moved);
+    EXPECT_EQ(document().scene().node(volume).transform.translation.x, 0.5f);
+    document().undoStack().undo();
+    EXPECT_EQ(document().scene().node(volume).transform.translation.x, 0.0f);
+}
+
 TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
     openVolume("phantom:marschner-lobb:16");
     QCheckBox* mip = m_window->renderSettingsPanel()->mipBox();
