@@ -18,9 +18,14 @@ build: deps
 	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# Until the desktop application exists (issue 4), `run` describes the built-in phantom.
+# The application on the built-in phantom; it needs a display (X11 or Wayland).
 run: build
-	$(BUILD_DIR)/voxscope info phantom:shepp-logan
+	@if [ -z "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	    echo "No display (DISPLAY and WAYLAND_DISPLAY are empty): start it from a desktop session,"; \
+	    echo "or under a virtual one: xvfb-run -a $(BUILD_DIR)/voxscope --screenshot out.png"; \
+	    exit 1; \
+	fi
+	$(BUILD_DIR)/voxscope
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
