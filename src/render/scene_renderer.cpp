@@ -22,6 +22,28 @@ GLint location(GLuint program, const char* name) { return glGetUniformLocation(p
 
 }  // namespace
 
+// Interleaved positions and normals (6 floats a vertex) with 32-bit indices.
+void SceneRenderer::upload(GpuMesh& gpu, const std::vector<float>& interleaved,
+                           const std::vector<std::uint32_t>& indices) {
+    gpu.array = createVertexArray();
+    gpu.vertices = createBuffer();
+    gpu.indices = createBuffer();
+    gpu.indexCount = GLsizei(indices.size());
+    glBindVertexArray(gpu.array.id());
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vertices.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)),
+                 interleaved.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+}
+
 SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag")) {
     for (const core::NodeKind kind : kPrimitives) {
         const core::Mesh mesh = core::makeMesh(kind);
@@ -30,24 +52,7 @@ SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag"
             const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
             interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
         }
-        GpuMesh& gpu = m_meshes[std::size_t(kind)];
-        gpu.array = createVertexArray();
-        gpu.vertices = createBuffer();
-        gpu.indices = createBuffer();
-        gpu.indexCount = GLsizei(mesh.indices.size());
-        glBindVertexArray(gpu.array.id());
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.vertices.id());
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)),
-                     interleaved.data(), GL_STATIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                              reinterpret_cast<const void*>(3 * sizeof(float)));
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
-                     GL_STATIC_DRAW);
+        upload(m_meshes[std::size_t(kind)], interleaved, mesh.indices);
     }
     // The unit cube's 12 edges as lines: a box outline without the faces' diagonals.
     const std::vector<float> corners = {-0.5f, -0.5f, -0.5f, 0, 0, 1, 0.5f,  -0.5f, -0.5f, 0, 0, 1,
@@ -56,23 +61,7 @@ SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag"
                                         0.5f,  0.5f,  0.5f,  0, 0, 1, -0.5f, 0.5f,  0.5f,  0, 0, 1};
     const std::vector<std::uint32_t> edges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6,
                                               6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
-    m_boxEdges.array = createVertexArray();
-    m_boxEdges.vertices = createBuffer();
-    m_boxEdges.indices = createBuffer();
-    m_boxEdges.indexCount = GLsizei(edges.size());
-    glBindVertexArray(m_boxEdges.array.id());
-    glBindBuffer(GL_ARRAY_BUFFER, m_boxEdges.vertices.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(float)), corners.data(),
-                 GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_boxEdges.indices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(std::uint32_t)),
-                 edges.data(), GL_STATIC_DRAW);
-    glBindVertexArray(0);
+    upload(m_boxEdges, corners, edges);
 }
 
 void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& worldFromLocal,

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <vector>
 
 #include "core/scene.h"
 #include "render/gl_object.h"
@@ -27,6 +29,8 @@ private:
         Buffer vertices, indices;
         GLsizei indexCount = 0;
     };
+    static void upload(GpuMesh& gpu, const std::vector<float>& interleaved,
+                       const std::vector<std::uint32_t>& indices);
     void drawNode(const core::SceneNode& node, const glm::mat4& worldFromLocal,
                   const glm::mat4& view, const glm::mat4& projection, bool outline) const;
 

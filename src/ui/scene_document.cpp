@@ -1,5 +1,7 @@
 #include "ui/scene_document.h"
 
+#include <functional>
+
 #include <QFileInfo>
 #include <QUndoCommand>
 
@@ -7,56 +9,39 @@ namespace voxscope::ui {
 
 namespace {
 
-// Every edit is a snapshot pair: scenes hold a few dozen small nodes, so copying the whole tree
-// is cheap, and undo is then exact whatever the edit was (a deleted subtree comes back whole,
-// with its ids).
-class SceneCommand : public QUndoCommand {
+// Every edit is a snapshot pair: scenes hold a few dozen small nodes and a transfer function is
+// 4 kB, so copying the whole state is cheap, and undo is then exact whatever the edit was (a
+// deleted subtree comes back whole, with its ids). Successive commands with the same non-zero
+// merge key (one drag, one stroke) merge into one step.
+template <class State>
+class SnapshotCommand : public QUndoCommand {
 public:
-    SceneCommand(SceneDocument& document, const QString& text, core::Scene before,
-                 core::Scene after, int mergeKey)
+    using Restore = std::function<void(const State&)>;
+
+    SnapshotCommand(const QString& text, State before, State after, int mergeKey, Restore restore)
         : QUndoCommand(text),
-          m_document(document),
           m_before(std::move(before)),
           m_after(std::move(after)),
-          m_mergeKey(mergeKey) {}
+          m_mergeKey(mergeKey),
+          m_restore(std::move(restore)) {}
 
-    void undo() override { m_document.restore(m_before); }
-    void redo() override { m_document.restore(m_after); }
+    void undo() override { m_restore(m_before); }
+    void redo() override { m_restore(m_after); }
+    // Ids tell QUndoStack which commands may merge; the state type keeps the two kinds apart.
     int id() const override { return m_mergeKey == 0 ? -1 : m_mergeKey; }
     bool mergeWith(const QUndoCommand* other) override {
-        m_after = static_cast<const SceneCommand*>(other)->m_after;
+        const auto* same = dynamic_cast<const SnapshotCommand*>(other);
+        if (!same) {
+            return false;
+        }
+        m_after = same->m_after;
         return true;
     }
 
 private:
-    SceneDocument& m_document;
-    core::Scene m_before, m_after;
+    State m_before, m_after;
     int m_mergeKey;
-};
-
-class TransferFunctionCommand : public QUndoCommand {
-public:
-    TransferFunctionCommand(SceneDocument& document, const QString& text,
-                            core::TransferFunction before, core::TransferFunction after,
-                            int mergeKey)
-        : QUndoCommand(text),
-          m_document(document),
-          m_before(before),
-          m_after(after),
-          m_mergeKey(mergeKey) {}
-
-    void undo() override { m_document.restoreTransferFunction(m_before); }
-    void redo() override { m_document.restoreTransferFunction(m_after); }
-    int id() const override { return m_mergeKey == 0 ? -1 : m_mergeKey; }
-    bool mergeWith(const QUndoCommand* other) override {
-        m_after = static_cast<const TransferFunctionCommand*>(other)->m_after;
-        return true;
-    }
-
-private:
-    SceneDocument& m_document;
-    core::TransferFunction m_before, m_after;
-    int m_mergeKey;
+    Restore m_restore;
 };
 
 }  // namespace
@@ -76,7 +61,9 @@ QString SceneDocument::nameOf(core::NodeId id) const {
 }
 
 void SceneDocument::apply(const QString& text, core::Scene after, int mergeKey) {
-    m_undoStack.push(new SceneCommand(*this, text, m_scene, std::move(after), mergeKey));
+    m_undoStack.push(
+        new SnapshotCommand<core::Scene>(text, m_scene, std::move(after), mergeKey,
+                                         [this](const core::Scene& scene) { restore(scene); }));
 }
 
 void SceneDocument::restore(const core::Scene& scene) {
@@ -198,8 +185,9 @@ void SceneDocument::setTransferFunction(const core::TransferFunction& function, 
     if (function == m_transferFunction) {
         return;
     }
-    m_undoStack.push(
-        new TransferFunctionCommand(*this, text, m_transferFunction, function, mergeKey));
+    m_undoStack.push(new SnapshotCommand<core::TransferFunction>(
+        text, m_transferFunction, function, mergeKey,
+        [this](const core::TransferFunction& tf) { restoreTransferFunction(tf); }));
 }
 
 void SceneDocument::restoreTransferFunction(const core::TransferFunction& function) {
