@@ -55,6 +55,7 @@ public:
     /// frames then render at reduced resolution when full ones are slow, and one full frame
     /// follows as soon as the interaction pauses.
     void noteInteraction();
+    bool isInteracting() const { return m_interacting; }
     /// The fraction of the resolution (per side) the last frame was drawn at.
     float lastFrameScale() const { return m_lastScale; }
     static constexpr float kMinInteractiveScale = 0.25f;

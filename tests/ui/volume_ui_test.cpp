@@ -8,6 +8,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLWidget>
 #include <QProcess>
@@ -192,22 +193,25 @@ TEST_F(VolumeUiTest, InteractionDropsToReducedResolutionAndRecovers) {
         }
         openVolume(QString::fromStdString(path.string()));
         ViewportWidget* view = m_window->viewport(0);
-        std::vector<double> times;
-        const auto connection = QObject::connect(view, &ViewportWidget::frameTimed,
-                                                 [&](double ms) { times.push_back(ms); });
         view->setSmoothFrameMs(0.0);  // every full frame is too slow: the lowest resolution
-        QTest::qWait(400);            // let the opening itself settle
-        view->repaint();
+        // Let the opening's own interactive frames settle (slow frames on a loaded machine can
+        // take a while), then draw one full frame.
+        EXPECT_TRUE(QTest::qWaitFor([view] { return !view->isInteracting(); }, 20000));
+        // grabFramebuffer() draws a frame right now, whatever the event queue holds.
+        view->grabFramebuffer();
         ASSERT_EQ(view->lastFrameScale(), 1.0f);
+        const double full = view->fullFrameMs();
         view->noteInteraction();
-        view->repaint();
+        QElapsedTimer timer;
+        timer.start();
+        view->grabFramebuffer();
+        const double reduced = double(timer.nsecsElapsed()) / 1e6;
         EXPECT_EQ(view->lastFrameScale(), ViewportWidget::kMinInteractiveScale);
-        const double reduced = times.back();
-        QTest::qWait(400);  // the interaction pauses: the full frame is drawn by itself
-        EXPECT_EQ(view->lastFrameScale(), 1.0f);
+        // The interaction pauses: the full frame comes by itself.
+        EXPECT_TRUE(QTest::qWaitFor(
+            [view] { return !view->isInteracting() && view->lastFrameScale() == 1.0f; }, 20000));
         std::printf("%s, %dx%d viewport: full frame %.1f ms, interactive (quarter size) %.1f ms\n",
-                    file, view->width(), view->height(), view->fullFrameMs(), reduced);
-        QObject::disconnect(connection);
+                    file, view->width(), view->height(), full, reduced);
     }
 }
 
