@@ -35,6 +35,7 @@ gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 add_executable(voxscope_gl_tests
     gl/cli_gpu_test.cpp
     gl/context_test.cpp
+    gl/results_test.cpp
     gl/scene_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )
@@ -43,6 +44,7 @@ target_link_libraries(voxscope_gl_tests PRIVATE
 target_include_directories(voxscope_gl_tests PRIVATE common)
 target_compile_definitions(voxscope_gl_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_gl_tests)
 gtest_discover_tests(voxscope_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,12 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include <cstdio>
+
+#include "core/input_error.h"
+#include "core/transfer_function_io.h"
 #include "ui/main_window.h"
+#include "ui/scene_document.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -39,8 +44,11 @@ int runApplication(int argc, char** argv) {
     const QCommandLineOption sceneOption("scene", "Open this scene file.", "FILE.json");
     const QCommandLineOption screenshotOption(
         "screenshot", "Save a picture of the window once it has drawn, then quit.", "OUT.png");
+    const QCommandLineOption tfOption("tf", "Start with this transfer function (ParaView preset).",
+                                      "FILE.json");
     parser.addOption(sceneOption);
     parser.addOption(screenshotOption);
+    parser.addOption(tfOption);
     parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
 
@@ -52,6 +60,15 @@ int runApplication(int argc, char** argv) {
     } else {
         const QStringList files = parser.positionalArguments();
         window.openStartupVolume(files.isEmpty() ? QString(kFirstVolume) : files.front());
+    }
+    if (parser.isSet(tfOption)) {
+        try {
+            const auto loaded = core::readTransferFunction(parser.value(tfOption).toStdString());
+            window.document().restoreTransferFunction(loaded.function);  // the starting state
+        } catch (const core::InputError& e) {
+            std::fprintf(stderr, "voxscope: %s\n", e.what());
+            ok = false;
+        }
     }
     if (parser.isSet(screenshotOption)) {
         // The picture is taken once the volume (if any) has loaded and the window has drawn.

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -337,7 +338,13 @@ bool MainWindow::openScene(const QString& path) {
         frameAll();  // a scene written by hand, or by another tool: show all of it
     }
     if (volume) {
-        openVolume(QString::fromStdString(volume->source));
+        // A relative path in a scene file is relative to the scene file's folder.
+        QString source = QString::fromStdString(volume->source);
+        if (!source.startsWith("phantom:") && QFileInfo(source).isRelative()) {
+            source = QFileInfo(path).absoluteDir().filePath(source);
+        }
+        m_startupLoad = m_startupLoad || !m_document->isModified();
+        openVolume(source);
     }
     rememberRecent(path);
     return true;

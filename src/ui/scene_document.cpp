@@ -2,6 +2,7 @@
 
 #include <functional>
 
+#include <QDir>
 #include <QFileInfo>
 #include <QUndoCommand>
 
@@ -228,8 +229,15 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
 void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera>& views) {
     core::SceneDocument document{m_scene, views, std::nullopt};
     if (m_loaded.volume && volumeNode() != core::kNoNode) {
+        // Files are stored relative to the scene's folder, so a scene and its data can move
+        // together (results/ refers to ../../shared/data this way).
+        QString source = m_loaded.source;
+        if (!source.startsWith("phantom:")) {
+            source = QFileInfo(path).absoluteDir().relativeFilePath(
+                QFileInfo(source).absoluteFilePath());
+        }
         document.volume =
-            core::VolumeState{m_loaded.source.toStdString(), m_transferFunction, m_renderSettings};
+            core::VolumeState{source.toStdString(), m_transferFunction, m_renderSettings};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

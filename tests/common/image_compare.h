@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <glm/common.hpp>
+#include <glm/vec3.hpp>
 #include <limits>
 #include <string>
 
