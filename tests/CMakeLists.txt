@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
 add_executable(voxscope_unit_tests
+    unit/brick_grid_test.cpp
     unit/camera_test.cpp
     unit/cli_test.cpp
     unit/cpu_ray_marcher_test.cpp
@@ -26,6 +27,7 @@ target_link_libraries(voxscope_unit_tests PRIVATE
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    VOXSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_include_directories(voxscope_unit_tests PRIVATE common)
 voxscope_warnings(voxscope_unit_tests)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/render_command.h"
+#include "core/brick_grid.h"
 #include "core/cpu_ray_marcher.h"
 #include "core/input_error.h"
 #include "core/volume_source.h"
@@ -55,8 +56,13 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     std::optional<render::HeadlessVolumeRenderer> gpu;
     double uploadMs = 0.0;
     std::function<void(const core::OrbitCamera&)> renderFrame;
+    std::optional<core::BrickGrid> bricks;
     if (job.cpuRenderer) {
-        const core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        if (job.emptySpaceSkipping) {
+            bricks.emplace(volume);
+        }
+        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        scene.bricks = bricks ? &*bricks : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
             core::renderCpu(scene, camera, job.settings, job.width, job.height);
         };

@@ -1,5 +1,8 @@
 #include "cli/render_command.h"
 
+#include <optional>
+
+#include "core/brick_grid.h"
 #include "core/cpu_ray_marcher.h"
 #include "core/transfer_function_io.h"
 #include "core/volume_source.h"
@@ -14,7 +17,10 @@ core::TransferFunction loadTransferFunction(const std::string& file) {
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction) {
     if (job.cpuRenderer) {
-        const core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        const std::optional<core::BrickGrid> bricks =
+            job.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
+        scene.bricks = bricks ? &*bricks : nullptr;
         return core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);

@@ -92,6 +92,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--background", options.background, "Background R,G,B in [0, 1]");
     command.add_option("--renderer", options.renderer, "gpu or cpu");
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
+    command.add_option("--skipping", options.skipping,
+                       "on or off: empty-space skipping (CPU renderer; same picture)");
 }
 
 RenderJob makeRenderJob(const RenderOptions& options) {
@@ -129,6 +131,7 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     camera.fovDeg = options.fov;
     camera.orthoHeight = options.orthoHeight;
     job.cpuRenderer = choice("renderer", options.renderer, {"gpu", "cpu"}) == 1;
+    job.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
     return job;
 }
 

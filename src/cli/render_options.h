@@ -27,6 +27,7 @@ struct RenderOptions {
     std::string background = "0,0,0";
     std::string renderer = "gpu";
     std::string jitter = "off";
+    std::string skipping = "on";
 };
 
 /// What the options mean, after checking.
@@ -36,6 +37,7 @@ struct RenderJob {
     int width = 512;
     int height = 512;
     bool cpuRenderer = false;
+    bool emptySpaceSkipping = true;  // the CPU renderer's, so far (issue 7 brings it to the GPU)
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);

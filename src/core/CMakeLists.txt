@@ -1,6 +1,7 @@
 # core: no Qt, no GL. Volumes, loaders, histogram, transfer function and its files.
 add_library(voxscope_core
     atomic_file.cpp
+    brick_grid.cpp
     camera.cpp
     cpu_ray_marcher.cpp
     histogram.cpp

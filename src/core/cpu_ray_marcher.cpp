@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <thread>
+#include <utility>
 #include <vector>
 
+#include "core/brick_grid.h"
 #include "core/volume_geometry.h"
 #include "ray_march_constants.glsl"
 
@@ -25,17 +28,59 @@ struct MarchContext {
     VolumeGeometry geometry;
     float stepLocal;  // the sample distance, in local units
     glm::mat4 localFromWorld;
+    const BrickGrid* bricks;             // null: no empty-space skipping
+    std::vector<std::uint8_t> occupied;  // per brick, for DVR (BrickGrid::occupancy)
 };
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
     const VolumeGeometry geometry(scene.volume);
-    return {scene.volume,
-            scene.transferFunction,
-            scene.domain,
-            settings,
-            geometry,
-            settings.stepVoxels * geometry.voxelLocal,
-            glm::inverse(scene.worldFromLocal)};
+    MarchContext context{scene.volume,
+                         scene.transferFunction,
+                         scene.domain,
+                         settings,
+                         geometry,
+                         settings.stepVoxels * geometry.voxelLocal,
+                         glm::inverse(scene.worldFromLocal),
+                         scene.bricks,
+                         {}};
+    if (scene.bricks) {
+        context.occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
+    }
+    return context;
+}
+
+// The brick holding a local position (BrickGrid: brick b spans texture coordinates
+// [8b / X, (8b + 8) / X)), clamped to the grid.
+glm::ivec3 brickAt(const MarchContext& context, glm::vec3 local) {
+    const glm::vec3 texel = local / context.geometry.extent + 0.5f;
+    const glm::ivec3 brick(
+        glm::floor(texel * context.geometry.dims / float(BrickGrid::kBrickSize)));
+    return glm::clamp(brick, glm::ivec3(0), context.bricks->brickCount() - 1);
+}
+
+// The brick's box in local space.
+std::pair<glm::vec3, glm::vec3> brickBox(const MarchContext& context, glm::ivec3 brick) {
+    const glm::vec3 size(BrickGrid::kBrickSize);
+    const glm::vec3 low =
+        (glm::vec3(brick) * size / context.geometry.dims - 0.5f) * context.geometry.extent;
+    const glm::vec3 high =
+        (glm::vec3(brick + 1) * size / context.geometry.dims - 0.5f) * context.geometry.extent;
+    return {low, high};
+}
+
+// Where the ray leaves the brick going forwards (exit) or backwards (entry).
+float brickExit(const MarchContext& context, const Ray& ray, glm::ivec3 brick) {
+    const auto [low, high] = brickBox(context, brick);
+    const glm::vec3 t =
+        (glm::mix(low, high, glm::step(0.0f, ray.direction)) - ray.origin) / ray.direction;
+    return std::min({t.x, t.y, t.z});
+}
+
+float brickEntry(const MarchContext& context, const Ray& ray, glm::ivec3 brick) {
+    const auto [low, high] = brickBox(context, brick);
+    const glm::vec3 t =
+        (glm::mix(high, low, glm::step(0.0f, ray.direction)) - ray.origin) / ray.direction;
+    return std::max({t.x, t.y, t.z});
 }
 
 // Slab test against the box [-extent / 2, extent / 2]: the ray parameters where it enters and
@@ -153,19 +198,42 @@ int sampleCount(glm::vec2 span, float stepLocal) {
     return std::max(0, int(std::floor((span.y - span.x) / stepLocal + 0.5f)));
 }
 
+// The sample index of the first sample at or after ray parameter t.
+int firstSampleFrom(float t, glm::vec2 span, float stepLocal, float offset) {
+    return int(std::ceil((t - span.x) / stepLocal - offset));
+}
+
+bool emptyBrick(const MarchContext& context, glm::ivec3 brick) {
+    return context.occupied[context.bricks->index(brick)] == 0;
+}
+
+// Skipped samples lie inside a brick the transfer function makes transparent: their opacity
+// is 0, so neither compositing order would have changed by them.
 glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
     const int count = sampleCount(span, context.stepLocal);
-    const auto positionOf = [&](int k) {
-        return ray.origin + (span.x + (float(k) + offset) * context.stepLocal) * ray.direction;
-    };
+    const auto tOf = [&](int k) { return span.x + (float(k) + offset) * context.stepLocal; };
     glm::vec4 accumulated(0.0f);
     if (context.settings.compositing == Compositing::FrontToBack) {
-        for (int k = 0; k < count && accumulated.a < kTerminationAlpha; ++k) {
-            compositeFrontToBack(accumulated, sampleColour(context, positionOf(k), ray.direction));
+        for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
+            const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
+            if (context.bricks && emptyBrick(context, brickAt(context, local))) {
+                const float exit = brickExit(context, ray, brickAt(context, local));
+                k = std::max(k + 1, firstSampleFrom(exit, span, context.stepLocal, offset));
+                continue;
+            }
+            compositeFrontToBack(accumulated, sampleColour(context, local, ray.direction));
+            ++k;
         }
     } else {
-        for (int k = count - 1; k >= 0; --k) {
-            compositeBackToFront(accumulated, sampleColour(context, positionOf(k), ray.direction));
+        for (int k = count - 1; k >= 0;) {
+            const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
+            if (context.bricks && emptyBrick(context, brickAt(context, local))) {
+                const float entry = brickEntry(context, ray, brickAt(context, local));
+                k = std::min(k - 1, firstSampleFrom(entry, span, context.stepLocal, offset) - 1);
+                continue;
+            }
+            compositeBackToFront(accumulated, sampleColour(context, local, ray.direction));
+            --k;
         }
     }
     return accumulated;
@@ -178,9 +246,18 @@ glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, 
         return glm::vec4(0.0f);
     }
     float maximum = -1.0f;
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0; k < count;) {
         const float t = span.x + (float(k) + offset) * context.stepLocal;
-        maximum = std::max(maximum, sampleVolume(context, ray.origin + t * ray.direction));
+        const glm::vec3 local = ray.origin + t * ray.direction;
+        // A brick whose largest value does not beat the maximum so far cannot change it.
+        if (context.bricks &&
+            float(context.bricks->range(brickAt(context, local)).max) <= maximum) {
+            const float exit = brickExit(context, ray, brickAt(context, local));
+            k = std::max(k + 1, firstSampleFrom(exit, span, context.stepLocal, offset));
+            continue;
+        }
+        maximum = std::max(maximum, sampleVolume(context, local));
+        ++k;
     }
     const glm::vec4 rgba = classify(context, maximum);
     return {glm::vec3(rgba) * rgba.a, rgba.a};

@@ -11,12 +11,18 @@
 
 namespace voxscope::core {
 
+class BrickGrid;
+
 /// What the ray marcher needs to know about the volume node it draws.
 struct VolumeScene {
     const Volume& volume;
     const TransferFunction& transferFunction;
     ValueDomain domain;
     glm::mat4 worldFromLocal{1.0f};  // the node's model transform
+    /// When given, rays leap over bricks that cannot change the picture: DVR over bricks the
+    /// transfer function makes fully transparent, MIP over bricks whose maximum is no larger
+    /// than the ray's so far. The image stays exactly the same.
+    const BrickGrid* bricks = nullptr;
 };
 
 /// The CPU reference ray marcher: the oracle of the GPU path, written to mirror the shader

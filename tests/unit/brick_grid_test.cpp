@@ -1,0 +1,111 @@
+#include "core/brick_grid.h"
+
+#include <gtest/gtest.h>
+
+#include "core/cpu_ray_marcher.h"
+#include "core/raw_loader.h"
+#include "core/transfer_function_io.h"
+#include "test_files.h"
+#include "test_volumes.h"
+
+namespace voxscope::core {
+namespace {
+
+using voxscope::test::constantFunction;
+using voxscope::test::constantVolume;
+
+TEST(BrickGrid, RangesReachOneVoxelIntoTheNeighbours) {
+    // 24 x 8 x 8: three bricks along x. A bright voxel at x = 8 is the first of brick 1, and
+    // also within reach of brick 0 (which reads up to x = 8) but not of brick 2 (from x = 15).
+    Volume volume = constantVolume({24, 8, 8}, 10);
+    volume.voxels8()[volume.index(8, 3, 3)] = 200;
+    volume.updateValueRange();
+    const BrickGrid grid(volume);
+    EXPECT_EQ(grid.brickCount(), glm::ivec3(3, 1, 1));
+    EXPECT_EQ(grid.range({0, 0, 0}).max, 200);
+    EXPECT_EQ(grid.range({1, 0, 0}).max, 200);
+    EXPECT_EQ(grid.range({2, 0, 0}).max, 10);
+    EXPECT_EQ(grid.range({2, 0, 0}).min, 10);
+}
+
+TEST(BrickGrid, OccupancyFollowsTheEntriesALinearLookupCanRead) {
+    // Opacity only at entries 100 to 110.
+    TransferFunction function = constantFunction(glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));
+    for (int i = 100; i <= 110; ++i) {
+        function.setEntry(i, glm::vec4(1.0f));
+    }
+    const auto occupiedWith = [&](std::uint8_t low, std::uint8_t high) {
+        Volume volume = constantVolume({8, 8, 8}, low);
+        volume.voxels8()[0] = high;
+        volume.updateValueRange();
+        return BrickGrid(volume).occupancy(function, defaultValueDomain(volume))[0];
+    };
+    EXPECT_EQ(occupiedWith(0, 98), 0);     // reads entries 0..99 at most
+    EXPECT_EQ(occupiedWith(0, 99), 1);     // values just above 99 blend in entry 100
+    EXPECT_EQ(occupiedWith(111, 255), 0);  // from 111 up: entry 111 and beyond
+    EXPECT_EQ(occupiedWith(110, 255), 1);
+    EXPECT_EQ(occupiedWith(0, 255), 1);  // a range that spans the opaque entries
+}
+
+// Images with skipping must equal those without, to the bit.
+void expectSameWithAndWithoutSkipping(const Volume& volume, const TransferFunction& function,
+                                      OrbitCamera camera, RenderSettings settings) {
+    const BrickGrid grid(volume);
+    VolumeScene plain{volume, function, defaultValueDomain(volume)};
+    VolumeScene skipping = plain;
+    skipping.bricks = &grid;
+    const Image a = renderCpu(plain, camera, settings, 64, 64);
+    const Image b = renderCpu(skipping, camera, settings, 64, 64);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
+    }
+}
+
+std::vector<RenderSettings> allModes() {
+    RenderSettings frontToBack, backToFront, mip, jittered;
+    backToFront.compositing = Compositing::BackToFront;
+    mip.mode = RenderMode::MaximumIntensityProjection;
+    jittered.jitter = true;
+    return {frontToBack, backToFront, mip, jittered};
+}
+
+TEST(EmptySpaceSkipping, ThinStructuresAtBrickBordersStayExactlyTheSame) {
+    // One-voxel planes on both sides of brick borders (x = 7 | 8, 15 | 16) and a thin rod along
+    // y at a brick corner, in an otherwise empty 40^3 volume.
+    Volume volume = constantVolume({40, 40, 40}, 0);
+    for (int z = 0; z < 40; ++z) {
+        for (int y = 0; y < 40; ++y) {
+            for (const int x : {7, 16, 23}) {
+                volume.voxels8()[volume.index(x, y, z)] = 200;
+            }
+            volume.voxels8()[volume.index(31, y, 32)] = 255;
+        }
+    }
+    volume.updateValueRange();
+    TransferFunction function = constantFunction(glm::vec4(0.9f, 0.6f, 0.3f, 0.0f));
+    for (int i = 20; i < 256; ++i) {  // low, so the planes' blurred edges count too
+        function.setEntry(i, {0.9f, 0.6f, 0.3f, 0.4f});
+    }
+    for (const RenderSettings& settings : allModes()) {
+        for (const float azimuth : {0.0f, 37.0f, 90.0f}) {
+            OrbitCamera camera;
+            camera.azimuthDeg = azimuth;
+            expectSameWithAndWithoutSkipping(volume, function, camera, settings);
+        }
+    }
+}
+
+TEST(EmptySpaceSkipping, LobsterWithItsDesignedTransferFunctionIsExactlyTheSame) {
+    const auto path = voxscope::test::realDataFile("lobster.raw");
+    VOXSCOPE_REQUIRE_DATA(path);
+    const Volume volume = loadRaw(path);
+    const TransferFunction function =
+        readTransferFunction(std::filesystem::path(VOXSCOPE_SOURCE_DIR) / "results/lobster.json")
+            .function;
+    for (const RenderSettings& settings : allModes()) {
+        expectSameWithAndWithoutSkipping(volume, function, OrbitCamera(), settings);
+    }
+}
+
+}  // namespace
+}  // namespace voxscope::core
