@@ -15,6 +15,10 @@ uniform bool shading;
 uniform vec4 phong;                  // ambient, diffuse, specular, shininess
 uniform int mode;                    // 0: DVR, 1: MIP
 uniform int compositing;             // 0: front to back, 1: back to front
+uniform bool skipping;               // leap over bricks that cannot change the picture
+uniform sampler3D occupancyTexture;  // per brick: 1 where the transfer function shows something
+uniform sampler3D brickMaxTexture;   // per brick: the largest raw value a sample can read
+uniform ivec3 brickCount;
 
 struct Ray {
     vec3 origin;
@@ -96,7 +100,40 @@ void compositeBackToFront(inout vec4 accumulated, vec4 samp) {
 
 int sampleCount(vec2 span) { return max(0, int(floor((span.y - span.x) / stepLocal + 0.5))); }
 
-vec4 marchDvr(Ray ray, vec2 span, float offset) {
+int firstSampleFrom(float t, vec2 span, float offset) {
+    return int(ceil((t - span.x) / stepLocal - offset));
+}
+
+// Brick b spans texture coordinates [8b / X, (8b + 8) / X) (core::BrickGrid).
+ivec3 brickAt(vec3 local) {
+    ivec3 brick = ivec3(floor(textureFromLocal(local) * dims / kBrickVoxels));
+    return clamp(brick, ivec3(0), brickCount - 1);
+}
+
+vec3 brickCorner(ivec3 brick) { return (vec3(brick) * kBrickVoxels / dims - 0.5) * extent; }
+
+float brickExit(Ray ray, ivec3 brick) {
+    vec3 t = (mix(brickCorner(brick), brickCorner(brick + 1), step(0.0, ray.direction)) -
+              ray.origin) / ray.direction;
+    return min(min(t.x, t.y), t.z);
+}
+
+float brickEntry(Ray ray, ivec3 brick) {
+    vec3 t = (mix(brickCorner(brick + 1), brickCorner(brick), step(0.0, ray.direction)) -
+              ray.origin) / ray.direction;
+    return max(max(t.x, t.y), t.z);
+}
+
+// The brick of the last sample and what it held: a ray crosses a brick in several samples, so
+// the brick textures are read once per brick, not once per sample.
+struct BrickCache {
+    ivec3 brick;
+    float value;  // occupancy (DVR) or largest value (MIP)
+};
+
+// The plain loops: the fastest where there is nothing to skip (llvmpipe pays for every
+// instruction of the skipping loops on every sample).
+vec4 marchDvrPlain(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     vec4 accumulated = vec4(0.0);
     if (compositing == 0) {
@@ -113,15 +150,71 @@ vec4 marchDvr(Ray ray, vec2 span, float offset) {
     return accumulated;
 }
 
+// Skipped samples lie inside bricks the transfer function makes transparent: opacity 0, so
+// neither compositing order would have changed by them.
+vec4 marchDvrSkipping(Ray ray, vec2 span, float offset) {
+    int count = sampleCount(span);
+    vec4 accumulated = vec4(0.0);
+    BrickCache cache = BrickCache(ivec3(-1), 1.0);
+    if (compositing == 0) {
+        for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            ivec3 brick = brickAt(local);
+            if (brick != cache.brick) {
+                cache = BrickCache(brick, texelFetch(occupancyTexture, brick, 0).r);
+            }
+            if (cache.value < 0.5) {
+                k = max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset));
+                continue;
+            }
+            compositeFrontToBack(accumulated, sampleColour(local, ray.direction));
+            ++k;
+        }
+    } else {
+        for (int k = count - 1; k >= 0;) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            ivec3 brick = brickAt(local);
+            if (brick != cache.brick) {
+                cache = BrickCache(brick, texelFetch(occupancyTexture, brick, 0).r);
+            }
+            if (cache.value < 0.5) {
+                k = min(k - 1, firstSampleFrom(brickEntry(ray, brick), span, offset) - 1);
+                continue;
+            }
+            compositeBackToFront(accumulated, sampleColour(local, ray.direction));
+            --k;
+        }
+    }
+    return accumulated;
+}
+
 vec4 marchMip(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     if (count == 0) {
         return vec4(0.0);
     }
     float maximum = -1.0;
-    for (int k = 0; k < count; ++k) {
-        float t = span.x + (float(k) + offset) * stepLocal;
-        maximum = max(maximum, sampleVolume(ray.origin + t * ray.direction));
+    if (!skipping) {
+        for (int k = 0; k < count; ++k) {
+            float t = span.x + (float(k) + offset) * stepLocal;
+            maximum = max(maximum, sampleVolume(ray.origin + t * ray.direction));
+        }
+    } else {
+        BrickCache cache = BrickCache(ivec3(-1), 0.0);
+        for (int k = 0; k < count;) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            // A brick whose largest value does not beat the maximum so far cannot change it.
+            ivec3 brick = brickAt(local);
+            if (brick != cache.brick) {
+                cache = BrickCache(brick, texelFetch(brickMaxTexture, brick, 0).r);
+            }
+            if (cache.value <= maximum) {
+                k = max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset));
+                continue;
+            }
+            maximum = max(maximum, sampleVolume(local));
+            ++k;
+        }
     }
     vec4 rgba = classify(maximum);
     return vec4(rgba.rgb * rgba.a, rgba.a);
@@ -139,5 +232,8 @@ float jitterFraction(uint column, uint row) {
 }
 
 vec4 march(Ray ray, vec2 span, float offset) {
-    return mode == 1 ? marchMip(ray, span, offset) : marchDvr(ray, span, offset);
+    if (mode == 1) {
+        return marchMip(ray, span, offset);
+    }
+    return skipping ? marchDvrSkipping(ray, span, offset) : marchDvrPlain(ray, span, offset);
 }

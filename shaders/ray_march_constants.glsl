@@ -15,4 +15,7 @@ const float kMinGradientLength = 1.0e-3;
 const float kTransferEntries = 256.0;
 const float kLastTransferEntry = 255.0;
 
+// Voxels per side of an empty-space-skipping brick (core::BrickGrid::kBrickSize).
+const float kBrickVoxels = 8.0;
+
 #endif

@@ -58,7 +58,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     std::function<void(const core::OrbitCamera&)> renderFrame;
     std::optional<core::BrickGrid> bricks;
     if (job.cpuRenderer) {
-        if (job.emptySpaceSkipping) {
+        if (job.settings.emptySpaceSkipping) {
             bricks.emplace(volume);
         }
         core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};

@@ -19,7 +19,7 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
     if (job.cpuRenderer) {
         core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
         const std::optional<core::BrickGrid> bricks =
-            job.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
+            job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
         return core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
     }

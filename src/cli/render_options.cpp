@@ -93,7 +93,7 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--renderer", options.renderer, "gpu or cpu");
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
     command.add_option("--skipping", options.skipping,
-                       "on or off: empty-space skipping (CPU renderer; same picture)");
+                       "on or off: empty-space skipping (the picture is the same)");
 }
 
 RenderJob makeRenderJob(const RenderOptions& options) {
@@ -131,7 +131,7 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     camera.fovDeg = options.fov;
     camera.orthoHeight = options.orthoHeight;
     job.cpuRenderer = choice("renderer", options.renderer, {"gpu", "cpu"}) == 1;
-    job.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
+    s.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
     return job;
 }
 

@@ -37,7 +37,6 @@ struct RenderJob {
     int width = 512;
     int height = 512;
     bool cpuRenderer = false;
-    bool emptySpaceSkipping = true;  // the CPU renderer's, so far (issue 7 brings it to the GPU)
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);

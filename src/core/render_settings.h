@@ -25,6 +25,7 @@ struct RenderSettings {
     float stepVoxels = 0.5f;          // sample distance, in voxels of the smallest spacing
     float gradientStepVoxels = 1.0f;  // h of the central differences, in voxels per axis
     bool jitter = false;              // offset each ray's first sample by a per-pixel fraction
+    bool emptySpaceSkipping = true;   // leap over bricks that cannot change the picture
     glm::vec3 background{0.0f};
 };
 

@@ -83,6 +83,19 @@ bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
     return false;
 }
 
+// Skipping is exact either way; it is used where it pays. On llvmpipe the skipping loop costs
+// about 18% more per sample (foot.raw, ramp: 690 -> 813 ms) and wins 1.5 to 2.5 times when a
+// transfer function leaves space empty (lobster 122 -> 79 ms, cthead16 618 -> 252 ms), so DVR
+// skips only when at least kMinEmptyBricks of the bricks are empty. MIP always gains.
+bool VolumeRenderer::useSkipping(const core::RenderSettings& settings) const {
+    constexpr float kMinEmptyBricks = 0.2f;
+    if (!settings.emptySpaceSkipping) {
+        return false;
+    }
+    return settings.mode == core::RenderMode::MaximumIntensityProjection ||
+           m_textures->emptyBrickFraction() >= kMinEmptyBricks;
+}
+
 void VolumeRenderer::setUniforms(const VolumeView& view,
                                  const core::RenderSettings& settings) const {
     const GLuint p = m_program.id();
@@ -112,6 +125,11 @@ void VolumeRenderer::setUniforms(const VolumeView& view,
     setUniform(p, "mode", settings.mode == core::RenderMode::MaximumIntensityProjection ? 1 : 0);
     setUniform(p, "compositing", settings.compositing == core::Compositing::BackToFront ? 1 : 0);
     setUniform(p, "jitter", settings.jitter ? 1 : 0);
+    setUniform(p, "skipping", useSkipping(settings) ? 1 : 0);
+    setUniform(p, "occupancyTexture", 3);
+    setUniform(p, "brickMaxTexture", 4);
+    glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
+                 glm::value_ptr(m_textures->brickCount()));
 }
 
 void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& settings) const {
@@ -124,6 +142,10 @@ void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& se
     glBindTexture(GL_TEXTURE_1D, m_textures->transferTexture());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, view.sceneDepthTexture);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_3D, m_textures->occupancyTexture());
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_3D, m_textures->brickMaxTexture());
     glActiveTexture(GL_TEXTURE0);
 
     // It is important to choose GL_ONE: the shader's colours are premultiplied by alpha.

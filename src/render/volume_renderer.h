@@ -36,6 +36,7 @@ public:
 private:
     void setUniforms(const VolumeView& view, const core::RenderSettings& settings) const;
     bool nearPlaneCutsBox(const VolumeView& view) const;
+    bool useSkipping(const core::RenderSettings& settings) const;
 
     std::shared_ptr<VolumeTextures> m_textures;
     Program m_program;

@@ -1,6 +1,7 @@
 #include "render/volume_textures.h"
 
 #include <string>
+#include <vector>
 
 #include "core/input_error.h"
 
@@ -14,6 +15,18 @@ core::Volume placeholderVolume() {
     volume.voxels8()[0] = 0;
     volume.updateValueRange();
     return volume;
+}
+
+// A brick-sized 3D texture read with texelFetch: nearest, no mipmaps.
+Texture makeBrickTexture(GLint internalFormat, GLenum format, GLenum type, glm::ivec3 size,
+                         const void* data) {
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_3D, texture.id());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, internalFormat, size.x, size.y, size.z, 0, format, type, data);
+    return texture;
 }
 
 }  // namespace
@@ -53,12 +66,40 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
     m_geometry = core::VolumeGeometry(volume);
     m_valueScale = eightBit ? 255.0f : 65535.0f;
     m_domain = core::defaultValueDomain(volume);
+
+    m_bricks.emplace(volume);
+    std::vector<float> maxima;
+    for (const core::ValueRange& range : m_bricks->ranges()) {
+        maxima.push_back(float(range.max));
+    }
+    m_brickMax = makeBrickTexture(GL_R32F, GL_RED, GL_FLOAT, m_bricks->brickCount(), maxima.data());
+    uploadOccupancy();
+}
+
+void VolumeTextures::setValueDomain(core::ValueDomain domain) {
+    m_domain = domain;
+    uploadOccupancy();
+}
+
+void VolumeTextures::uploadOccupancy() {
+    const std::vector<std::uint8_t> occupied = m_bricks->occupancy(m_function, m_domain);
+    std::vector<std::uint8_t> texels(occupied.size());
+    std::size_t empty = 0;
+    for (std::size_t i = 0; i < occupied.size(); ++i) {
+        texels[i] = occupied[i] ? 255 : 0;  // R8 reads back as 1.0 or 0.0
+        empty += occupied[i] ? 0 : 1;
+    }
+    m_emptyFraction = float(empty) / float(occupied.size());
+    m_occupancy =
+        makeBrickTexture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, m_bricks->brickCount(), texels.data());
 }
 
 void VolumeTextures::setTransferFunction(const core::TransferFunction& transferFunction) {
     glBindTexture(GL_TEXTURE_1D, m_transfer.id());
     glTexSubImage1D(GL_TEXTURE_1D, 0, 0, core::kTransferEntryCount, GL_RGBA, GL_FLOAT,
                     transferFunction.data());
+    m_function = transferFunction;
+    uploadOccupancy();
 }
 
 }  // namespace voxscope::render

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+
+#include "core/brick_grid.h"
 #include "core/transfer_function.h"
 #include "core/value_domain.h"
 #include "core/volume.h"
@@ -20,18 +23,30 @@ public:
     /// Uploads the volume and takes its default domain. Throws core::InputError when a side
     /// exceeds GL_MAX_3D_TEXTURE_SIZE.
     void setVolume(const core::Volume& volume);
-    /// Re-uploads only the 1D texture.
+    /// Re-uploads the 1D texture and the bricks' occupancy (a few kB), nothing else.
     void setTransferFunction(const core::TransferFunction& transferFunction);
-    void setValueDomain(core::ValueDomain domain) { m_domain = domain; }
+    void setValueDomain(core::ValueDomain domain);
 
     GLuint volumeTexture() const { return m_volume.id(); }
     GLuint transferTexture() const { return m_transfer.id(); }
+    /// Per brick (core::BrickGrid): R8, 1 where the transfer function can show something.
+    GLuint occupancyTexture() const { return m_occupancy.id(); }
+    /// Per brick: R32F, the largest raw value a sample in it can read (for MIP).
+    GLuint brickMaxTexture() const { return m_brickMax.id(); }
+    glm::ivec3 brickCount() const { return m_bricks->brickCount(); }
+    /// The share of bricks the current transfer function makes fully transparent.
+    float emptyBrickFraction() const { return m_emptyFraction; }
     const core::VolumeGeometry& geometry() const { return m_geometry; }
     float valueScale() const { return m_valueScale; }
     core::ValueDomain domain() const { return m_domain; }
 
 private:
-    Texture m_volume, m_transfer;
+    void uploadOccupancy();
+
+    Texture m_volume, m_transfer, m_occupancy, m_brickMax;
+    std::optional<core::BrickGrid> m_bricks;
+    core::TransferFunction m_function;
+    float m_emptyFraction = 0.0f;
     core::VolumeGeometry m_geometry;
     float m_valueScale = 255.0f;
     core::ValueDomain m_domain;

@@ -260,6 +260,39 @@ TEST(GpuRayMarcher, FollowsTheNodeTransformAsTheCpuDoes) {
     EXPECT_LT(psnr(moved, still), 30.0);
 }
 
+TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
+    // Thin planes on both sides of brick borders, in an otherwise empty volume (half its bricks
+    // stay empty, well above the share at which DVR starts skipping), and a transfer function
+    // that shows even the planes' blurred edges.
+    Volume volume = constantVolume({64, 40, 40}, 0);
+    for (int z = 0; z < 40; ++z) {
+        for (int y = 0; y < 40; ++y) {
+            for (const int x : {7, 16, 23}) {
+                volume.voxels8()[volume.index(x, y, z)] = 200;
+            }
+        }
+    }
+    volume.updateValueRange();
+    TransferFunction function = constantFunction(glm::vec4(0.9f, 0.6f, 0.3f, 0.0f));
+    for (int i = 20; i < 256; ++i) {
+        function.setEntry(i, {0.9f, 0.6f, 0.3f, 0.4f});
+    }
+    RenderSettings frontToBack, backToFront, mip;
+    backToFront.compositing = core::Compositing::BackToFront;
+    mip.mode = core::RenderMode::MaximumIntensityProjection;
+    for (RenderSettings settings : {frontToBack, backToFront, mip}) {
+        for (const float azimuth : {0.0f, 37.0f, 90.0f}) {
+            core::OrbitCamera camera;
+            camera.azimuthDeg = azimuth;
+            settings.emptySpaceSkipping = false;
+            const Image plain = renderGpu(volume, function, camera, settings, 64, 64);
+            settings.emptySpaceSkipping = true;
+            const Image skipping = renderGpu(volume, function, camera, settings, 64, 64);
+            EXPECT_EQ(maxByteDifference(plain, skipping), 0) << "azimuth " << azimuth;
+        }
+    }
+}
+
 // A depth texture of the target's size holding one window depth everywhere.
 Texture constantDepthTexture(int width, int height, float depth) {
     Texture texture = createTexture();
