@@ -71,6 +71,30 @@ inline core::TransferFunction faintRamp() {
     return faint;
 }
 
+/// Thin structures for empty-space skipping: one-voxel planes of 200 at x = 7, 16 and 23 (both
+/// sides of brick borders) in an otherwise empty volume of `dims`, dims.x >= 24.
+inline core::Volume thinPlanesVolume(glm::ivec3 dims) {
+    core::Volume volume = constantVolume(dims, 0);
+    for (int z = 0; z < dims.z; ++z) {
+        for (int y = 0; y < dims.y; ++y) {
+            for (const int x : {7, 16, 23}) {
+                volume.voxels8()[volume.index(x, y, z)] = 200;
+            }
+        }
+    }
+    volume.updateValueRange();
+    return volume;
+}
+
+/// Orange, transparent below entry 20: it shows even the thin planes' blurred edges.
+inline core::TransferFunction thinPlanesFunction() {
+    core::TransferFunction function = constantFunction(glm::vec4(0.9f, 0.6f, 0.3f, 0.0f));
+    for (int i = 20; i < core::kTransferEntryCount; ++i) {
+        function.setEntry(i, {0.9f, 0.6f, 0.3f, 0.4f});
+    }
+    return function;
+}
+
 /// Head-on from +Z, orthographic: each ray runs straight along -z through the volume.
 inline core::OrbitCamera headOn() {
     core::OrbitCamera camera;

@@ -264,19 +264,8 @@ TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
     // Thin planes on both sides of brick borders, in an otherwise empty volume (half its bricks
     // stay empty, well above the share at which DVR starts skipping), and a transfer function
     // that shows even the planes' blurred edges.
-    Volume volume = constantVolume({64, 40, 40}, 0);
-    for (int z = 0; z < 40; ++z) {
-        for (int y = 0; y < 40; ++y) {
-            for (const int x : {7, 16, 23}) {
-                volume.voxels8()[volume.index(x, y, z)] = 200;
-            }
-        }
-    }
-    volume.updateValueRange();
-    TransferFunction function = constantFunction(glm::vec4(0.9f, 0.6f, 0.3f, 0.0f));
-    for (int i = 20; i < 256; ++i) {
-        function.setEntry(i, {0.9f, 0.6f, 0.3f, 0.4f});
-    }
+    const Volume volume = thinPlanesVolume({64, 40, 40});
+    const TransferFunction function = thinPlanesFunction();
     RenderSettings frontToBack, backToFront, mip;
     backToFront.compositing = core::Compositing::BackToFront;
     mip.mode = core::RenderMode::MaximumIntensityProjection;

@@ -70,22 +70,13 @@ std::vector<RenderSettings> allModes() {
 }
 
 TEST(EmptySpaceSkipping, ThinStructuresAtBrickBordersStayExactlyTheSame) {
-    // One-voxel planes on both sides of brick borders (x = 7 | 8, 15 | 16) and a thin rod along
-    // y at a brick corner, in an otherwise empty 40^3 volume.
-    Volume volume = constantVolume({40, 40, 40}, 0);
-    for (int z = 0; z < 40; ++z) {
-        for (int y = 0; y < 40; ++y) {
-            for (const int x : {7, 16, 23}) {
-                volume.voxels8()[volume.index(x, y, z)] = 200;
-            }
-            volume.voxels8()[volume.index(31, y, 32)] = 255;
-        }
+    // The planes at brick borders, plus a thin rod along y at a brick corner.
+    Volume volume = voxscope::test::thinPlanesVolume({40, 40, 40});
+    for (int y = 0; y < 40; ++y) {
+        volume.voxels8()[volume.index(31, y, 32)] = 255;
     }
     volume.updateValueRange();
-    TransferFunction function = constantFunction(glm::vec4(0.9f, 0.6f, 0.3f, 0.0f));
-    for (int i = 20; i < 256; ++i) {  // low, so the planes' blurred edges count too
-        function.setEntry(i, {0.9f, 0.6f, 0.3f, 0.4f});
-    }
+    const TransferFunction function = voxscope::test::thinPlanesFunction();
     for (const RenderSettings& settings : allModes()) {
         for (const float azimuth : {0.0f, 37.0f, 90.0f}) {
             OrbitCamera camera;
