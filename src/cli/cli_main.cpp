@@ -22,13 +22,13 @@ void reportError(std::ostream& err, std::string message) {
 }
 
 int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
-    CLI::App app{"Voxscope: a volume viewer for CT, MRI, micro-CT and simulations.", "voxscope"};
+    CLI::App app{
+        "Voxscope: a volume viewer for CT, MRI, micro-CT and simulations.\n"
+        "`voxscope [FILE]` starts the application (without FILE: the built-in\n"
+        "phantom); the commands below run without a display.",
+        "voxscope"};
     app.set_version_flag("--version", "voxscope 0.1.0");
     app.require_subcommand(0, 1);
-
-    std::string openSource;
-    app.add_option("FILE", openSource,
-                   "Volume to open in the application (the desktop application comes later)");
 
     std::string infoSource;
     CLI::App* info = app.add_subcommand("info", "Print a JSON description of a volume");
@@ -69,13 +69,6 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     if (*bench) {
         runBench(benchOptions, benchFrames, out);
         return 0;
-    }
-    if (!openSource.empty()) {
-        reportError(err,
-                    "the desktop application is not part of this build yet; try "
-                    "'voxscope info " +
-                        openSource + "'");
-        return 1;
     }
     out << app.help();
     return 0;
