@@ -16,6 +16,7 @@ string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_REL
 option(VOXSCOPE_WERROR "Treat compiler warnings as errors" OFF)
 option(VOXSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VOXSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VOXSCOPE_FUZZ "Build the libFuzzer targets (clang only; instruments everything)" OFF)
 
 # Every target of ours gets the same warnings; a target opts in with voxscope_warnings(target).
 function(voxscope_warnings target)
@@ -24,6 +25,12 @@ function(voxscope_warnings target)
         target_compile_options(${target} PRIVATE -Werror)
     endif()
 endfunction()
+
+if(VOXSCOPE_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(VOXSCOPE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
@@ -53,4 +60,7 @@ add_subdirectory(src/app)
 add_subdirectory(tests)
 if(VOXSCOPE_BUILD_BENCH)
     add_subdirectory(bench)
+endif()
+if(VOXSCOPE_FUZZ)
+    add_subdirectory(fuzz)
 endif()

@@ -7,7 +7,10 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOXSCOPE_WERROR=ON
 # Tracked files and new ones git does not ignore, so a file is formatted before its first commit.
 SOURCES = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.h')
 
-.PHONY: all deps build run test sanitize bench format format-check clean
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+
+.PHONY: all deps build run test sanitize bench fuzz format format-check clean
 
 all: build
 
@@ -38,6 +41,19 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    ctest --test-dir $(SANITIZE_DIR) -L unit --output-on-failure -j$(JOBS)
 
+# Each libFuzzer target for FUZZ_SECONDS, from its seed corpus in fuzz/corpus (new inputs it
+# finds go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*).
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	    -DVOXSCOPE_FUZZ=ON -DVOXSCOPE_BUILD_BENCH=OFF
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_raw_loader fuzz_transfer_function fuzz_scene
+	for target in raw_loader transfer_function scene; do \
+	    mkdir -p $(FUZZ_DIR)/corpus/$$target && \
+	    $(FUZZ_DIR)/fuzz/fuzz_$$target -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
+	        -malloc_limit_mb=1024 -artifact_prefix=$(FUZZ_DIR)/ \
+	        $(FUZZ_DIR)/corpus/$$target fuzz/corpus/$$target || exit 1; \
+	done
+
 bench: build
 	$(BUILD_DIR)/bench/voxscope_core_bench --benchmark_counters_tabular=true
 
@@ -48,4 +64,4 @@ format-check: deps
 	clang-format --dry-run --Werror $(SOURCES)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

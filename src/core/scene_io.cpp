@@ -199,12 +199,21 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
     } catch (const Json::parse_error& e) {
         err.fail("", "a JSON scene file",
                  "text that is not JSON (error at byte " + std::to_string(e.byte) + ")");
+    } catch (const Json::exception& e) {
+        // A number too large for a double throws out_of_range, not parse_error (found by
+        // fuzzing: "663e0663e0"); it is bad input all the same.
+        err.fail("", "a JSON scene file", std::string("text that is not valid JSON: ") + e.what());
     }
-    if (!json.is_object() || json.value("format", "") != kFormat) {
+    // Checked by hand, not with json.value(): that throws type_error for a "version" that is
+    // not a number (found by fuzzing), outside the refusals below.
+    const auto format = json.is_object() ? json.find("format") : json.end();
+    if (!json.is_object() || format == json.end() || *format != kFormat) {
         err.fail("", "a Voxscope scene (\"format\": \"voxscope-scene\")", "something else");
     }
-    if (json.value("version", 0) != kVersion) {
-        err.fail("", "scene format version 1", "version " + json.value("version", Json()).dump());
+    const auto version = json.find("version");
+    if (version == json.end() || !version->is_number_integer() || *version != kVersion) {
+        err.fail("", "scene format version 1",
+                 version == json.end() ? std::string("none") : version->dump());
     }
     SceneDocument document;
     try {

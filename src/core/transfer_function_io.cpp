@@ -138,6 +138,11 @@ NamedTransferFunction parseTransferFunction(std::string_view json, std::string_v
     } catch (const Json::parse_error& e) {
         err.fail("", "a JSON ParaView preset",
                  "text that is not JSON (error at byte " + std::to_string(e.byte) + ")");
+    } catch (const Json::exception& e) {
+        // A number too large for a double throws out_of_range, not parse_error (found by
+        // fuzzing: "663e0663e0"); it is bad input all the same.
+        err.fail("", "a JSON ParaView preset",
+                 std::string("text that is not valid JSON: ") + e.what());
     }
     const Json& preset = selectPreset(root, presetName, err);
     const auto rgbPoints = preset.find("RGBPoints");

@@ -83,6 +83,13 @@ std::string refusal(std::string_view json) {
 
 TEST(SceneFile, RefusesWhatIsNotAScene) {
     EXPECT_THAT(refusal("{"), HasSubstr("not JSON"));
+    EXPECT_THAT(refusal("663e0663e0"), HasSubstr("not valid JSON"));  // found by the fuzzer
+    // Also found by the fuzzer (tests/data/fuzz-regressions): a version that is an array.
+    EXPECT_THAT(refusal(voxscope::test::readFile(
+                    voxscope::test::fixtureFile("fuzz-regressions/scene-version-array.json"))),
+                HasSubstr("version"));
+    EXPECT_THAT(refusal(R"({"format": 5, "version": 1, "nodes": []})"),
+                HasSubstr("voxscope-scene"));
     EXPECT_THAT(refusal("[]"), HasSubstr("voxscope-scene"));
     EXPECT_THAT(refusal(R"({"format": "voxscope-scene", "version": 9, "nodes": []})"),
                 HasSubstr("version"));

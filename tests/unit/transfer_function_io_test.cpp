@@ -121,6 +121,16 @@ TEST(TransferFunctionFile, RefusesNonJson) {
     EXPECT_THAT(refusal(""), HasSubstr("not JSON"));
 }
 
+TEST(TransferFunctionFile, RefusesANumberTooLargeForADouble) {
+    // Found by the fuzzer (tests/data/fuzz-regressions): nlohmann throws out_of_range for it,
+    // which once escaped as a crash instead of a refusal.
+    const std::string text = voxscope::test::readFile(
+        fixtureFile("fuzz-regressions/transfer_function-number-overflow.json"));
+    EXPECT_THAT(refusal(text), HasSubstr("not valid JSON"));
+    EXPECT_THAT(refusal(R"([{"RGBPoints": [0, 0, 0, 0, 1e999, 1, 1, 1]}])"),
+                HasSubstr("not valid JSON"));
+}
+
 TEST(TransferFunctionFile, RefusesNaN) {
     // Python's json module writes NaN literally; it is not JSON, and not a colour either.
     EXPECT_THAT(refusal(R"([{"RGBPoints": [0, NaN, 0, 0, 1, 1, 1, 1]}])"), HasSubstr("not JSON"));
