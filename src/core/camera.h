@@ -33,6 +33,10 @@ struct Ray {
     glm::vec3 direction;
 };
 
+/// Slab test of a ray against the axis-aligned box [low, high]: the ray parameters where it
+/// enters and leaves (entry > exit when it misses; either may be negative).
+glm::vec2 intersectSlabs(const Ray& ray, glm::vec3 low, glm::vec3 high);
+
 /// The ray through the centre of pixel (column, row) of a width x height image, row 0 at the top,
 /// made by unprojecting the pixel's points on the near and far planes with worldFromClip (the
 /// inverse of projection * view): so the same code serves perspective and orthographic cameras.

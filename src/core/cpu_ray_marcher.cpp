@@ -83,14 +83,9 @@ float brickEntry(const MarchContext& context, const Ray& ray, glm::ivec3 brick) 
     return std::max({t.x, t.y, t.z});
 }
 
-// Slab test against the box [-extent / 2, extent / 2]: the ray parameters where it enters and
-// leaves, entry > exit when it misses.
+// The ray against the box [-extent / 2, extent / 2]: where it enters and leaves.
 glm::vec2 intersectBox(const Ray& ray, glm::vec3 extent) {
-    const glm::vec3 inverse = 1.0f / ray.direction;
-    const glm::vec3 t0 = (-0.5f * extent - ray.origin) * inverse;
-    const glm::vec3 t1 = (0.5f * extent - ray.origin) * inverse;
-    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
-    return {std::max({tNear.x, tNear.y, tNear.z}), std::min({tFar.x, tFar.y, tFar.z})};
+    return intersectSlabs(ray, -0.5f * extent, 0.5f * extent);
 }
 
 // The raw voxel value at a voxel coordinate (voxel i's centre at i), trilinear with clamping at
@@ -216,10 +211,13 @@ glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     if (context.settings.compositing == Compositing::FrontToBack) {
         for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
             const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
-            if (context.bricks && emptyBrick(context, brickAt(context, local))) {
-                const float exit = brickExit(context, ray, brickAt(context, local));
-                k = std::max(k + 1, firstSampleFrom(exit, span, context.stepLocal, offset));
-                continue;
+            if (context.bricks) {
+                const glm::ivec3 brick = brickAt(context, local);
+                if (emptyBrick(context, brick)) {
+                    const float exit = brickExit(context, ray, brick);
+                    k = std::max(k + 1, firstSampleFrom(exit, span, context.stepLocal, offset));
+                    continue;
+                }
             }
             compositeFrontToBack(accumulated, sampleColour(context, local, ray.direction));
             ++k;
@@ -227,10 +225,14 @@ glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     } else {
         for (int k = count - 1; k >= 0;) {
             const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
-            if (context.bricks && emptyBrick(context, brickAt(context, local))) {
-                const float entry = brickEntry(context, ray, brickAt(context, local));
-                k = std::min(k - 1, firstSampleFrom(entry, span, context.stepLocal, offset) - 1);
-                continue;
+            if (context.bricks) {
+                const glm::ivec3 brick = brickAt(context, local);
+                if (emptyBrick(context, brick)) {
+                    const float entry = brickEntry(context, ray, brick);
+                    k = std::min(k - 1,
+                                 firstSampleFrom(entry, span, context.stepLocal, offset) - 1);
+                    continue;
+                }
             }
             compositeBackToFront(accumulated, sampleColour(context, local, ray.direction));
             --k;

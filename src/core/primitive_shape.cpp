@@ -43,11 +43,8 @@ std::optional<float> nearest(std::optional<float> a, std::optional<float> b) {
 }
 
 std::optional<float> intersectBox(const Ray& ray, glm::vec3 halfSize) {
-    const glm::vec3 t0 = (-halfSize - ray.origin) / ray.direction;
-    const glm::vec3 t1 = (halfSize - ray.origin) / ray.direction;
-    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
-    const float entry = std::max({tNear.x, tNear.y, tNear.z});
-    const float exit = std::min({tFar.x, tFar.y, tFar.z});
+    const glm::vec2 span = intersectSlabs(ray, -halfSize, halfSize);
+    const float entry = span.x, exit = span.y;
     if (!(entry <= exit) || exit <= 0.0f) {
         return std::nullopt;
     }
@@ -103,11 +100,9 @@ std::optional<float> intersectTorus(const Ray& ray) {
     const float length = glm::length(ray.direction);
     const Ray unit{ray.origin, ray.direction / length};
     const glm::vec3 bound{kHalf, kTorusMinorRadius, kHalf};
-    const glm::vec3 t0 = (-bound - unit.origin) / unit.direction;
-    const glm::vec3 t1 = (bound - unit.origin) / unit.direction;
-    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
-    float t = std::max({tNear.x, tNear.y, tNear.z, 0.0f});
-    const float exit = std::min({tFar.x, tFar.y, tFar.z});
+    const glm::vec2 span = intersectSlabs(unit, -bound, bound);
+    float t = std::max(span.x, 0.0f);
+    const float exit = span.y;
     for (int step = 0; step < 256 && t <= exit; ++step) {
         const float distance = torusDistance(at(unit, t));
         if (distance < 1e-5f) {
