@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/json_input.h"
 #include "core/transfer_function_io.h"
 
 namespace voxscope::core {
@@ -193,17 +194,7 @@ std::string formatScene(const SceneDocument& document) {
 
 SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
     const InputErrorSource err(sourceName);
-    Json json;
-    try {
-        json = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        err.fail("", "a JSON scene file",
-                 "text that is not JSON (error at byte " + std::to_string(e.byte) + ")");
-    } catch (const Json::exception& e) {
-        // A number too large for a double throws out_of_range, not parse_error (found by
-        // fuzzing: "663e0663e0"); it is bad input all the same.
-        err.fail("", "a JSON scene file", std::string("text that is not valid JSON: ") + e.what());
-    }
+    const Json json = parseJsonOrRefuse(text, err, "a JSON scene file");
     // Checked by hand, not with json.value(): that throws type_error for a "version" that is
     // not a number (found by fuzzing), outside the refusals below.
     const auto format = json.is_object() ? json.find("format") : json.end();

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "core/json_input.h"
 
 namespace voxscope::core {
 
@@ -132,18 +133,7 @@ void appendNumber(std::string& out, double value) {
 NamedTransferFunction parseTransferFunction(std::string_view json, std::string_view sourceName,
                                             std::string_view presetName) {
     const InputErrorSource err(sourceName);
-    Json root;
-    try {
-        root = Json::parse(json);
-    } catch (const Json::parse_error& e) {
-        err.fail("", "a JSON ParaView preset",
-                 "text that is not JSON (error at byte " + std::to_string(e.byte) + ")");
-    } catch (const Json::exception& e) {
-        // A number too large for a double throws out_of_range, not parse_error (found by
-        // fuzzing: "663e0663e0"); it is bad input all the same.
-        err.fail("", "a JSON ParaView preset",
-                 std::string("text that is not valid JSON: ") + e.what());
-    }
+    const Json root = parseJsonOrRefuse(json, err, "a JSON ParaView preset");
     const Json& preset = selectPreset(root, presetName, err);
     const auto rgbPoints = preset.find("RGBPoints");
     if (rgbPoints == preset.end()) {

@@ -5,14 +5,12 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "glm_expect.h"
+
 namespace voxscope::core {
 namespace {
 
-void expectNear(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-5f) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
+using voxscope::test::expectNear;
 
 OrbitCamera camera(float azimuth, float elevation, Projection projection) {
     OrbitCamera c;

@@ -4,14 +4,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "glm_expect.h"
+
 namespace voxscope::core {
 namespace {
 
-void expectNear(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-5f) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
+using voxscope::test::expectNear;
 
 glm::vec3 apply(const glm::mat4& m, glm::vec3 p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
 
