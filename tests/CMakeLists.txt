@@ -3,11 +3,14 @@ include(GoogleTest)
 
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
 add_executable(voxscope_unit_tests
+    unit/atomic_file_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
     unit/cli_test.cpp
     unit/cpu_ray_marcher_test.cpp
+    unit/downsample_test.cpp
     unit/gl_object_test.cpp
+    unit/gpu_limits_test.cpp
     unit/histogram_test.cpp
     unit/image_test.cpp
     unit/phantom_test.cpp
@@ -37,6 +40,7 @@ gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 add_executable(voxscope_gl_tests
     gl/cli_gpu_test.cpp
     gl/context_test.cpp
+    gl/gpu_limits_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
     gl/volume_renderer_test.cpp
@@ -65,8 +69,11 @@ set_tests_properties(cli.executable PROPERTIES LABELS unit)
 # Widget tests on the real main window. They need a display: xvfb-run starts a private X
 # server for the run (-a picks a free display number).
 add_executable(voxscope_ui_tests
+    ui/downsample_ui_test.cpp
     ui/main_window_test.cpp
+    ui/memory_ui_test.cpp
     ui/ui_test_main.cpp
+    ui/unsaved_changes_ui_test.cpp
     ui/volume_ui_test.cpp
 )
 target_include_directories(voxscope_ui_tests PRIVATE common)
@@ -81,3 +88,18 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME ui.main_window
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>)
 set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300)
+
+# The monkey: the main window under a fixed-seed random sequence of input for
+# VOXSCOPE_MONKEY_SECONDS (default 60), modal dialogs answered by a timer. Its own executable so
+# ui.main_window stays quick; under VOXSCOPE_SANITIZE any ASan/UBSan report fails it.
+add_executable(voxscope_monkey_tests ui/monkey_test.cpp ui/ui_test_main.cpp)
+target_link_libraries(voxscope_monkey_tests PRIVATE voxscope_ui Qt6::Test GTest::gtest)
+voxscope_warnings(voxscope_monkey_tests)
+add_test(NAME ui.monkey
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_monkey_tests>)
+set_tests_properties(ui.monkey PROPERTIES LABELS ui TIMEOUT 400)
+if(VOXSCOPE_SANITIZE)
+    # LeakSanitizer reports in third-party libraries (libdbus), listed and explained there.
+    set_tests_properties(ui.main_window ui.monkey PROPERTIES
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()

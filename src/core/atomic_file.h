@@ -8,8 +8,10 @@
 namespace voxscope::core {
 
 /// Writes the whole file or nothing: the contents go to a temporary file in the same folder,
-/// which then replaces the target with one rename. A failure (read-only folder, full disk)
-/// throws InputError naming the file and the reason, and leaves any old file untouched.
+/// flushed to disk (fsync), which then replaces the target with one rename; a replaced file's
+/// permissions carry over. A failure (read-only folder, full disk, a folder in the way) throws
+/// InputError naming the file and the reason, removes the temporary file and leaves any old
+/// file untouched.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 /// Reads a whole file, refusing one larger than maxBytes. Throws InputError naming the file.

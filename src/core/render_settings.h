@@ -14,6 +14,8 @@ struct PhongMaterial {
     float diffuse = 0.7f;
     float specular = 0.2f;
     float shininess = 10.0f;
+
+    friend bool operator==(const PhongMaterial&, const PhongMaterial&) = default;
 };
 
 /// How the ray marcher renders a volume; shared by the GPU renderer and the CPU reference.
@@ -27,6 +29,8 @@ struct RenderSettings {
     bool jitter = false;              // offset each ray's first sample by a per-pixel fraction
     bool emptySpaceSkipping = true;   // leap over bricks that cannot change the picture
     glm::vec3 background{0.0f};
+
+    friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 
 }  // namespace voxscope::core

@@ -18,6 +18,7 @@ add_library(voxscope_render
     frame.cpp
     gl_object.cpp
     gl_state_scope.cpp
+    gpu_limits.cpp
     headless_context.cpp
     headless_volume_renderer.cpp
     offscreen_target.cpp

@@ -11,6 +11,7 @@ add_library(voxscope_ui
     transfer_function_editor.cpp
     transfer_function_panel.cpp
     viewport_widget.cpp
+    volume_fit.cpp
     volume_loader.cpp
 )
 target_include_directories(voxscope_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -5,6 +5,17 @@
 
 namespace voxscope::ui {
 
+namespace {
+
+core::Volume emptyVolume() {
+    core::Volume volume({1, 1, 1}, glm::vec3(1.0f), core::VoxelType::UInt8);
+    volume.voxels8()[0] = 0;
+    volume.updateValueRange();
+    return volume;
+}
+
+}  // namespace
+
 std::shared_ptr<render::VolumeTextures> GpuShare::acquire() {
     std::shared_ptr<State> state = m_state.lock();
     if (!state) {
@@ -20,10 +31,15 @@ QString GpuShare::update(const SceneDocument& document) {
         return {};
     }
     const LoadedVolume& loaded = document.loadedVolume();
-    if (loaded.volume && state->volumeVersion != document.volumeVersion()) {
+    if (state->volumeVersion != document.volumeVersion()) {
         state->volumeVersion = document.volumeVersion();
         try {
-            state->textures.setVolume(*loaded.volume);
+            // A closed volume (no data) leaves a one-voxel texture, so the GPU copy goes too.
+            if (loaded.volume) {
+                state->textures.setVolume(*loaded.volume);
+            } else {
+                state->textures.setVolume(emptyVolume());
+            }
             state->error.clear();
         } catch (const core::InputError& e) {
             state->error = QString::fromStdString(e.what());

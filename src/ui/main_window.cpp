@@ -29,6 +29,7 @@
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_panel.h"
+#include "ui/volume_fit.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -65,10 +66,7 @@ MainWindow::MainWindow() : m_document(new SceneDocument(this)), m_loader(new Vol
     });
     connect(m_loader, &VolumeLoader::finished, this, [this] {
         m_startupLoad = false;
-        if (m_progress) {
-            m_progress->deleteLater();
-            m_progress = nullptr;
-        }
+        closeProgress();
     });
     buildViewports();
     buildDocks();
@@ -77,9 +75,18 @@ MainWindow::MainWindow() : m_document(new SceneDocument(this)), m_loader(new Vol
     m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") +
                                  8);
     statusBar()->addPermanentWidget(m_frameTime);
+    // Says, for as long as it shows, that the volume is a downsampled copy (volume_fit.h).
+    m_downsampled = new QLabel;
+    m_downsampled->setObjectName("downsampledLabel");
+    m_downsampled->setStyleSheet("color: #b35c00; font-weight: bold;");
+    m_downsampled->hide();
+    statusBar()->addPermanentWidget(m_downsampled);
     statusBar()->showMessage(kMouseHint);
     connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(m_document, &SceneDocument::filePathChanged, this, &MainWindow::updateTitle);
+    // The title and the status bar mark a downsampled volume while the scene shows it.
+    connect(m_document, &SceneDocument::volumeChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &SceneDocument::sceneChanged, this, &MainWindow::updateTitle);
     updateTitle();
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -401,9 +408,29 @@ void MainWindow::openStartupVolume(const QString& source) {
     openVolume(source);
 }
 
+void MainWindow::closeProgress() {
+    if (m_progress) {
+        // Hidden now: the deletion waits for this event loop, and a question may come first.
+        m_progress->hide();
+        m_progress->deleteLater();
+        m_progress = nullptr;
+    }
+}
+
 void MainWindow::volumeLoaded(const LoadedVolume& loaded) {
+    closeProgress();  // the load is over: it must not pop up over the question below
+    // A volume the GPU cannot hold is never cut silently: the user is told and offered a
+    // downsampled copy, or keeps the current volume. Without any context, the viewports say
+    // what is wrong.
+    std::optional<LoadedVolume> shown = loaded;
+    if (const auto limits = queryGpuLimits(activeViewport())) {
+        shown = fitVolumeToGpu(this, loaded, *limits);
+    }
+    if (!shown) {
+        return;
+    }
     const bool firstNode = m_document->scene().empty();
-    m_document->setVolume(loaded);
+    m_document->setVolume(*shown);
     if (firstNode) {
         frameAll();
     }
@@ -539,8 +566,14 @@ void MainWindow::updateTitle() {
     const QString name = m_document->filePath().isEmpty()
                              ? tr("untitled")
                              : QFileInfo(m_document->filePath()).fileName();
-    setWindowTitle(QString("%1[*] - Voxscope").arg(name));
+    const QString note = m_document->volumeNode() != core::kNoNode
+                             ? downsampleNote(m_document->loadedVolume())
+                             : QString();
+    setWindowTitle(note.isEmpty() ? QString("%1[*] - Voxscope").arg(name)
+                                  : QString("%1 (%2)[*] - Voxscope").arg(name, note));
     setWindowModified(m_document->isModified());
+    m_downsampled->setText(note.isEmpty() ? QString() : tr("Volume %1").arg(note));
+    m_downsampled->setVisible(!note.isEmpty());
 }
 
 }  // namespace voxscope::ui

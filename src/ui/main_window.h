@@ -70,6 +70,7 @@ private:
     void chooseAndOpen();
     void chooseVolume();
     void volumeLoaded(const LoadedVolume& loaded);
+    void closeProgress();
     void chooseScreenshot();
     void frameSelection();
     /// Frames every view on the whole scene.
@@ -94,6 +95,7 @@ private:
     QActionGroup* m_tools = nullptr;
     QMenu* m_recentMenu = nullptr;
     QLabel* m_frameTime = nullptr;
+    QLabel* m_downsampled = nullptr;  // in the status bar while a downsampled copy shows
     bool m_singleView = false;
     bool m_startupLoad = false;
 };

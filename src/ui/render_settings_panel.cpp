@@ -11,6 +11,9 @@ namespace voxscope::ui {
 
 namespace {
 
+// Merge keys only merge commands of one kind (scene_document.cpp), so any range will do.
+constexpr int kSpinBoxMergeKey = 500;
+
 QDoubleSpinBox* makeBox(double low, double high, double step, int decimals) {
     auto* box = new QDoubleSpinBox;
     box->setRange(low, high);
@@ -46,18 +49,22 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     form->addRow(tr("Gradient step h (voxels)"), m_gradientStep);
     form->addRow(tr("Sample step (voxels)"), m_step);
     form->addRow(m_jitter);
-    const auto changed = [this] {
+    const auto changed = [this](int mergeKey) {
         if (!m_refreshing) {
-            apply();
+            apply(mergeKey);
         }
     };
     for (QCheckBox* box : {m_mip, m_lighting, m_jitter}) {
-        connect(box, &QCheckBox::toggled, this, changed);
+        connect(box, &QCheckBox::toggled, this, [changed] { changed(0); });
     }
-    connect(m_compositing, &QComboBox::currentIndexChanged, this, changed);
+    connect(m_compositing, &QComboBox::currentIndexChanged, this, [changed] { changed(0); });
+    // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
+    // another field starts a new one.
+    int mergeKey = kSpinBoxMergeKey;
     for (QDoubleSpinBox* box :
          {m_ambient, m_diffuse, m_specular, m_shininess, m_gradientStep, m_step}) {
-        connect(box, &QDoubleSpinBox::valueChanged, this, changed);
+        connect(box, &QDoubleSpinBox::valueChanged, this,
+                [changed, key = ++mergeKey] { changed(key); });
     }
     connect(&m_document, &SceneDocument::renderSettingsChanged, this,
             &RenderSettingsPanel::refresh);
@@ -87,7 +94,7 @@ void RenderSettingsPanel::refresh() {
     m_refreshing = false;
 }
 
-void RenderSettingsPanel::apply() {
+void RenderSettingsPanel::apply(int mergeKey) {
     core::RenderSettings s = m_document.renderSettings();
     s.mode = m_mip->isChecked() ? core::RenderMode::MaximumIntensityProjection
                                 : core::RenderMode::DirectVolumeRendering;
@@ -99,7 +106,7 @@ void RenderSettingsPanel::apply() {
     s.gradientStepVoxels = float(m_gradientStep->value());
     s.stepVoxels = float(m_step->value());
     s.jitter = m_jitter->isChecked();
-    m_document.setRenderSettings(s);
+    m_document.setRenderSettings(s, mergeKey);
 }
 
 }  // namespace voxscope::ui

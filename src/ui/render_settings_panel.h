@@ -23,7 +23,8 @@ public:
 
 private:
     void refresh();
-    void apply();
+    /// mergeKey: non-zero for a spin box, whose successive steps are one undo step.
+    void apply(int mergeKey);
 
     SceneDocument& m_document;
     QCheckBox* m_mip;

@@ -197,7 +197,16 @@ void SceneDocument::restoreTransferFunction(const core::TransferFunction& functi
     emit transferFunctionChanged();
 }
 
-void SceneDocument::setRenderSettings(const core::RenderSettings& settings) {
+void SceneDocument::setRenderSettings(const core::RenderSettings& settings, int mergeKey) {
+    if (settings == m_renderSettings) {
+        return;
+    }
+    m_undoStack.push(new SnapshotCommand<core::RenderSettings>(
+        tr("Change the render settings"), m_renderSettings, settings, mergeKey,
+        [this](const core::RenderSettings& s) { restoreRenderSettings(s); }));
+}
+
+void SceneDocument::restoreRenderSettings(const core::RenderSettings& settings) {
     m_renderSettings = settings;
     emit renderSettingsChanged();
 }
@@ -205,6 +214,13 @@ void SceneDocument::setRenderSettings(const core::RenderSettings& settings) {
 void SceneDocument::clear() {
     m_undoStack.clear();
     restore(core::Scene());
+    // With the history gone nothing can bring the volume node back: the data goes too (and
+    // with it, at the next frame, the GPU copy).
+    if (m_loaded.volume) {
+        m_loaded = {};
+        ++m_volumeVersion;
+        emit volumeChanged();
+    }
     setFilePath({});
 }
 
@@ -215,7 +231,7 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
     restore(loaded.scene);
     if (loaded.volume) {
         restoreTransferFunction(loaded.volume->transferFunction);
-        setRenderSettings(loaded.volume->settings);
+        restoreRenderSettings(loaded.volume->settings);
     }
     if (views) {
         *views = std::move(loaded.views);

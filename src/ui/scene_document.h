@@ -3,6 +3,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <glm/vec3.hpp>
 #include <memory>
 
 #include "core/histogram.h"
@@ -19,6 +20,11 @@ struct LoadedVolume {
     std::shared_ptr<const core::Volume> volume;
     core::Histogram histogram;
     QString source;  // the file's path, or phantom:NAME[:N]
+    /// A copy the GPU can hold (ui/volume_fit.h) has the box-filter factors it was made with
+    /// and the source's dims; a volume as loaded has factors (1, 1, 1).
+    glm::ivec3 factors{1};
+    glm::ivec3 sourceDims{0};
+    bool isDownsampled() const { return factors != glm::ivec3(1); }
 };
 
 /// The open scene: the node tree, the selection, the volume with its transfer function and
@@ -68,9 +74,13 @@ public:
     void restoreTransferFunction(const core::TransferFunction& function);
 
     const core::RenderSettings& renderSettings() const { return m_renderSettings; }
-    void setRenderSettings(const core::RenderSettings& settings);
+    /// Undoable, so the scene counts as modified (and File > Save keeps the change); successive
+    /// edits with the same non-zero mergeKey (the steps of one spin box) are one step.
+    void setRenderSettings(const core::RenderSettings& settings, int mergeKey = 0);
+    /// For the undo commands and for loading only.
+    void restoreRenderSettings(const core::RenderSettings& settings);
 
-    /// File > New: an empty scene, no undo history.
+    /// File > New: an empty scene, no undo history, no volume data.
     void clear();
     /// Throws core::InputError; the current scene is kept on failure. The volume's source,
     /// transfer function and settings come back through `volume`: the caller loads its data.

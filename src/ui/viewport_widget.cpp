@@ -90,7 +90,15 @@ ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core
             qOverload<>(&ViewportWidget::update));
 }
 
-ViewportWidget::~ViewportWidget() { releaseGl(); }
+ViewportWidget::~ViewportWidget() {
+    releaseGl();
+    // QOpenGLWidget's destructor, which runs after this one, destroys the context: its
+    // aboutToBeDestroyed must not call releaseGl on what is by then no longer a ViewportWidget
+    // (UBSan's vptr check caught that).
+    if (QOpenGLContext* current = context()) {
+        disconnect(current, nullptr, this, nullptr);
+    }
+}
 
 void ViewportWidget::setCamera(const core::ViewCamera& camera) {
     m_camera = camera;
@@ -177,13 +185,13 @@ void ViewportWidget::paintGL() {
 }
 
 void ViewportWidget::drawVolume() {
-    const core::NodeId node = m_document.volumeNode();
-    if (node == core::kNoNode || !m_document.loadedVolume().volume) {
-        return;
-    }
+    // First, with or without a volume to draw: a volume closed since the last frame lets go of
+    // its GPU copy here.
     const QString error = m_gpuShare.update(m_document);
-    m_label->setText(error.isEmpty() ? viewTitle(m_camera.kind) : error);
-    if (!error.isEmpty()) {
+    const core::NodeId node = m_document.volumeNode();
+    const bool hasVolume = node != core::kNoNode && m_document.loadedVolume().volume;
+    m_label->setText(hasVolume && !error.isEmpty() ? error : viewTitle(m_camera.kind));
+    if (!hasVolume || !error.isEmpty()) {
         return;
     }
     m_frame->bindForVolume();

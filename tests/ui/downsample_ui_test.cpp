@@ -1,0 +1,231 @@
+// A volume larger than the GPU can hold is not cut silently (volume_fit.h): the user is told,
+// and offered a downsampled copy that the window title and the status bar mark as such. The
+// limit comes from VOXSCOPE_MAX_3D_TEXTURE_SIZE / VOXSCOPE_GPU_MEMORY_MB (render/gpu_limits.h),
+// since llvmpipe's own (2048 a side) takes a volume too large for a test.
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <filesystem>
+#include <fstream>
+
+#include "core/downsample.h"
+#include "modal_answerer.h"
+#include "ui/main_window.h"
+#include "ui/scene_document.h"
+#include "ui/volume_loader.h"
+
+namespace voxscope::ui {
+namespace {
+
+using test::ModalAnswerer;
+
+// A 64 x 40 x 10 8-bit raw file, spacing 1 1 2, voxel (x, y, z) = (x + 3y + 7z) mod 256.
+std::string rampRawFile() {
+    std::string bytes = "64 40 10\n1 1 2\n";
+    for (int z = 0; z < 10; ++z) {
+        for (int y = 0; y < 40; ++y) {
+            for (int x = 0; x < 64; ++x) {
+                bytes.push_back(char((x + 3 * y + 7 * z) % 256));
+            }
+        }
+    }
+    return bytes;
+}
+
+class DownsampleUiTest : public testing::Test {
+protected:
+    void SetUp() override {
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1400, 1000);
+        m_window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void TearDown() override {
+        qunsetenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE");
+        qunsetenv("VOXSCOPE_GPU_MEMORY_MB");
+        m_window->document().undoStack().setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    // Through the same code path as Add > Volume (the file dialog bypassed), then waits.
+    void openVolume(const QString& source) {
+        QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+        m_window->openVolume(source);
+        ASSERT_TRUE(finished.wait(30000));
+    }
+
+    SceneDocument& document() { return m_window->document(); }
+    QLabel* statusLabel() { return m_window->statusBar()->findChild<QLabel*>("downsampledLabel"); }
+
+    static void savePicture(const QImage& picture, const char* name) {
+        const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
+        std::filesystem::create_directories(folder);
+        EXPECT_TRUE(picture.save(QString::fromStdString((folder / name).string())));
+    }
+
+    std::unique_ptr<MainWindow> m_window;
+};
+
+TEST_F(DownsampleUiTest, AVolumeOverTheSideLimitIsOfferedAsAMarkedDownsampledCopy) {
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("ramp.raw");
+    const std::string bytes = rampRawFile();
+    std::ofstream(path.toStdString(), std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size()));
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
+    ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+    openVolume(path);
+
+    // The user was told, with the dims against the limit.
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    const test::SeenDialog& dialog = answerer.seen().front();
+    EXPECT_EQ(dialog.objectName, "downsampleDialog");
+    EXPECT_TRUE(dialog.text.contains("ramp.raw is 64x40x10 voxels of 8 bits"))
+        << dialog.text.toStdString();
+    EXPECT_TRUE(dialog.text.contains("more than 32 voxels a side")) << dialog.text.toStdString();
+    EXPECT_TRUE(dialog.text.contains("Free GPU memory:")) << dialog.text.toStdString();
+    EXPECT_TRUE(dialog.text.contains("downsampled 2x2x1")) << dialog.text.toStdString();
+    EXPECT_TRUE(dialog.text.contains("32x20x10 voxels")) << dialog.text.toStdString();
+    savePicture(dialog.picture, "downsample-dialog.png");
+
+    // The copy: half along x and y, the box filter's means, the same physical box.
+    const LoadedVolume& loaded = document().loadedVolume();
+    ASSERT_TRUE(loaded.volume);
+    const core::Volume& copy = *loaded.volume;
+    EXPECT_EQ(copy.dims(), glm::ivec3(32, 20, 10));
+    EXPECT_EQ(copy.spacing(), glm::vec3(2.0f, 2.0f, 2.0f));
+    EXPECT_EQ(loaded.factors, glm::ivec3(2, 2, 1));
+    EXPECT_EQ(loaded.sourceDims, glm::ivec3(64, 40, 10));
+    // Voxel (5, 7, 3) averages x = 10, 11 and y = 14, 15 at z = 3: 10.5 + 3 * 14.5 + 21 = 75.
+    EXPECT_EQ(copy.at(5, 7, 3), 75);
+    const core::NodeId node = document().volumeNode();
+    ASSERT_NE(node, core::kNoNode);
+    EXPECT_EQ(document().scene().node(node).boxExtent, glm::vec3(1.0f, 40.0f / 64, 20.0f / 64));
+
+    // Marked in the title and in a permanent status-bar label.
+    const QString note = "downsampled 2x2x1: 64x40x10 -> 32x20x10";
+    EXPECT_TRUE(m_window->windowTitle().contains("(" + note + ")"))
+        << m_window->windowTitle().toStdString();
+    ASSERT_NE(statusLabel(), nullptr);
+    EXPECT_TRUE(statusLabel()->isVisible());
+    EXPECT_EQ(statusLabel()->text(), "Volume " + note);
+    QTest::qWait(300);  // the viewports draw the copy
+    savePicture(m_window->grab().toImage(), "downsampled-window.png");
+
+    // A scene without the volume no longer carries the mark.
+    document().removeNode(node);
+    EXPECT_FALSE(m_window->windowTitle().contains("downsampled"));
+    EXPECT_FALSE(statusLabel()->isVisible());
+    document().undoStack().undo();
+    EXPECT_TRUE(m_window->windowTitle().contains(note));
+}
+
+TEST_F(DownsampleUiTest, CancelKeepsTheCurrentVolumeAndScene) {
+    openVolume("phantom:marschner-lobb:16");
+    const std::shared_ptr<const core::Volume> before = document().loadedVolume().volume;
+    ASSERT_TRUE(before);
+    const int undoSteps = document().undoStack().count();
+    const QString title = m_window->windowTitle();
+
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
+    ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::Cancel));
+    openVolume("phantom:marschner-lobb:48");
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_TRUE(answerer.seen().front().text.contains("48x48x48"))
+        << answerer.seen().front().text.toStdString();
+
+    EXPECT_EQ(document().loadedVolume().volume, before);
+    EXPECT_FALSE(document().loadedVolume().isDownsampled());
+    EXPECT_EQ(document().undoStack().count(), undoSteps);
+    EXPECT_EQ(m_window->windowTitle(), title);
+    EXPECT_FALSE(statusLabel()->isVisible());
+}
+
+TEST_F(DownsampleUiTest, AVolumeThatFitsOpensAsItIsWithoutAQuestion) {
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "48");
+    ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::Cancel));
+    openVolume("phantom:marschner-lobb:48");
+    EXPECT_TRUE(answerer.seen().empty());
+    ASSERT_TRUE(document().loadedVolume().volume);
+    EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(48));
+    EXPECT_FALSE(m_window->windowTitle().contains("downsampled"));
+    EXPECT_FALSE(statusLabel()->isVisible());
+}
+
+// Where the free memory is known (here: said so by VOXSCOPE_GPU_MEMORY_MB, as a driver with
+// GL_NVX_gpu_memory_info would), a volume over 90% of it is too large as well.
+TEST_F(DownsampleUiTest, AVolumeOverTheMemoryBudgetIsToldWithTheMemoryFigures) {
+    qputenv("VOXSCOPE_GPU_MEMORY_MB", "1");
+    ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+    openVolume("phantom:shepp-logan:128");  // 16-bit, 4 MiB
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    const QString text = answerer.seen().front().text;
+    EXPECT_TRUE(text.contains("(4.0 MiB)")) << text.toStdString();
+    EXPECT_TRUE(text.contains("more than the 921.6 KiB of GPU memory")) << text.toStdString();
+    EXPECT_TRUE(text.contains("1.0 MiB (VOXSCOPE_GPU_MEMORY_MB)")) << text.toStdString();
+    EXPECT_FALSE(text.contains("voxels a side")) << text.toStdString();
+    const LoadedVolume& loaded = document().loadedVolume();
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_EQ(loaded.volume->dims(), glm::ivec3(64));
+    EXPECT_LE(loaded.volume->byteCount(), std::uint64_t(0.9 * (1 << 20)));
+    EXPECT_TRUE(m_window->windowTitle().contains("(downsampled 2x: 128x128x128 -> 64x64x64)"))
+        << m_window->windowTitle().toStdString();
+}
+
+// The large clinical case of the real data: 70 MB of 16-bit CT on a GPU said to take 256 voxels
+// a side.
+TEST_F(DownsampleUiTest, TheRealPancreasScanIsHalvedInPlaneOnly) {
+    const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / "pancreas16.raw";
+    if (!std::filesystem::exists(path)) {
+        GTEST_SKIP() << "real data not found at " << path;
+    }
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "256");
+    ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+    openVolume(QString::fromStdString(path.string()));
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    const QString text = answerer.seen().front().text;
+    EXPECT_TRUE(text.contains("pancreas16.raw is 512x512x134 voxels of 16 bits (67.0 MiB)"))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains("256x256x134 voxels (16.8 MiB)")) << text.toStdString();
+    savePicture(answerer.seen().front().picture, "downsample-dialog-pancreas.png");
+    ASSERT_TRUE(document().loadedVolume().volume);
+    const core::Volume& copy = *document().loadedVolume().volume;
+    EXPECT_EQ(copy.dims(), glm::ivec3(256, 256, 134));
+    EXPECT_EQ(copy.type(), core::VoxelType::UInt16);
+    EXPECT_NEAR(copy.spacing().x, 2 * 1.0742f, 1e-5);
+    EXPECT_NEAR(copy.spacing().z, 3.0f, 1e-6);
+    const QString note = "downsampled 2x2x1: 512x512x134 -> 256x256x134";
+    EXPECT_TRUE(m_window->windowTitle().contains(note)) << m_window->windowTitle().toStdString();
+    EXPECT_EQ(statusLabel()->text(), "Volume " + note);
+    QTest::qWait(300);
+    savePicture(m_window->grab().toImage(), "downsampled-window-pancreas.png");
+}
+
+// Before any viewport has drawn (a window not shown yet), the limits come through a context of
+// the application's share group made for the question.
+TEST(DownsampleHiddenWindowTest, TheLimitsAreAskedWithoutAViewportContextToo) {
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
+    {
+        MainWindow window;
+        ASSERT_EQ(window.viewport(0)->context(), nullptr);
+        ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+        QSignalSpy finished(window.volumeLoader(), &VolumeLoader::finished);
+        window.openVolume("phantom:marschner-lobb:48");
+        ASSERT_TRUE(finished.wait(30000));
+        EXPECT_EQ(answerer.seen().size(), 1u);
+        ASSERT_TRUE(window.document().loadedVolume().volume);
+        EXPECT_EQ(window.document().loadedVolume().volume->dims(), glm::ivec3(24));
+        EXPECT_TRUE(window.windowTitle().contains("(downsampled 2x: 48x48x48 -> 24x24x24)"))
+            << window.windowTitle().toStdString();
+        window.document().undoStack().setClean();
+    }
+    qunsetenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE");
+}
+
+}  // namespace
+}  // namespace voxscope::ui

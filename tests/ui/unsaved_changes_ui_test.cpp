@@ -1,0 +1,242 @@
+// Nothing is lost: a save that fails says so and keeps the old file and the edits, and every
+// action that would drop unsaved edits (closing the window, File > New, File > Open scene,
+// replacing the volume) asks first.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <QAction>
+#include <QCheckBox>
+#include <QDir>
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+
+#include "modal_answerer.h"
+#include "ui/main_window.h"
+#include "ui/render_settings_panel.h"
+#include "ui/scene_document.h"
+#include "ui/transfer_function_panel.h"
+#include "ui/volume_loader.h"
+
+namespace voxscope::ui {
+namespace {
+
+using test::ModalAnswerer;
+
+// Lowers the largest file this process may write (RLIMIT_FSIZE) while it lives: a write past it
+// fails with EFBIG, as on a full disk. A read-only folder would not do: the tests run as root,
+// which writes into any folder whatever its permissions. SIGXFSZ, which would end the process,
+// is ignored meanwhile.
+class FileSizeLimit {
+public:
+    explicit FileSizeLimit(rlim_t bytes) {
+        getrlimit(RLIMIT_FSIZE, &m_saved);
+        m_previousHandler = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit lowered = m_saved;
+        lowered.rlim_cur = bytes;
+        EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &lowered), 0);
+    }
+    ~FileSizeLimit() {
+        setrlimit(RLIMIT_FSIZE, &m_saved);
+        std::signal(SIGXFSZ, m_previousHandler);
+    }
+
+private:
+    rlimit m_saved{};
+    void (*m_previousHandler)(int) = nullptr;
+};
+
+std::string readFile(const QString& path) {
+    std::ifstream in(path.toStdString(), std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The question "save first?" gets `answer`; any other message box (the error of a failed
+// save) gets OK.
+ModalAnswerer::Choose answerSaveQuestion(QMessageBox::StandardButton answer) {
+    return [answer](QMessageBox& box) -> QAbstractButton* {
+        if (box.button(QMessageBox::Discard)) {
+            return box.button(answer);
+        }
+        return box.button(QMessageBox::Ok);
+    };
+}
+
+class UnsavedChangesTest : public testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(m_scratch.isValid());
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1200, 900);
+        m_window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void TearDown() override {
+        m_window->document().undoStack().setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    SceneDocument& document() { return m_window->document(); }
+
+    // The File menu's action of this text, as a person would pick it.
+    QAction* fileAction(const QString& text) {
+        for (QAction* menu : m_window->menuBar()->actions()) {
+            if (menu->text() == "&File") {
+                for (QAction* action : menu->menu()->actions()) {
+                    if (action->text() == text) {
+                        return action;
+                    }
+                }
+            }
+        }
+        ADD_FAILURE() << "no File menu action " << text.toStdString();
+        return nullptr;
+    }
+
+    // A scene saved to scene.json, then edited: the file holds one node, the document two.
+    QString savedThenEdited() {
+        const QString path = m_scratch.filePath("scene.json");
+        document().addNode(core::NodeKind::Cube, "saved cube");
+        document().save(path, {});
+        EXPECT_FALSE(document().isModified());
+        document().addNode(core::NodeKind::Sphere, "unsaved sphere");
+        EXPECT_TRUE(document().isModified());
+        return path;
+    }
+
+    QStringList filesInScratch() const { return QDir(m_scratch.path()).entryList(QDir::Files); }
+
+    QTemporaryDir m_scratch;
+    std::unique_ptr<MainWindow> m_window;
+};
+
+TEST_F(UnsavedChangesTest, AFailedSaveShowsTheErrorAndKeepsTheOldFileAndTheEdits) {
+    const QString path = savedThenEdited();
+    const std::string old = readFile(path);
+    ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::Ok));
+    {
+        const FileSizeLimit limit(64);  // the scene is longer than that
+        fileAction("&Save")->trigger();
+    }
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(answerer.seen().front().title, "Cannot save scene");
+    EXPECT_TRUE(answerer.seen().front().text.contains(path));
+    EXPECT_TRUE(answerer.seen().front().text.contains(std::strerror(EFBIG)))
+        << answerer.seen().front().text.toStdString();
+    EXPECT_EQ(readFile(path), old);
+    EXPECT_EQ(filesInScratch(), QStringList{"scene.json"});  // no temporary file left behind
+    EXPECT_TRUE(document().isModified());
+    EXPECT_TRUE(m_window->isWindowModified());
+    // With room again, the same action saves.
+    fileAction("&Save")->trigger();
+    EXPECT_EQ(answerer.seen().size(), 1u);
+    EXPECT_FALSE(document().isModified());
+    EXPECT_NE(readFile(path), old);
+}
+
+TEST_F(UnsavedChangesTest, AFailedTransferFunctionSaveKeepsTheOldFile) {
+    const QString path = m_scratch.filePath("tf.json");
+    ASSERT_TRUE(m_window->transferFunctionPanel()->saveTo(path));
+    const std::string old = readFile(path);
+    m_window->transferFunctionPanel()->smooth();
+    ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::Ok));
+    {
+        const FileSizeLimit limit(64);
+        EXPECT_FALSE(m_window->transferFunctionPanel()->saveTo(path));
+    }
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(answerer.seen().front().title, "Cannot save transfer function");
+    EXPECT_TRUE(answerer.seen().front().text.contains(path));
+    EXPECT_EQ(readFile(path), old);
+    EXPECT_EQ(filesInScratch(), QStringList{"tf.json"});
+}
+
+TEST_F(UnsavedChangesTest, ClosingAsksAndCancelKeepsTheWindowAndTheEdits) {
+    document().addNode(core::NodeKind::Torus, "unsaved torus");
+    {
+        ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Cancel));
+        EXPECT_FALSE(m_window->close());
+        ASSERT_EQ(answerer.seen().size(), 1u);
+        EXPECT_EQ(answerer.seen().front().title, "Unsaved changes");
+    }
+    EXPECT_TRUE(m_window->isVisible());
+    EXPECT_EQ(document().scene().size(), 1u);
+    EXPECT_TRUE(document().isModified());
+    ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Discard));
+    EXPECT_TRUE(m_window->close());
+    EXPECT_EQ(answerer.seen().size(), 1u);
+}
+
+TEST_F(UnsavedChangesTest, SaveInTheCloseQuestionThatFailsKeepsTheWindowOpen) {
+    const QString path = savedThenEdited();
+    const std::string old = readFile(path);
+    ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Save));
+    {
+        const FileSizeLimit limit(64);
+        EXPECT_FALSE(m_window->close());
+    }
+    ASSERT_EQ(answerer.seen().size(), 2u);  // the question, then the error
+    EXPECT_EQ(answerer.seen()[1].title, "Cannot save scene");
+    EXPECT_TRUE(m_window->isVisible());
+    EXPECT_TRUE(document().isModified());
+    EXPECT_EQ(readFile(path), old);
+}
+
+TEST_F(UnsavedChangesTest, NewAndOpenSceneAskFirst) {
+    document().addNode(core::NodeKind::Cone, "unsaved cone");
+    {
+        ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Cancel));
+        fileAction("&New")->trigger();
+        EXPECT_EQ(document().scene().size(), 1u);
+        // Cancel in the question: no file dialog follows.
+        fileAction("&Open scene...")->trigger();
+        EXPECT_EQ(document().scene().size(), 1u);
+        ASSERT_EQ(answerer.seen().size(), 2u);
+        EXPECT_EQ(answerer.seen()[0].title, "Unsaved changes");
+        EXPECT_EQ(answerer.seen()[1].title, "Unsaved changes");
+    }
+    ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Discard));
+    fileAction("&New")->trigger();
+    EXPECT_EQ(document().scene().size(), 0u);
+    EXPECT_FALSE(document().isModified());
+}
+
+// Render settings are saved with the scene, so changing them is an edit like any other: it
+// marks the scene modified, the close question guards it, and undo takes it back.
+TEST_F(UnsavedChangesTest, ARenderSettingsChangeIsAnUnsavedEditThatUndoTakesBack) {
+    ASSERT_FALSE(document().isModified());
+    m_window->renderSettingsPanel()->mipBox()->click();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
+    EXPECT_TRUE(document().isModified());
+    {
+        ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Cancel));
+        EXPECT_FALSE(m_window->close());
+        EXPECT_EQ(answerer.seen().size(), 1u);
+    }
+    document().undoStack().undo();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
+    EXPECT_FALSE(m_window->renderSettingsPanel()->mipBox()->isChecked());
+    EXPECT_FALSE(document().isModified());
+}
+
+TEST_F(UnsavedChangesTest, ReplacingTheVolumeAsksFirst) {
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    m_window->openVolume("phantom:marschner-lobb:16");
+    ASSERT_TRUE(finished.wait(30000));
+    const auto before = document().loadedVolume().volume;
+    ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::No));
+    m_window->openVolume("phantom:marschner-lobb:20", true);
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(answerer.seen().front().title, "Replace the volume?");
+    EXPECT_FALSE(m_window->volumeLoader()->isRunning());
+    EXPECT_EQ(document().loadedVolume().volume, before);
+}
+
+}  // namespace
+}  // namespace voxscope::ui
