@@ -1,7 +1,7 @@
-// Loading and histogram throughput on the real volumes of ../shared/data (skipped when absent).
-// Bytes per second are file bytes. Two ceilings to compare a load with: readFile reads the file
-// from the page cache into a buffer it reuses (no page faults), readFileFresh into a new buffer
-// from operator new each time (what a naive loader pays).
+// Loading, histogram, brick occupancy and gradient throughput on the real volumes of ../shared/data
+// (skipped when absent). Bytes per second are file bytes. Two ceilings to compare a load with:
+// readFile reads the file from the page cache into a buffer it reuses (no page faults),
+// readFileFresh into a new buffer from operator new each time (what a naive loader pays).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/brick_grid.h"
+#include "core/gradient_volume.h"
 #include "core/histogram.h"
 #include "core/raw_loader.h"
 
@@ -96,8 +98,46 @@ void histogramOnly(benchmark::State& state, const char* name) {
     state.SetBytesProcessed(std::int64_t(state.iterations() * volume.byteCount()));
 }
 
+// The precomputed gradients a shaded volume's upload builds (core::GradientVolume).
+void gradientVolume(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    for (auto _ : state) {
+        const GradientVolume gradients(volume);
+        benchmark::DoNotOptimize(gradients.texels().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * volume.voxelCount()));
+}
+
+// What a transfer-function edit costs the empty-space skipping: the bricks' occupancy under the
+// new function (an alpha prefix sum, then O(1) a brick).
+void brickOccupancy(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    const BrickGrid bricks(volume);
+    const TransferFunction ramp;
+    for (auto _ : state) {
+        const std::vector<std::uint8_t> occupied =
+            bricks.occupancy(ramp, defaultValueDomain(volume));
+        benchmark::DoNotOptimize(occupied.data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * bricks.ranges().size()));
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(brickOccupancy, foot, "foot.raw")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(brickOccupancy, pancreas16, "pancreas16.raw")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(gradientVolume, foot, "foot.raw")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(gradientVolume, pancreas16, "pancreas16.raw")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(readFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(readFileFresh, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadRawFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);

@@ -1,24 +1,36 @@
 // The ray marcher, function for function the twin of src/core/cpu_ray_marcher.cpp: change one,
-// change the other (the GL tests compare their pictures). Needs ray_march_constants.glsl.
+// change the other (the GL tests compare their pictures). Needs ray_march_constants.glsl. Only
+// the ways of skipping differ (leaps over cubes of empty bricks, MIP's stop at the volume's
+// largest value): they change how many samples are taken, never what a sample gives.
 
 uniform sampler3D volumeTexture;     // R8 or R16, linear, clamp to edge
 uniform sampler1D transferTexture;   // 256 RGBA32F texels, linear, clamp to edge
 uniform float valueScale;            // 255 or 65535: texture value to raw voxel value
 uniform vec2 valueDomain;            // raw values of entry 0 and entry 255
+uniform float mipStopValue;          // MIP ends once a sample reaches the volume's largest value
 uniform vec3 extent;                 // the box's size in local space
 uniform vec3 dims;                   // voxels per axis
 uniform vec3 spacingInMinSpacings;   // spacing / smallest spacing
 uniform float stepLocal;             // sample distance in local units
 uniform float stepVoxels;            // sample distance in voxels of the smallest spacing
 uniform float gradientStepVoxels;    // h of the central differences, voxels per axis
-uniform bool shading;
 uniform vec4 phong;                  // ambient, diffuse, specular, shininess
-uniform int mode;                    // 0: DVR, 1: MIP
-uniform int compositing;             // 0: front to back, 1: back to front
-uniform bool skipping;               // leap over bricks that cannot change the picture
-uniform sampler3D occupancyTexture;  // per brick: 1 where the transfer function shows something
+uniform usampler3D occupancyTexture; // per brick: 0 where the transfer function shows something,
+                                     // else how many bricks away the nearest such brick is
 uniform sampler3D brickMaxTexture;   // per brick: the largest raw value a sample can read
 uniform ivec3 brickCount;
+uniform sampler3D gradientTexture;   // RGBA8 per voxel, core::GradientVolume's encoding
+uniform float gradientScale;         // the volume's value range / the domain's
+
+// Compile-time switches: render::VolumeRenderer builds one program per combination, defining
+// each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
+// for every pixel whichever way it goes: a uniform `shading` that is off still paid for six
+// gradient fetches per sample (foot.raw, unshaded DVR: 2930 -> 700 CPU ms per frame).
+const bool shading = VOXSCOPE_SHADING != 0;
+const int mode = VOXSCOPE_MODE;                // 0: DVR, 1: MIP
+const int compositing = VOXSCOPE_COMPOSITING;  // 0: front to back, 1: back to front
+const bool skipping = VOXSCOPE_SKIPPING != 0;  // leap over bricks that cannot change the picture
+const bool gradientsPrecomputed = VOXSCOPE_PRECOMPUTED_GRADIENTS != 0;
 
 struct Ray {
     vec3 origin;
@@ -51,8 +63,14 @@ vec4 classify(float value) {
 
 float correctOpacity(float alpha) { return 1.0 - pow(1.0 - alpha, stepVoxels); }
 
+// core::decodeGradient: direction in rgb, square root of the length in a.
+vec3 decodeGradient(vec4 texel) { return (texel.rgb * 2.0 - 1.0) * (texel.a * texel.a); }
+
 vec3 gradientAt(vec3 local) {
     vec3 texel = textureFromLocal(local);
+    if (gradientsPrecomputed) {
+        return decodeGradient(texture(gradientTexture, texel)) * gradientScale;
+    }
     float h = gradientStepVoxels;
     vec3 gradient;
     for (int axis = 0; axis < 3; ++axis) {
@@ -118,18 +136,25 @@ float brickExit(Ray ray, ivec3 brick) {
     return min(min(t.x, t.y), t.z);
 }
 
+// Where the ray leaves (or, going backwards, enters) the cube of bricks within `radius` of
+// `brick` on each axis: all of them empty when radius is the brick's empty distance - 1.
+float emptyCubeExit(Ray ray, ivec3 brick, int radius) {
+    vec3 t = (mix(brickCorner(brick - radius), brickCorner(brick + radius + 1),
+                  step(0.0, ray.direction)) - ray.origin) / ray.direction;
+    return min(min(t.x, t.y), t.z);
+}
+
+float emptyCubeEntry(Ray ray, ivec3 brick, int radius) {
+    vec3 t = (mix(brickCorner(brick + radius + 1), brickCorner(brick - radius),
+                  step(0.0, ray.direction)) - ray.origin) / ray.direction;
+    return max(max(t.x, t.y), t.z);
+}
+
 float brickEntry(Ray ray, ivec3 brick) {
     vec3 t = (mix(brickCorner(brick + 1), brickCorner(brick), step(0.0, ray.direction)) -
               ray.origin) / ray.direction;
     return max(max(t.x, t.y), t.z);
 }
-
-// The brick of the last sample and what it held: a ray crosses a brick in several samples, so
-// the brick textures are read once per brick, not once per sample.
-struct BrickCache {
-    ivec3 brick;
-    float value;  // occupancy (DVR) or largest value (MIP)
-};
 
 // The plain loops: the fastest where there is nothing to skip (llvmpipe pays for every
 // instruction of the skipping loops on every sample).
@@ -150,44 +175,56 @@ vec4 marchDvrPlain(Ray ray, vec2 span, float offset) {
     return accumulated;
 }
 
+// The skipping loops walk the ray brick by brick: one brick-texture fetch per brick, then either
+// a leap (DVR: out of the whole cube of empty bricks around it; MIP: to the brick's far side)
+// or a plain inner loop over the samples inside it. A sample on a
+// brick border may be taken with the brick before it; taking a sample is always exact, only
+// leaping needs the brick's own verdict.
+//
 // Skipped samples lie inside bricks the transfer function makes transparent: opacity 0, so
 // neither compositing order would have changed by them.
 vec4 marchDvrSkipping(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     vec4 accumulated = vec4(0.0);
-    BrickCache cache = BrickCache(ivec3(-1), 1.0);
     if (compositing == 0) {
         for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
             ivec3 brick = brickAt(local);
-            if (brick != cache.brick) {
-                cache = BrickCache(brick, texelFetch(occupancyTexture, brick, 0).r);
-            }
-            if (cache.value < 0.5) {
-                k = max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset));
+            int emptyDistance = int(texelFetch(occupancyTexture, brick, 0).r);
+            if (emptyDistance > 0) {
+                float leap = emptyCubeExit(ray, brick, emptyDistance - 1);
+                k = max(k + 1, firstSampleFrom(leap, span, offset));
                 continue;
             }
-            compositeFrontToBack(accumulated, sampleColour(local, ray.direction));
-            ++k;
+            int beyond = min(count, max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset)));
+            for (; k < beyond && accumulated.a < kTerminationAlpha; ++k) {
+                local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+                compositeFrontToBack(accumulated, sampleColour(local, ray.direction));
+            }
         }
     } else {
         for (int k = count - 1; k >= 0;) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
             ivec3 brick = brickAt(local);
-            if (brick != cache.brick) {
-                cache = BrickCache(brick, texelFetch(occupancyTexture, brick, 0).r);
-            }
-            if (cache.value < 0.5) {
-                k = min(k - 1, firstSampleFrom(brickEntry(ray, brick), span, offset) - 1);
+            int emptyDistance = int(texelFetch(occupancyTexture, brick, 0).r);
+            if (emptyDistance > 0) {
+                float leap = emptyCubeEntry(ray, brick, emptyDistance - 1);
+                k = min(k - 1, firstSampleFrom(leap, span, offset) - 1);
                 continue;
             }
-            compositeBackToFront(accumulated, sampleColour(local, ray.direction));
-            --k;
+            int first = max(0, min(k, firstSampleFrom(brickEntry(ray, brick), span, offset)));
+            for (; k >= first; --k) {
+                local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+                compositeBackToFront(accumulated, sampleColour(local, ray.direction));
+            }
         }
     }
     return accumulated;
 }
 
+// A brick whose largest value does not beat the maximum so far cannot change it. Ends early
+// once the maximum reaches the volume's largest value, which nothing can beat (the CPU
+// reference reads on to the end and finds the same maximum).
 vec4 marchMip(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     if (count == 0) {
@@ -195,25 +232,23 @@ vec4 marchMip(Ray ray, vec2 span, float offset) {
     }
     float maximum = -1.0;
     if (!skipping) {
-        for (int k = 0; k < count; ++k) {
+        for (int k = 0; k < count && maximum < mipStopValue; ++k) {
             float t = span.x + (float(k) + offset) * stepLocal;
             maximum = max(maximum, sampleVolume(ray.origin + t * ray.direction));
         }
     } else {
-        BrickCache cache = BrickCache(ivec3(-1), 0.0);
-        for (int k = 0; k < count;) {
+        for (int k = 0; k < count && maximum < mipStopValue;) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
-            // A brick whose largest value does not beat the maximum so far cannot change it.
             ivec3 brick = brickAt(local);
-            if (brick != cache.brick) {
-                cache = BrickCache(brick, texelFetch(brickMaxTexture, brick, 0).r);
-            }
-            if (cache.value <= maximum) {
-                k = max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset));
+            int beyond = min(count, max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset)));
+            if (texelFetch(brickMaxTexture, brick, 0).r <= maximum) {
+                k = beyond;
                 continue;
             }
-            maximum = max(maximum, sampleVolume(local));
-            ++k;
+            for (; k < beyond && maximum < mipStopValue; ++k) {
+                local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+                maximum = max(maximum, sampleVolume(local));
+            }
         }
     }
     vec4 rgba = classify(maximum);

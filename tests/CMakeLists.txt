@@ -10,6 +10,7 @@ add_executable(voxscope_unit_tests
     unit/cpu_ray_marcher_test.cpp
     unit/downsample_test.cpp
     unit/gl_object_test.cpp
+    unit/gradient_volume_test.cpp
     unit/gpu_limits_test.cpp
     unit/histogram_test.cpp
     unit/image_test.cpp
@@ -39,6 +40,7 @@ gtest_discover_tests(voxscope_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # Tests that need an OpenGL context (headless EGL: Mesa's llvmpipe in CI).
 add_executable(voxscope_gl_tests
     gl/cli_gpu_test.cpp
+    gl/compute_pipeline_test.cpp
     gl/context_test.cpp
     gl/gpu_limits_test.cpp
     gl/results_test.cpp

@@ -11,6 +11,7 @@
 #include "cli/render_command.h"
 #include "core/brick_grid.h"
 #include "core/cpu_ray_marcher.h"
+#include "core/gradient_volume.h"
 #include "core/input_error.h"
 #include "core/volume_source.h"
 #include "render/headless_volume_renderer.h"
@@ -57,19 +58,24 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     double uploadMs = 0.0;
     std::function<void(const core::OrbitCamera&)> renderFrame;
     std::optional<core::BrickGrid> bricks;
+    std::optional<core::GradientVolume> gradients;
     if (job.cpuRenderer) {
         if (job.settings.emptySpaceSkipping) {
             bricks.emplace(volume);
         }
+        if (core::readsPrecomputedGradients(job.settings)) {
+            gradients.emplace(volume);
+        }
         core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
         scene.bricks = bricks ? &*bricks : nullptr;
+        scene.gradients = gradients ? &*gradients : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
             core::renderCpu(scene, camera, job.settings, job.width, job.height);
         };
     } else {
         gpu.emplace(job.width, job.height);
         start = Clock::now();
-        gpu->upload(volume, transferFunction);
+        gpu->upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
         gpu->finish();
         uploadMs = millisecondsSince(start);
         renderFrame = [&](const core::OrbitCamera& camera) {
@@ -94,11 +100,15 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     const nlohmann::json result = {
         {"file", options.source},
         {"renderer", job.cpuRenderer ? "cpu" : "gpu"},
+        {"pipeline", job.cpuRenderer                                    ? "none"
+                     : job.settings.pipeline == core::Pipeline::Compute ? "compute"
+                                                                        : "fragment"},
         {"gl_renderer", gpu ? gpu->glRenderer() : "none"},
         {"size", {job.width, job.height}},
         {"mode", dvr ? "dvr" : "mip"},
         {"shading", dvr && job.settings.shading},
         {"step", job.settings.stepVoxels},
+        {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},
         {"frames", frames},
         {"first_frame_ms", firstFrameMs},
         {"ms_per_frame", summary(times)},

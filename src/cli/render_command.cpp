@@ -24,7 +24,7 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
         return core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
-    gpu.upload(volume, transferFunction);
+    gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
     gpu.draw(job.camera, job.settings);
     return gpu.read();
 }

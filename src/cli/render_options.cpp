@@ -94,6 +94,12 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
     command.add_option("--skipping", options.skipping,
                        "on or off: empty-space skipping (the picture is the same)");
+    command.add_option("--gradients", options.gradients,
+                       "precomputed (one texel read, h = 1) or on-the-fly (six samples, any h): "
+                       "where shading's central differences come from");
+    command.add_option("--pipeline", options.pipeline,
+                       "fragment or compute (OpenGL 4.3): the GPU stage that marches the rays "
+                       "(the picture is the same)");
 }
 
 RenderJob makeRenderJob(const RenderOptions& options) {
@@ -132,6 +138,12 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     camera.orthoHeight = options.orthoHeight;
     job.cpuRenderer = choice("renderer", options.renderer, {"gpu", "cpu"}) == 1;
     s.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
+    s.gradients = choice("gradients", options.gradients, {"precomputed", "on-the-fly"}) == 0
+                      ? core::Gradients::Precomputed
+                      : core::Gradients::OnTheFly;
+    s.pipeline = choice("pipeline", options.pipeline, {"fragment", "compute"}) == 0
+                     ? core::Pipeline::Fragment
+                     : core::Pipeline::Compute;
     return job;
 }
 

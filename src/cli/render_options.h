@@ -28,6 +28,8 @@ struct RenderOptions {
     std::string renderer = "gpu";
     std::string jitter = "off";
     std::string skipping = "on";
+    std::string pipeline = "fragment";
+    std::string gradients = "precomputed";
 };
 
 /// What the options mean, after checking.

@@ -2,6 +2,7 @@
 add_library(voxscope_core
     atomic_file.cpp
     brick_grid.cpp
+    gradient_volume.cpp
     camera.cpp
     cpu_ray_marcher.cpp
     downsample.cpp

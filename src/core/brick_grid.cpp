@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 #include <span>
 
 namespace voxscope::core {
@@ -67,6 +68,54 @@ std::vector<std::uint8_t> BrickGrid::occupancy(const TransferFunction& function,
         occupied[i] = visible[last + 1] - visible[first] > 0 ? 1 : 0;
     }
     return occupied;
+}
+
+std::vector<std::uint8_t> BrickGrid::emptyDistance(
+    const std::vector<std::uint8_t>& occupied) const {
+    // A chamfer transform with unit weights over all 26 neighbours is exact for the Chebyshev
+    // distance: one pass forwards (neighbours already visited: lower z, or same z and lower y,
+    // ...), one backwards. A few tens of thousands of bricks: well under a millisecond.
+    std::vector<int> distance(occupied.size());
+    for (std::size_t i = 0; i < occupied.size(); ++i) {
+        distance[i] = occupied[i] ? 0 : kMaxEmptyDistance;
+    }
+    const glm::ivec3 n = m_count;
+    const auto relax = [&](glm::ivec3 b, int direction) {
+        int& here = distance[index(b)];
+        for (int dz = -1; dz <= 1; ++dz) {
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const glm::ivec3 d(dx, dy, dz);
+                    // The neighbours this pass has visited already.
+                    const int order = dz != 0 ? dz : (dy != 0 ? dy : dx);
+                    if (order != -direction) {
+                        continue;
+                    }
+                    const glm::ivec3 neighbour = b + d;
+                    if (glm::any(glm::lessThan(neighbour, glm::ivec3(0))) ||
+                        glm::any(glm::greaterThanEqual(neighbour, n))) {
+                        continue;
+                    }
+                    here = std::min(here, distance[index(neighbour)] + 1);
+                }
+            }
+        }
+    };
+    for (int z = 0; z < n.z; ++z) {
+        for (int y = 0; y < n.y; ++y) {
+            for (int x = 0; x < n.x; ++x) {
+                relax({x, y, z}, +1);
+            }
+        }
+    }
+    for (int z = n.z - 1; z >= 0; --z) {
+        for (int y = n.y - 1; y >= 0; --y) {
+            for (int x = n.x - 1; x >= 0; --x) {
+                relax({x, y, z}, -1);
+            }
+        }
+    }
+    return {distance.begin(), distance.end()};
 }
 
 }  // namespace voxscope::core

@@ -33,6 +33,13 @@ public:
     /// lookup, 0 for a brick the ray marcher may leap over without changing the picture.
     std::vector<std::uint8_t> occupancy(const TransferFunction& function, ValueDomain domain) const;
 
+    /// Per brick, from an occupancy: 0 for an occupied brick, otherwise the Chebyshev distance
+    /// d in bricks (capped at kMaxEmptyDistance) to the nearest occupied one, so every brick
+    /// within d - 1 of it on each axis is empty too and a ray inside it may leap to the far
+    /// side of that cube of bricks. Bricks beyond the grid count as empty.
+    std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied) const;
+    static constexpr int kMaxEmptyDistance = 255;
+
 private:
     glm::ivec3 m_count;
     std::vector<ValueRange> m_ranges;

@@ -6,11 +6,13 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include "core/brick_grid.h"
+#include "core/gradient_volume.h"
 #include "core/volume_geometry.h"
 #include "ray_march_constants.glsl"
 
@@ -30,6 +32,7 @@ struct MarchContext {
     glm::mat4 localFromWorld;
     const BrickGrid* bricks;             // null: no empty-space skipping
     std::vector<std::uint8_t> occupied;  // per brick, for DVR (BrickGrid::occupancy)
+    const GradientVolume* gradients;     // null: central differences on the fly
 };
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
@@ -42,7 +45,8 @@ MarchContext makeContext(const VolumeScene& scene, const RenderSettings& setting
                          settings.stepVoxels * geometry.voxelLocal,
                          glm::inverse(scene.worldFromLocal),
                          scene.bricks,
-                         {}};
+                         {},
+                         readsPrecomputedGradients(settings) ? scene.gradients : nullptr};
     if (scene.bricks) {
         context.occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
     }
@@ -128,6 +132,10 @@ float correctOpacity(float alpha, float stepVoxels) {
 // with kMinGradientLength.
 glm::vec3 gradientAt(const MarchContext& context, glm::vec3 local) {
     const glm::vec3 voxel = voxelFromLocal(context, local);
+    if (context.gradients) {
+        return decodeGradient(context.gradients->sample(voxel)) * context.gradients->valueRange() /
+               (context.domain.high - context.domain.low);
+    }
     const float h = context.settings.gradientStepVoxels;
     glm::vec3 gradient;
     for (int axis = 0; axis < 3; ++axis) {
@@ -300,7 +308,13 @@ float jitterFraction(unsigned column, unsigned row) {
 
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads) {
-    const MarchContext context = makeContext(scene, settings);
+    std::optional<GradientVolume> ownGradients;
+    if (readsPrecomputedGradients(settings) && !scene.gradients) {
+        ownGradients.emplace(scene.volume);
+    }
+    VolumeScene withGradients = scene;
+    withGradients.gradients = ownGradients ? &*ownGradients : scene.gradients;
+    const MarchContext context = makeContext(withGradients, settings);
     const float aspect = float(width) / float(height);
     const glm::mat4 worldFromClip =
         glm::inverse(camera.projectionMatrix(aspect) * camera.viewMatrix());

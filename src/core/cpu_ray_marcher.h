@@ -12,6 +12,7 @@
 namespace voxscope::core {
 
 class BrickGrid;
+class GradientVolume;
 
 /// What the ray marcher needs to know about the volume node it draws.
 struct VolumeScene {
@@ -23,6 +24,9 @@ struct VolumeScene {
     /// transfer function makes fully transparent, MIP over bricks whose maximum is no larger
     /// than the ray's so far. The image stays exactly the same.
     const BrickGrid* bricks = nullptr;
+    /// The volume's precomputed gradients, for settings that read them
+    /// (readsPrecomputedGradients); when null, renderCpu computes them for the call.
+    const GradientVolume* gradients = nullptr;
 };
 
 /// The CPU reference ray marcher: the oracle of the GPU path, written to mirror the shader

@@ -6,6 +6,13 @@ namespace voxscope::core {
 
 enum class RenderMode { DirectVolumeRendering, MaximumIntensityProjection };
 enum class Compositing { FrontToBack, BackToFront };
+/// Where a shaded sample's central-difference gradient comes from: six volume samples around it
+/// (on the fly, any h), or one trilinear read of gradients precomputed at the voxels
+/// (core::GradientVolume, h = 1 voxel; four bytes per voxel). Both are central differences;
+/// they differ as interpolate-then-differentiate differs from differentiate-then-interpolate.
+enum class Gradients { OnTheFly, Precomputed };
+/// Which GPU stage marches the rays: the same GLSL and the same picture either way.
+enum class Pipeline { Fragment, Compute };
 
 /// Phong coefficients, applied with white light from a headlight. The defaults are VTK's
 /// vtkVolumeProperty defaults, so side-by-side comparisons with VTK use the same lighting.
@@ -28,9 +35,19 @@ struct RenderSettings {
     float gradientStepVoxels = 1.0f;  // h of the central differences, in voxels per axis
     bool jitter = false;              // offset each ray's first sample by a per-pixel fraction
     bool emptySpaceSkipping = true;   // leap over bricks that cannot change the picture
+    Pipeline pipeline = Pipeline::Fragment;  // GPU only; compute needs OpenGL 4.3
+    // Precomputed: on llvmpipe a shaded frame of foot.raw takes half the time (850 -> 410 CPU
+    // ms), for 4 bytes a voxel of memory. Used only where h is the texture's 1 voxel.
+    Gradients gradients = Gradients::Precomputed;
     glm::vec3 background{0.0f};
 
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
+
+/// True when a render with these settings reads precomputed gradients (CPU and GPU alike).
+inline bool readsPrecomputedGradients(const RenderSettings& settings) {
+    return settings.mode == RenderMode::DirectVolumeRendering && settings.shading &&
+           settings.gradients == Gradients::Precomputed && settings.gradientStepVoxels == 1.0f;
+}
 
 }  // namespace voxscope::core

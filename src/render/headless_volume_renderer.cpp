@@ -5,8 +5,12 @@ namespace voxscope::render {
 HeadlessVolumeRenderer::HeadlessVolumeRenderer(int width, int height) : m_target(width, height) {}
 
 void HeadlessVolumeRenderer::upload(const core::Volume& volume,
-                                    const core::TransferFunction& transferFunction) {
+                                    const core::TransferFunction& transferFunction,
+                                    bool gradients) {
     m_renderer.textures().setVolume(volume);
+    if (gradients) {
+        m_renderer.textures().prepareGradients(volume);
+    }
     m_renderer.textures().setTransferFunction(transferFunction);
 }
 
@@ -23,6 +27,7 @@ void HeadlessVolumeRenderer::draw(const core::OrbitCamera& camera,
     view.viewport = {0, 0, m_target.width(), m_target.height()};
     view.worldFromLocal = worldFromLocal;
     view.sceneDepthTexture = sceneDepthTexture;
+    view.colourTexture = m_target.colourTexture();
     m_renderer.draw(view, settings);
 }
 

@@ -20,7 +20,10 @@ class HeadlessVolumeRenderer {
 public:
     HeadlessVolumeRenderer(int width, int height);
 
-    void upload(const core::Volume& volume, const core::TransferFunction& transferFunction);
+    /// gradients: also precompute the volume's gradients, which shaded draws with
+    /// core::Gradients::Precomputed read (without them they compute gradients on the fly).
+    void upload(const core::Volume& volume, const core::TransferFunction& transferFunction,
+                bool gradients = true);
     /// Replaces the default domain setVolume chose (a user window).
     void setValueDomain(core::ValueDomain domain) { m_renderer.textures().setValueDomain(domain); }
     /// Clears to the background (alpha 0) and draws one frame; returns without waiting.

@@ -1,5 +1,6 @@
 #include "render/offscreen_target.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "core/input_error.h"
@@ -9,22 +10,29 @@ namespace voxscope::render {
 OffscreenTarget::OffscreenTarget(int width, int height)
     : m_width(width),
       m_height(height),
-      m_colour(createRenderbuffer()),
+      m_colour(createTexture()),
       m_depth(createRenderbuffer()),
       m_framebuffer(createFramebuffer()) {
-    GLint maxSize = 0;
+    GLint maxSize = 0, maxTextureSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
+    maxSize = std::min(maxSize, maxTextureSize);
     if (width > maxSize || height > maxSize) {
-        throw core::InputError("image size: expected at most " + std::to_string(maxSize) +
-                               " pixels a side (GL_MAX_RENDERBUFFER_SIZE), found " +
-                               std::to_string(width) + "x" + std::to_string(height));
+        throw core::InputError(
+            "image size: expected at most " + std::to_string(maxSize) +
+            " pixels a side (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_TEXTURE_SIZE), found " +
+            std::to_string(width) + "x" + std::to_string(height));
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, m_colour.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindTexture(GL_TEXTURE_2D, m_colour.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    // One level: without this the texture is incomplete for image load/store.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glBindRenderbuffer(GL_RENDERBUFFER, m_depth.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_colour.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_colour.id(), 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth.id());
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         throw core::InputError(

@@ -16,12 +16,15 @@ public:
     /// The colour buffer, row 0 at the top (PNG order). Waits for the GPU.
     core::Image readColour() const;
 
+    /// The RGBA8 colour texture (the compute pipeline writes it as an image).
+    GLuint colourTexture() const { return m_colour.id(); }
     int width() const { return m_width; }
     int height() const { return m_height; }
 
 private:
     int m_width, m_height;
-    Renderbuffer m_colour, m_depth;
+    Texture m_colour;
+    Renderbuffer m_depth;
     Framebuffer m_framebuffer;
 };
 

@@ -1,5 +1,6 @@
 #include "render/shader_program.h"
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -43,24 +44,34 @@ Shader compile(GLenum stage, std::string_view file, std::string_view defines) {
     return shader;
 }
 
+Program link(std::initializer_list<GLuint> shaders, const std::string& files) {
+    Program program(glCreateProgram());
+    for (GLuint shader : shaders) {
+        glAttachShader(program.id(), shader);
+    }
+    glLinkProgram(program.id());
+    GLint linked = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
+    if (!linked) {
+        throw core::InputError("shaders " + files + ": expected them to link, found: " +
+                               infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
+    }
+    return program;
+}
+
 }  // namespace
 
 Program buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
                      std::string_view defines) {
     const Shader vertex = compile(GL_VERTEX_SHADER, vertexFile, defines);
     const Shader fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
-    Program program(glCreateProgram());
-    glAttachShader(program.id(), vertex.id());
-    glAttachShader(program.id(), fragment.id());
-    glLinkProgram(program.id());
-    GLint linked = GL_FALSE;
-    glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
-    if (!linked) {
-        throw core::InputError("shaders " + std::string(vertexFile) + " + " +
-                               std::string(fragmentFile) + ": expected them to link, found: " +
-                               infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
-    }
-    return program;
+    return link({vertex.id(), fragment.id()},
+                std::string(vertexFile) + " + " + std::string(fragmentFile));
+}
+
+Program buildComputeProgram(std::string_view computeFile, std::string_view defines) {
+    const Shader compute = compile(GL_COMPUTE_SHADER, computeFile, defines);
+    return link({compute.id()}, std::string(computeFile));
 }
 
 }  // namespace voxscope::render

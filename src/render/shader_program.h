@@ -12,4 +12,8 @@ namespace voxscope::render {
 Program buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
                      std::string_view defines = {});
 
+/// Compiles one compute shader file and links it alone. Needs OpenGL 4.3 (or
+/// ARB_compute_shader); throws core::InputError as buildProgram does.
+Program buildComputeProgram(std::string_view computeFile, std::string_view defines = {});
+
 }  // namespace voxscope::render

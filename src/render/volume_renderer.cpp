@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
+#include <string>
 
 #include "core/input_error.h"
 #include "render/gl_state_scope.h"
@@ -55,7 +56,6 @@ void setUniform(GLuint program, const char* name, const glm::mat4& value) {
 
 VolumeRenderer::VolumeRenderer(std::shared_ptr<VolumeTextures> textures)
     : m_textures(textures ? std::move(textures) : std::make_shared<VolumeTextures>()),
-      m_program(buildProgram("volume.vert", "volume.frag")),
       m_boxArray(createVertexArray()),
       m_boxVertices(createBuffer()),
       m_boxIndices(createBuffer()) {
@@ -83,10 +83,11 @@ bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
     return false;
 }
 
-// Skipping is exact either way; it is used where it pays. On llvmpipe the skipping loop costs
-// about 18% more per sample (foot.raw, ramp: 690 -> 813 ms) and wins 1.5 to 2.5 times when a
-// transfer function leaves space empty (lobster 122 -> 79 ms, cthead16 618 -> 252 ms), so DVR
-// skips only when at least kMinEmptyBricks of the bricks are empty. MIP always gains.
+// Skipping is exact either way; it is used where it pays. On llvmpipe the brick walk costs
+// about half as much again where nothing is empty (foot.raw with the default ramp, unshaded:
+// 610-680 -> 920-990 CPU ms a frame) and wins several times when a transfer function leaves
+// space empty, so DVR skips only when at least kMinEmptyBricks of the bricks are empty. MIP
+// always gains.
 bool VolumeRenderer::useSkipping(const core::RenderSettings& settings) const {
     constexpr float kMinEmptyBricks = 0.2f;
     if (!settings.emptySpaceSkipping) {
@@ -96,9 +97,13 @@ bool VolumeRenderer::useSkipping(const core::RenderSettings& settings) const {
            m_textures->emptyBrickFraction() >= kMinEmptyBricks;
 }
 
-void VolumeRenderer::setUniforms(const VolumeView& view,
+// Where the volume was too large for them, the gradients are computed on the fly.
+bool VolumeRenderer::usePrecomputedGradients(const core::RenderSettings& settings) const {
+    return core::readsPrecomputedGradients(settings) && m_textures->gradientTexture() != 0;
+}
+
+void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
                                  const core::RenderSettings& settings) const {
-    const GLuint p = m_program.id();
     const glm::mat4 clipFromWorld = view.projection * view.view;
     const glm::mat4 scaleToExtent = glm::scale(glm::mat4(1.0f), m_textures->geometry().extent);
     setUniform(p, "clipFromLocal", clipFromWorld * view.worldFromLocal * scaleToExtent);
@@ -113,29 +118,64 @@ void VolumeRenderer::setUniforms(const VolumeView& view,
     const core::ValueDomain domain = m_textures->domain();
     setUniform(p, "valueScale", m_textures->valueScale());
     setUniform(p, "valueDomain", glm::vec2(domain.low, domain.high));
+    // A hair below the largest value, so that the texture's rounding of it still counts.
+    setUniform(p, "mipStopValue", m_textures->valueMax() * (1.0f - 1.0f / 65536.0f));
     setUniform(p, "extent", geometry.extent);
     setUniform(p, "dims", geometry.dims);
     setUniform(p, "spacingInMinSpacings", geometry.spacingInMinSpacings);
     setUniform(p, "stepLocal", settings.stepVoxels * geometry.voxelLocal);
     setUniform(p, "stepVoxels", settings.stepVoxels);
     setUniform(p, "gradientStepVoxels", settings.gradientStepVoxels);
-    setUniform(p, "shading", settings.shading ? 1 : 0);
     const core::PhongMaterial& m = settings.phong;
     setUniform(p, "phong", glm::vec4(m.ambient, m.diffuse, m.specular, m.shininess));
-    setUniform(p, "mode", settings.mode == core::RenderMode::MaximumIntensityProjection ? 1 : 0);
-    setUniform(p, "compositing", settings.compositing == core::Compositing::BackToFront ? 1 : 0);
     setUniform(p, "jitter", settings.jitter ? 1 : 0);
-    setUniform(p, "skipping", useSkipping(settings) ? 1 : 0);
     setUniform(p, "occupancyTexture", 3);
     setUniform(p, "brickMaxTexture", 4);
+    setUniform(p, "gradientTexture", 5);
+    setUniform(p, "gradientScale", m_textures->gradientValueRange() / (domain.high - domain.low));
     glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
                  glm::value_ptr(m_textures->brickCount()));
 }
 
+GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
+    const bool mip = settings.mode == core::RenderMode::MaximumIntensityProjection;
+    const bool compute = settings.pipeline == core::Pipeline::Compute;
+    const auto define = [](const char* name, int value) {
+        return "#define " + std::string(name) + " " + std::to_string(value) + "\n";
+    };
+    const std::string defines =
+        define("VOXSCOPE_MODE", mip ? 1 : 0) +
+        define("VOXSCOPE_COMPOSITING",
+               settings.compositing == core::Compositing::BackToFront ? 1 : 0) +
+        define("VOXSCOPE_SHADING", !mip && settings.shading ? 1 : 0) +
+        define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
+        define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
+        define("VOXSCOPE_COMPUTE", compute ? 1 : 0);
+    auto found = m_programs.find(defines);
+    if (found == m_programs.end()) {
+        found = m_programs
+                    .emplace(defines, compute ? buildComputeProgram("volume.comp", defines)
+                                              : buildProgram("volume.vert", "volume.frag", defines))
+                    .first;
+    }
+    return found->second.id();
+}
+
+bool VolumeRenderer::computeAvailable() {
+    return epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_compute_shader");
+}
+
 void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& settings) const {
     const GlStateScope restoreState;
-    glUseProgram(m_program.id());
-    setUniforms(view, settings);
+    if (settings.pipeline == core::Pipeline::Compute) {
+        drawCompute(view, settings);
+    } else {
+        drawFragment(view, settings);
+    }
+    glUseProgram(0);
+}
+
+void VolumeRenderer::bindTextures(const VolumeView& view) const {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, m_textures->volumeTexture());
     glActiveTexture(GL_TEXTURE1);
@@ -146,7 +186,17 @@ void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& se
     glBindTexture(GL_TEXTURE_3D, m_textures->occupancyTexture());
     glActiveTexture(GL_TEXTURE4);
     glBindTexture(GL_TEXTURE_3D, m_textures->brickMaxTexture());
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_3D, m_textures->gradientTexture());
     glActiveTexture(GL_TEXTURE0);
+}
+
+void VolumeRenderer::drawFragment(const VolumeView& view,
+                                  const core::RenderSettings& settings) const {
+    const GLuint program = this->program(settings);
+    glUseProgram(program);
+    setUniforms(program, view, settings);
+    bindTextures(view);
 
     // It is important to choose GL_ONE: the shader's colours are premultiplied by alpha.
     glEnable(GL_BLEND);
@@ -159,7 +209,35 @@ void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& se
     glBindVertexArray(m_boxArray.id());
     glDrawElements(GL_TRIANGLES, GLsizei(kTriangles.size()), GL_UNSIGNED_BYTE, nullptr);
     glBindVertexArray(0);
-    glUseProgram(0);
+}
+
+void VolumeRenderer::drawCompute(const VolumeView& view,
+                                 const core::RenderSettings& settings) const {
+    if (!computeAvailable()) {
+        throw core::InputError(
+            "pipeline compute: expected OpenGL 4.3 compute shaders, found OpenGL " +
+            std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))));
+    }
+    if (view.colourTexture == 0) {
+        throw core::InputError(
+            "pipeline compute: expected a colour texture to write, found a target without one");
+    }
+    const GLuint program = this->program(settings);
+    glUseProgram(program);
+    setUniforms(program, view, settings);
+    bindTextures(view);
+    glBindImageTexture(0, view.colourTexture, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA8);
+
+    GLint group[3] = {1, 1, 1};  // volume.comp's local_size
+    glGetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, group);
+    const glm::ivec4 v = view.viewport;
+    glDispatchCompute(GLuint((v.z + group[0] - 1) / group[0]),
+                      GLuint((v.w + group[1] - 1) / group[1]), 1);
+    // Whatever reads the target next (blits, read-backs, texture fetches, blending) sees the
+    // image stores.
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA8);
 }
 
 }  // namespace voxscope::render

@@ -1,8 +1,10 @@
 #include "render/volume_textures.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "core/gradient_volume.h"
 #include "core/input_error.h"
 
 namespace voxscope::render {
@@ -69,11 +71,39 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
 
     m_bricks.emplace(volume);
     std::vector<float> maxima;
+    m_valueMax = 0.0f;
     for (const core::ValueRange& range : m_bricks->ranges()) {
         maxima.push_back(float(range.max));
+        m_valueMax = std::max(m_valueMax, float(range.max));
     }
     m_brickMax = makeBrickTexture(GL_R32F, GL_RED, GL_FLOAT, m_bricks->brickCount(), maxima.data());
     uploadOccupancy();
+    m_gradients = Texture();
+    m_gradientsPrepared = false;
+}
+
+void VolumeTextures::prepareGradients(const core::Volume& volume) {
+    if (m_gradientsPrepared) {
+        return;
+    }
+    m_gradientsPrepared = true;
+    if (volume.voxelCount() > kMaxGradientVoxels) {
+        return;
+    }
+    const core::GradientVolume gradients(volume);
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_3D, texture.id());
+    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    }
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    const glm::ivec3 dims = gradients.dims();
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, dims.x, dims.y, dims.z, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 gradients.texels().data());
+    m_gradients = std::move(texture);
+    m_gradientValueRange = gradients.valueRange();
 }
 
 void VolumeTextures::setValueDomain(core::ValueDomain domain) {
@@ -83,15 +113,11 @@ void VolumeTextures::setValueDomain(core::ValueDomain domain) {
 
 void VolumeTextures::uploadOccupancy() {
     const std::vector<std::uint8_t> occupied = m_bricks->occupancy(m_function, m_domain);
-    std::vector<std::uint8_t> texels(occupied.size());
-    std::size_t empty = 0;
-    for (std::size_t i = 0; i < occupied.size(); ++i) {
-        texels[i] = occupied[i] ? 255 : 0;  // R8 reads back as 1.0 or 0.0
-        empty += occupied[i] ? 0 : 1;
-    }
+    const std::size_t empty = std::size_t(std::count(occupied.begin(), occupied.end(), 0));
     m_emptyFraction = float(empty) / float(occupied.size());
-    m_occupancy =
-        makeBrickTexture(GL_R8, GL_RED, GL_UNSIGNED_BYTE, m_bricks->brickCount(), texels.data());
+    const std::vector<std::uint8_t> distances = m_bricks->emptyDistance(occupied);
+    m_occupancy = makeBrickTexture(GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                                   m_bricks->brickCount(), distances.data());
 }
 
 void VolumeTextures::setTransferFunction(const core::TransferFunction& transferFunction) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "core/brick_grid.h"
@@ -29,13 +30,27 @@ public:
 
     GLuint volumeTexture() const { return m_volume.id(); }
     GLuint transferTexture() const { return m_transfer.id(); }
-    /// Per brick (core::BrickGrid): R8, 1 where the transfer function can show something.
+    /// Per brick (core::BrickGrid): R8UI, 0 where the transfer function can show something,
+    /// else the Chebyshev distance to the nearest such brick (BrickGrid::emptyDistance).
     GLuint occupancyTexture() const { return m_occupancy.id(); }
     /// Per brick: R32F, the largest raw value a sample in it can read (for MIP).
     GLuint brickMaxTexture() const { return m_brickMax.id(); }
     glm::ivec3 brickCount() const { return m_bricks->brickCount(); }
+    /// Builds and uploads the precomputed gradients of the volume last given to setVolume
+    /// (which it must be), once per volume: 4 bytes a voxel, so only when a render reads them
+    /// (core::readsPrecomputedGradients). Nothing for volumes of more than kMaxGradientVoxels.
+    void prepareGradients(const core::Volume& volume);
+    /// RGBA8 per voxel, core::GradientVolume's encoding; 0 until prepareGradients, or where the
+    /// volume is too large (shading then computes gradients on the fly).
+    GLuint gradientTexture() const { return m_gradients.id(); }
+    /// The value range the gradient texels' lengths are fractions of.
+    float gradientValueRange() const { return m_gradientValueRange; }
+    /// 4 bytes each: 1 GiB of gradients at most.
+    static constexpr std::uint64_t kMaxGradientVoxels = std::uint64_t(1) << 28;
     /// The share of bricks the current transfer function makes fully transparent.
     float emptyBrickFraction() const { return m_emptyFraction; }
+    /// The largest raw value in the volume: no sample can read more.
+    float valueMax() const { return m_valueMax; }
     const core::VolumeGeometry& geometry() const { return m_geometry; }
     float valueScale() const { return m_valueScale; }
     core::ValueDomain domain() const { return m_domain; }
@@ -43,12 +58,15 @@ public:
 private:
     void uploadOccupancy();
 
-    Texture m_volume, m_transfer, m_occupancy, m_brickMax;
+    Texture m_volume, m_transfer, m_occupancy, m_brickMax, m_gradients;
+    float m_gradientValueRange = 1.0f;
+    bool m_gradientsPrepared = false;  // for the current volume
     std::optional<core::BrickGrid> m_bricks;
     core::TransferFunction m_function;
     float m_emptyFraction = 0.0f;
     core::VolumeGeometry m_geometry;
     float m_valueScale = 255.0f;
+    float m_valueMax = 0.0f;
     core::ValueDomain m_domain;
 };
 

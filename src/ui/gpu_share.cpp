@@ -45,6 +45,9 @@ QString GpuShare::update(const SceneDocument& document) {
             state->error = QString::fromStdString(e.what());
         }
     }
+    if (loaded.volume && core::readsPrecomputedGradients(document.renderSettings())) {
+        state->textures.prepareGradients(*loaded.volume);  // once per volume
+    }
     if (state->transferVersion != document.transferVersion()) {
         state->transferVersion = document.transferVersion();
         state->textures.setTransferFunction(document.transferFunction());

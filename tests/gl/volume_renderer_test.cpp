@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/cpu_ray_marcher.h"
 #include "core/phantom.h"
 #include "core/raw_loader.h"
+#include "core/transfer_function_io.h"
 #include "image_compare.h"
 #include "render/headless_volume_renderer.h"
 #include "test_volumes.h"
@@ -281,6 +283,50 @@ TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
         }
     }
 }
+
+struct RealSkippingCase {
+    const char* volume;
+    const char* transferFunction;  // relative to the source tree
+};
+
+class SkippingOnRealData : public testing::TestWithParam<RealSkippingCase> {};
+
+TEST_P(SkippingOnRealData, LeavesThePictureExactlyTheSame) {
+    // Designed transfer functions that leave most bricks empty, so the leaps are long ones
+    // (out of whole cubes of empty bricks) as well as single bricks.
+    const RealSkippingCase& c = GetParam();
+    const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / c.volume;
+    if (!std::filesystem::exists(path)) {
+        GTEST_SKIP() << "real data not found at " << path;
+    }
+    const Volume volume = core::loadRaw(path);
+    const TransferFunction function =
+        core::readTransferFunction(std::filesystem::path(VOXSCOPE_SOURCE_DIR) / c.transferFunction)
+            .function;
+    RenderSettings frontToBack, backToFront, mip;
+    backToFront.compositing = core::Compositing::BackToFront;
+    mip.mode = core::RenderMode::MaximumIntensityProjection;
+    for (RenderSettings settings : {frontToBack, backToFront, mip}) {
+        core::OrbitCamera camera;
+        camera.azimuthDeg = 57.0f;
+        settings.emptySpaceSkipping = false;
+        const Image plain = renderGpu(volume, function, camera, settings, 80, 80);
+        settings.emptySpaceSkipping = true;
+        const Image skipping = renderGpu(volume, function, camera, settings, 80, 80);
+        EXPECT_EQ(maxByteDifference(plain, skipping), 0)
+            << c.volume << ": images in "
+            << writeComparison(std::string("skipping-") + c.volume, skipping, plain);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, SkippingOnRealData,
+                         testing::Values(RealSkippingCase{"cthead16.raw", "results/cthead16.json"},
+                                         RealSkippingCase{"lobster.raw", "results/lobster.json"},
+                                         RealSkippingCase{"foot.raw", "bench/compare/ramp25.json"}),
+                         [](const testing::TestParamInfo<RealSkippingCase>& param) {
+                             std::string name = param.param.volume;
+                             return name.substr(0, name.find('.'));
+                         });
 
 // A depth texture of the target's size holding one window depth everywhere.
 Texture constantDepthTexture(int width, int height, float depth) {

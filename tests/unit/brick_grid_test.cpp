@@ -69,6 +69,57 @@ std::vector<RenderSettings> allModes() {
     return {frontToBack, backToFront, mip, jittered};
 }
 
+// The Chebyshev distance from each brick to the nearest occupied one, by brute force.
+std::vector<std::uint8_t> bruteForceDistance(const BrickGrid& grid,
+                                             const std::vector<std::uint8_t>& occupied) {
+    const glm::ivec3 n = grid.brickCount();
+    std::vector<std::uint8_t> distance(occupied.size());
+    for (int z = 0; z < n.z; ++z) {
+        for (int y = 0; y < n.y; ++y) {
+            for (int x = 0; x < n.x; ++x) {
+                int nearest = BrickGrid::kMaxEmptyDistance;
+                for (int oz = 0; oz < n.z; ++oz) {
+                    for (int oy = 0; oy < n.y; ++oy) {
+                        for (int ox = 0; ox < n.x; ++ox) {
+                            if (occupied[grid.index({ox, oy, oz})]) {
+                                const glm::ivec3 d = glm::abs(glm::ivec3(ox - x, oy - y, oz - z));
+                                nearest = std::min(nearest, std::max({d.x, d.y, d.z}));
+                            }
+                        }
+                    }
+                }
+                distance[grid.index({x, y, z})] = std::uint8_t(nearest);
+            }
+        }
+    }
+    return distance;
+}
+
+TEST(BrickGrid, EmptyDistanceIsTheChebyshevDistanceToTheNearestOccupiedBrick) {
+    const BrickGrid grid(constantVolume({7 * 8, 5 * 8, 6 * 8}, 0));  // 7 x 5 x 6 bricks
+    // One occupied brick: distances grow by one per ring of bricks around it.
+    std::vector<std::uint8_t> occupied(grid.ranges().size(), 0);
+    occupied[grid.index({2, 1, 3})] = 1;
+    const std::vector<std::uint8_t> distance = grid.emptyDistance(occupied);
+    EXPECT_EQ(distance[grid.index({2, 1, 3})], 0);
+    EXPECT_EQ(distance[grid.index({3, 2, 4})], 1);  // a corner neighbour
+    EXPECT_EQ(distance[grid.index({6, 1, 3})], 4);
+    EXPECT_EQ(distance[grid.index({6, 4, 0})], 4);  // max(4, 3, 3)
+    EXPECT_EQ(distance, bruteForceDistance(grid, occupied));
+
+    // A scattered pattern, against brute force.
+    for (std::size_t i = 0; i < occupied.size(); ++i) {
+        occupied[i] = (i * 2654435761u) % 23 == 0 ? 1 : 0;
+    }
+    EXPECT_EQ(grid.emptyDistance(occupied), bruteForceDistance(grid, occupied));
+
+    // Nothing occupied: every brick may leap as far as the cap allows.
+    std::fill(occupied.begin(), occupied.end(), 0);
+    for (const std::uint8_t d : grid.emptyDistance(occupied)) {
+        EXPECT_EQ(d, BrickGrid::kMaxEmptyDistance);
+    }
+}
+
 TEST(EmptySpaceSkipping, ThinStructuresAtBrickBordersStayExactlyTheSame) {
     // The planes at brick borders, plus a thin rod along y at a brick corner.
     Volume volume = voxscope::test::thinPlanesVolume({40, 40, 40});
