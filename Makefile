@@ -10,7 +10,7 @@ SOURCES = $(shell git ls-files --cached --others --exclude-standard '*.cpp' '*.h
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build run test sanitize bench fuzz format format-check clean
+.PHONY: all deps build run test sanitize bench bench-compare fuzz format format-check clean
 
 all: build
 
@@ -56,6 +56,22 @@ fuzz: deps
 
 bench: build
 	$(BUILD_DIR)/bench/voxscope_core_bench --benchmark_counters_tabular=true
+
+# Voxscope against VTK 9.1's GPU and CPU ray casters doing the same work (scripts/bench_compare.py):
+# one table of ms per frame, results.json and side-by-side first frames in $(BUILD_DIR)/bench-compare.
+# About 2.5 minutes on a quiet 2-core machine with FRAMES=5; not part of CI. Example:
+#   make bench-compare DATASETS=foot MODES=dvr FRAMES=10 VOXSCOPE_ARGS="--pipeline compute"
+FRAMES ?= 5
+GPU_SHADED_FRAMES ?= 0
+DATASETS ?= foot,bonsai,cthead16,pancreas16
+MODES ?= mip,dvr,dvr-shaded
+VOXSCOPE_ARGS ?=
+
+bench-compare: build
+	@bash scripts/deps.sh bench
+	/usr/bin/python3 scripts/bench_compare.py --voxscope $(BUILD_DIR)/voxscope \
+	    --out $(BUILD_DIR)/bench-compare --frames $(FRAMES) --gpu-shaded-frames $(GPU_SHADED_FRAMES) \
+	    --datasets $(DATASETS) --modes $(MODES) --voxscope-args="$(VOXSCOPE_ARGS)"
 
 format: deps
 	clang-format -i $(SOURCES)

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Makes sure every Debian package Voxscope builds, tests and runs with is installed.
+# `deps.sh bench` checks only the extra packages of `make bench-compare` (VTK 9.1's Python
+# bindings, for scripts/bench_compare.py) instead.
 # As root it installs what is missing with apt-get; otherwise it prints the apt-get line and
 # fails, so that `make` stops before a confusing compiler or CMake error.
 set -euo pipefail
@@ -15,6 +17,9 @@ packages=(
     # a display server for the GUI tests on headless machines
     xvfb xauth
 )
+if [[ ${1:-} == bench ]]; then
+    packages=(python3-vtk9)
+fi
 
 missing=()
 for package in "${packages[@]}"; do
