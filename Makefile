@@ -33,13 +33,14 @@ run: build
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
-# The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer; any report fails.
+# Every test (unit, GL on llvmpipe, the widget tests and the 60 s monkey) under
+# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer; any report fails.
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="-O1" \
 	    -DVOXSCOPE_SANITIZE=ON -DVOXSCOPE_WERROR=ON -DVOXSCOPE_BUILD_BENCH=OFF
-	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target voxscope_unit_tests voxscope
+	cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	    ctest --test-dir $(SANITIZE_DIR) -L unit --output-on-failure -j$(JOBS)
+	    ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 # Each libFuzzer target for FUZZ_SECONDS, from its seed corpus in fuzz/corpus (new inputs it
 # finds go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*).

@@ -71,6 +71,7 @@ set_tests_properties(cli.executable PROPERTIES LABELS unit)
 # Widget tests on the real main window. They need a display: xvfb-run starts a private X
 # server for the run (-a picks a free display number).
 add_executable(voxscope_ui_tests
+    ui/broken_gl_ui_test.cpp
     ui/downsample_ui_test.cpp
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
@@ -84,6 +85,7 @@ target_link_libraries(voxscope_ui_tests PRIVATE voxscope_ui Qt6::Test GTest::gte
 target_compile_definitions(voxscope_ui_tests PRIVATE
     VOXSCOPE_BINARY="$<TARGET_FILE:voxscope>"
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_ui_tests)
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -31,5 +31,5 @@ add_library(voxscope_render
     ${embedded_shaders}
 )
 target_include_directories(voxscope_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(voxscope_render PUBLIC voxscope_core PkgConfig::EPOXY)
+target_link_libraries(voxscope_render PUBLIC voxscope_core PkgConfig::EPOXY PRIVATE ${CMAKE_DL_LIBS})
 voxscope_warnings(voxscope_render)

@@ -1,9 +1,12 @@
 #include "render/headless_context.h"
 
+#include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <link.h>
 
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "core/input_error.h"
@@ -80,6 +83,21 @@ EGLContext makeCurrentContext(EGLDisplay display) {
 
 }  // namespace
 
+void keepGlDriverLoaded() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            const char* name = info->dlpi_name;
+            for (const char* driver :
+                 {"_dri.so", "libGLX_mesa", "libEGL_mesa", "libgallium", "libglapi", "libLLVM"}) {
+                if (name && std::strstr(name, driver)) {
+                    dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // no new load
+                }
+            }
+            return 0;
+        },
+        nullptr);
+}
+
 HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {
     struct Candidate {
         const char* name;
@@ -96,6 +114,7 @@ HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {
         const EGLContext context = makeCurrentContext(display);
         if (context != EGL_NO_CONTEXT) {
             *m_state = {display, context, candidate.name};
+            keepGlDriverLoaded();
             return;
         }
         tried += std::string(tried.empty() ? "" : ", ") + candidate.name + " (EGL error 0x" +

@@ -4,12 +4,14 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/input_error.h"
 #include "core/picking.h"
 #include "render/frame.h"
 #include "render/scene_frame.h"
@@ -120,9 +122,38 @@ void ViewportWidget::initializeGL() {
     // the old one while it is still current.
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::releaseGl,
             Qt::UniqueConnection);
-    m_renderer = std::make_unique<render::SceneRenderer>();
-    m_volumeRenderer = std::make_unique<render::VolumeRenderer>(m_gpuShare.acquire());
-    m_frame = std::make_unique<render::SceneFrame>();
+    // A context below OpenGL 3.3, or shaders that do not compile, leave the view blank with the
+    // reason in its corner; the rest of the application works on (nothing may throw out of a
+    // Qt event handler).
+    const QSurfaceFormat format = context()->format();
+    if (!context()->isValid() || format.version() < qMakePair(3, 3)) {
+        showDrawError(
+            tr("OpenGL: expected version 3.3 or newer, found %1.%2: this view cannot draw")
+                .arg(format.majorVersion())
+                .arg(format.minorVersion()));
+        return;
+    }
+    try {
+        m_renderer = std::make_unique<render::SceneRenderer>();
+        m_volumeRenderer = std::make_unique<render::VolumeRenderer>(m_gpuShare.acquire());
+        m_frame = std::make_unique<render::SceneFrame>();
+    } catch (const core::InputError& e) {
+        m_renderer.reset();
+        m_volumeRenderer.reset();
+        m_frame.reset();
+        showDrawError(QString::fromStdString(e.what()));
+    }
+}
+
+QString ViewportWidget::labelText() const { return m_label->text(); }
+
+void ViewportWidget::showDrawError(const QString& message) {
+    m_drawError = message;
+    m_label->setText(message);
+    m_label->setStyleSheet("color: #ffe0e0; background: #6a2020; padding: 6px;");
+    m_label->setWordWrap(true);
+    m_label->setMaximumWidth(std::max(200, width()));
+    m_label->adjustSize();
 }
 
 float ViewportWidget::aspect() const { return float(width()) / float(std::max(height(), 1)); }
@@ -201,7 +232,11 @@ void ViewportWidget::drawVolume() {
     view.worldFromLocal = m_document.scene().worldMatrix(node);
     view.viewport = {0, 0, m_frame->width(), m_frame->height()};
     view.sceneDepthTexture = m_frame->depthTexture();
-    m_volumeRenderer->draw(view, m_document.renderSettings());
+    try {
+        m_volumeRenderer->draw(view, m_document.renderSettings());
+    } catch (const core::InputError& e) {
+        m_label->setText(QString::fromStdString(e.what()));  // the scene still draws
+    }
 }
 
 std::optional<glm::vec3> ViewportWidget::onViewPlane(QPointF position, glm::vec3 point) const {

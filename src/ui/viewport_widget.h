@@ -62,6 +62,10 @@ public:
     /// The frame time (ms) interactive frames aim at: slower full frames drop to the
     /// resolution that should meet it, down to a quarter per side.
     void setSmoothFrameMs(double milliseconds) { m_smoothFrameMs = milliseconds; }
+    /// Why this view cannot draw (no OpenGL 3.3, shaders that do not compile), or empty.
+    QString drawError() const { return m_drawError; }
+    /// The text in the view's corner: its title, or what went wrong.
+    QString labelText() const;
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
@@ -98,6 +102,8 @@ private:
     std::optional<glm::vec3> onViewPlane(QPointF position, glm::vec3 point) const;
 
     void drawVolume();
+    /// Shows why this view cannot draw, in place of its title.
+    void showDrawError(const QString& message);
     float interactiveScale() const;
 
     SceneDocument& m_document;
@@ -108,6 +114,7 @@ private:
     std::unique_ptr<render::VolumeRenderer> m_volumeRenderer;
     std::unique_ptr<render::SceneFrame> m_frame;
     QLabel* m_label;
+    QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;
     std::optional<QPointF> m_cameraDragFrom;
     QTimer m_settle;  // fires when an interaction has paused
