@@ -18,6 +18,9 @@ namespace voxscope::core {
 /// does the same (sample()), then both decode with decodeGradient().
 class GradientVolume {
 public:
+    /// 4 bytes each: volumes with more voxels get no precomputed gradients (1 GiB at most).
+    static constexpr std::uint64_t kMaxVoxels = std::uint64_t(1) << 28;
+
     explicit GradientVolume(const Volume& volume);
 
     glm::ivec3 dims() const { return m_dims; }

@@ -1,6 +1,7 @@
 #include "render/volume_textures.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,15 +83,20 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
     m_gradientsPrepared = false;
 }
 
-void VolumeTextures::prepareGradients(const core::Volume& volume) {
+void VolumeTextures::prepareGradients(const core::Volume& volume,
+                                      const core::GradientVolume* precomputed) {
     if (m_gradientsPrepared) {
         return;
     }
     m_gradientsPrepared = true;
-    if (volume.voxelCount() > kMaxGradientVoxels) {
+    if (volume.voxelCount() > core::GradientVolume::kMaxVoxels) {
         return;
     }
-    const core::GradientVolume gradients(volume);
+    std::optional<core::GradientVolume> made;
+    if (!precomputed) {
+        made.emplace(volume);
+    }
+    const core::GradientVolume& gradients = precomputed ? *precomputed : *made;
     Texture texture = createTexture();
     glBindTexture(GL_TEXTURE_3D, texture.id());
     for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {

@@ -10,6 +10,10 @@
 #include "core/volume_geometry.h"
 #include "render/gl_object.h"
 
+namespace voxscope::core {
+class GradientVolume;
+}
+
 namespace voxscope::render {
 
 /// The GPU copy of a volume and its transfer function: a 3D texture (R8 or R16, linear, clamp
@@ -36,17 +40,18 @@ public:
     /// Per brick: R32F, the largest raw value a sample in it can read (for MIP).
     GLuint brickMaxTexture() const { return m_brickMax.id(); }
     glm::ivec3 brickCount() const { return m_bricks->brickCount(); }
-    /// Builds and uploads the precomputed gradients of the volume last given to setVolume
-    /// (which it must be), once per volume: 4 bytes a voxel, so only when a render reads them
-    /// (core::readsPrecomputedGradients). Nothing for volumes of more than kMaxGradientVoxels.
-    void prepareGradients(const core::Volume& volume);
+    /// Uploads the precomputed gradients of the volume last given to setVolume (which it must
+    /// be), once per volume: 4 bytes a voxel, so only when a render reads them
+    /// (core::readsPrecomputedGradients). `precomputed`: the gradients made already (by the
+    /// loader's thread), or null to make them here. Nothing for volumes of more than
+    /// core::GradientVolume::kMaxVoxels.
+    void prepareGradients(const core::Volume& volume,
+                          const core::GradientVolume* precomputed = nullptr);
     /// RGBA8 per voxel, core::GradientVolume's encoding; 0 until prepareGradients, or where the
     /// volume is too large (shading then computes gradients on the fly).
     GLuint gradientTexture() const { return m_gradients.id(); }
     /// The value range the gradient texels' lengths are fractions of.
     float gradientValueRange() const { return m_gradientValueRange; }
-    /// 4 bytes each: 1 GiB of gradients at most.
-    static constexpr std::uint64_t kMaxGradientVoxels = std::uint64_t(1) << 28;
     /// The share of bricks the current transfer function makes fully transparent.
     float emptyBrickFraction() const { return m_emptyFraction; }
     /// The largest raw value in the volume: no sample can read more.

@@ -46,7 +46,7 @@ QString GpuShare::update(const SceneDocument& document) {
         }
     }
     if (loaded.volume && core::readsPrecomputedGradients(document.renderSettings())) {
-        state->textures.prepareGradients(*loaded.volume);  // once per volume
+        state->textures.prepareGradients(*loaded.volume, loaded.gradients.get());  // once
     }
     if (state->transferVersion != document.transferVersion()) {
         state->transferVersion = document.transferVersion();

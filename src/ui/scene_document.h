@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 #include <memory>
 
+#include "core/gradient_volume.h"
 #include "core/histogram.h"
 #include "core/render_settings.h"
 #include "core/scene.h"
@@ -19,6 +20,9 @@ namespace voxscope::ui {
 struct LoadedVolume {
     std::shared_ptr<const core::Volume> volume;
     core::Histogram histogram;
+    /// Made on the loader's thread so that the first shaded frame does not stall the window
+    /// (a few hundred ms for 256^3); null for volumes too large for them, or not made.
+    std::shared_ptr<const core::GradientVolume> gradients;
     QString source;  // the file's path, or phantom:NAME[:N]
     /// A copy the GPU can hold (ui/volume_fit.h) has the box-filter factors it was made with
     /// and the source's dims; a volume as loaded has factors (1, 1, 1).

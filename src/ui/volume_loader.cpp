@@ -56,6 +56,9 @@ void VolumeLoader::run(QString source) {
                                     });
         LoadedVolume loaded;
         loaded.histogram = core::computeHistogram(volume, core::defaultValueDomain(volume));
+        if (volume.voxelCount() <= core::GradientVolume::kMaxVoxels) {
+            loaded.gradients = std::make_shared<const core::GradientVolume>(volume);
+        }
         loaded.volume = std::make_shared<const core::Volume>(std::move(volume));
         loaded.source = source;
         m_progress = 1.0;

@@ -74,6 +74,13 @@ protected:
     std::unique_ptr<MainWindow> m_window;
 };
 
+TEST_F(VolumeUiTest, TheLoaderMakesTheGradientsSoTheFirstShadedFrameDoesNotWaitForThem) {
+    openVolume("phantom:marschner-lobb:32");
+    const LoadedVolume& loaded = document().loadedVolume();
+    ASSERT_TRUE(loaded.gradients);
+    EXPECT_EQ(loaded.gradients->dims(), loaded.volume->dims());
+}
+
 TEST_F(VolumeUiTest, EditorIs256By256AndItsTallestBarIsExactlyItsHeight) {
     openVolume("phantom:marschner-lobb:32");
     EXPECT_EQ(editor()->size(), QSize(256, 256));
