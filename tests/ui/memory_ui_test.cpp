@@ -2,6 +2,7 @@
 // opens a volume as Add > Volume does, draws it (so the GPU copy is made), and File > New
 // closes it, 50 times. The resident set size is sampled after each round.
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <QAction>
@@ -84,6 +85,7 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
         ASSERT_FALSE(window.document().loadedVolume().volume) << "round " << round;
         window.viewport(0)->grabFramebuffer();  // the frame that lets go of the GPU copy
         QCoreApplication::processEvents();
+        malloc_trim(0);  // hand back what glibc keeps of freed blocks: less noise, not less leak
         rss.push_back(residentBytes());
     }
     window.close();
@@ -94,13 +96,15 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
         std::printf(" round %d %.1f,", round, rss[round - 1] / kMiB);
     }
     std::printf("\n");
-    // From round 5 (after the allocator, Mesa and Qt have warmed up) to round 50: a leak of
-    // one volume per round would add 45 x 16 MiB = 720 MiB (llvmpipe keeps textures in host
-    // memory, so a leaked GPU copy would show as well; a deliberate leak of the volume made
-    // round 50 710 MiB above round 5). glibc keeps up to two freed volumes in its heap instead
-    // of unmapping them, so the RSS steps up and down by 16 or 32 MiB from round to round. The
-    // margin is four volumes (64 MiB): twice that noise, and a leak of 1.5 MiB a round fails.
-    const double margin = 4.0 * double(volumeBytes);
+    // From round 5 (after the allocator, Mesa and Qt have warmed up) to round 50. Each round
+    // allocates the volume and its precomputed gradients (4 bytes a voxel) on the CPU, and both
+    // again as llvmpipe textures in host memory: 10 volume sizes for 8-bit data, 160 MiB here.
+    // A leak of only the volume per round adds 45 x 16 MiB = 720 MiB (a deliberate one made
+    // round 50 710 MiB above round 5), of the gradients 2.8 GiB. What is freed does not always
+    // leave at once (glibc's heap, Mesa's deferred texture release), so the RSS has stepped up
+    // and down by up to 80 MiB between rounds. The margin is one round's 160 MiB: twice that
+    // noise, and under a quarter of the smallest whole-object leak.
+    const double margin = 10.0 * double(volumeBytes);
     EXPECT_LE(double(rss[kRounds - 1]), double(rss[4]) + margin)
         << "round 5: " << rss[4] / kMiB << " MiB, round 50: " << rss[kRounds - 1] / kMiB << " MiB";
 }
