@@ -32,6 +32,22 @@ Texture makeBrickTexture(GLint internalFormat, GLenum format, GLenum type, glm::
     return texture;
 }
 
+// A voxel-sized 3D texture sampled with trilinear filtering, clamped to the edge like the CPU
+// reference's sampling; rows packed tight.
+Texture makeVoxelTexture(GLint internalFormat, GLenum format, GLenum type, glm::ivec3 dims,
+                         const void* data) {
+    Texture texture = createTexture();
+    glBindTexture(GL_TEXTURE_3D, texture.id());
+    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    }
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd byte counts are packed tight
+    glTexImage3D(GL_TEXTURE_3D, 0, internalFormat, dims.x, dims.y, dims.z, 0, format, type, data);
+    return texture;
+}
+
 }  // namespace
 
 VolumeTextures::VolumeTextures() : m_transfer(createTexture()), m_geometry(placeholderVolume()) {
@@ -55,17 +71,9 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
                                std::to_string(dims.z));
     }
     const bool eightBit = volume.type() == core::VoxelType::UInt8;
-    Texture texture = createTexture();
-    glBindTexture(GL_TEXTURE_3D, texture.id());
-    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    }
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd byte counts are packed tight
-    glTexImage3D(GL_TEXTURE_3D, 0, eightBit ? GL_R8 : GL_R16, dims.x, dims.y, dims.z, 0, GL_RED,
-                 eightBit ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, volume.bytes().data());
-    m_volume = std::move(texture);
+    m_volume = makeVoxelTexture(eightBit ? GL_R8 : GL_R16, GL_RED,
+                                eightBit ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, dims,
+                                volume.bytes().data());
     m_geometry = core::VolumeGeometry(volume);
     m_valueScale = eightBit ? 255.0f : 65535.0f;
     m_domain = core::defaultValueDomain(volume);
@@ -97,18 +105,8 @@ void VolumeTextures::prepareGradients(const core::Volume& volume,
         made.emplace(volume);
     }
     const core::GradientVolume& gradients = precomputed ? *precomputed : *made;
-    Texture texture = createTexture();
-    glBindTexture(GL_TEXTURE_3D, texture.id());
-    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    }
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    const glm::ivec3 dims = gradients.dims();
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, dims.x, dims.y, dims.z, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 gradients.texels().data());
-    m_gradients = std::move(texture);
+    m_gradients = makeVoxelTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, gradients.dims(),
+                                   gradients.texels().data());
     m_gradientValueRange = gradients.valueRange();
 }
 

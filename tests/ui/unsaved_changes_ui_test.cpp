@@ -2,7 +2,6 @@
 // action that would drop unsaved edits (closing the window, File > New, File > Open scene,
 // replacing the volume) asks first.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <QAction>
 #include <QCheckBox>
@@ -12,10 +11,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <fstream>
 
+#include "file_size_limit.h"
 #include "modal_answerer.h"
 #include "ui/main_window.h"
 #include "ui/render_settings_panel.h"
@@ -26,30 +25,8 @@
 namespace voxscope::ui {
 namespace {
 
+using test::FileSizeLimit;
 using test::ModalAnswerer;
-
-// Lowers the largest file this process may write (RLIMIT_FSIZE) while it lives: a write past it
-// fails with EFBIG, as on a full disk. A read-only folder would not do: the tests run as root,
-// which writes into any folder whatever its permissions. SIGXFSZ, which would end the process,
-// is ignored meanwhile.
-class FileSizeLimit {
-public:
-    explicit FileSizeLimit(rlim_t bytes) {
-        getrlimit(RLIMIT_FSIZE, &m_saved);
-        m_previousHandler = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit lowered = m_saved;
-        lowered.rlim_cur = bytes;
-        EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &lowered), 0);
-    }
-    ~FileSizeLimit() {
-        setrlimit(RLIMIT_FSIZE, &m_saved);
-        std::signal(SIGXFSZ, m_previousHandler);
-    }
-
-private:
-    rlimit m_saved{};
-    void (*m_previousHandler)(int) = nullptr;
-};
 
 std::string readFile(const QString& path) {
     std::ifstream in(path.toStdString(), std::ios::binary);

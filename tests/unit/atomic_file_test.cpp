@@ -2,20 +2,20 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 
 #include "core/input_error.h"
+#include "file_size_limit.h"
 #include "test_files.h"
 
 namespace voxscope::core {
 namespace {
 
+using test::FileSizeLimit;
 using test::ScratchDir;
 using testing::HasSubstr;
 
@@ -27,29 +27,6 @@ std::vector<std::string> namesIn(const std::filesystem::path& folder) {
     std::sort(names.begin(), names.end());
     return names;
 }
-
-// Lowers the largest file this process may write (RLIMIT_FSIZE) for its lifetime: writes past
-// it fail with EFBIG, as on a full disk. Unlike a read-only folder this stops root too (the
-// tests run as root in CI), and needs no mount. SIGXFSZ, which would kill the process, is
-// ignored meanwhile.
-class FileSizeLimit {
-public:
-    explicit FileSizeLimit(rlim_t bytes) {
-        getrlimit(RLIMIT_FSIZE, &m_saved);
-        m_previousHandler = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit lowered = m_saved;
-        lowered.rlim_cur = bytes;
-        EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &lowered), 0);
-    }
-    ~FileSizeLimit() {
-        setrlimit(RLIMIT_FSIZE, &m_saved);
-        std::signal(SIGXFSZ, m_previousHandler);
-    }
-
-private:
-    rlimit m_saved{};
-    void (*m_previousHandler)(int) = nullptr;
-};
 
 TEST(AtomicFile, ReplacesTheWholeFileAndKeepsItsPermissions) {
     const ScratchDir dir;
