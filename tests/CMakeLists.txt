@@ -7,6 +7,7 @@ add_executable(voxscope_unit_tests
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
     unit/cli_test.cpp
+    unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
     unit/downsample_test.cpp
     unit/gl_object_test.cpp
@@ -72,9 +73,11 @@ set_tests_properties(cli.executable PROPERTIES LABELS unit)
 # server for the run (-a picks a free display number).
 add_executable(voxscope_ui_tests
     ui/broken_gl_ui_test.cpp
+    ui/cpu_views_ui_test.cpp
     ui/downsample_ui_test.cpp
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
+    ui/scene_volume_ui_test.cpp
     ui/ui_test_main.cpp
     ui/unsaved_changes_ui_test.cpp
     ui/volume_ui_test.cpp
@@ -92,6 +95,18 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME ui.main_window
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>)
 set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300)
+# The views where OpenGL 3.3 is missing: Mesa made to offer 3.0 only, and Qt made to offer no
+# OpenGL at all (a window with a QOpenGLWidget then crashes inside Qt: the views draw on the CPU).
+add_test(NAME ui.opengl_3_0
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>
+        --gtest_filter=OpenGlMissing.*)
+set_tests_properties(ui.opengl_3_0 PROPERTIES LABELS ui TIMEOUT 300
+    ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.0")
+add_test(NAME ui.opengl_none
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>
+        --gtest_filter=OpenGlMissing.*)
+set_tests_properties(ui.opengl_none PROPERTIES LABELS ui TIMEOUT 300
+    ENVIRONMENT "QT_XCB_GL_INTEGRATION=none")
 
 # The monkey: the main window under a fixed-seed random sequence of input for
 # VOXSCOPE_MONKEY_SECONDS (default 60), modal dialogs answered by a timer. Its own executable so
@@ -102,8 +117,19 @@ voxscope_warnings(voxscope_monkey_tests)
 add_test(NAME ui.monkey
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_monkey_tests>)
 set_tests_properties(ui.monkey PROPERTIES LABELS ui TIMEOUT 400)
+# The same for 20 s on a platform without OpenGL, where the views draw on the CPU.
+add_test(NAME ui.monkey_cpu_views
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_monkey_tests>)
+set_tests_properties(ui.monkey_cpu_views PROPERTIES LABELS ui TIMEOUT 300
+    ENVIRONMENT "QT_XCB_GL_INTEGRATION=none;VOXSCOPE_MONKEY_SECONDS=20")
 if(VOXSCOPE_SANITIZE)
     # LeakSanitizer reports in third-party libraries (libdbus), listed and explained there.
     set_tests_properties(ui.main_window ui.monkey PROPERTIES
         ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    set_tests_properties(ui.opengl_3_0 PROPERTIES ENVIRONMENT
+        "MESA_GL_VERSION_OVERRIDE=3.0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    set_tests_properties(ui.monkey_cpu_views PROPERTIES ENVIRONMENT
+        "QT_XCB_GL_INTEGRATION=none;VOXSCOPE_MONKEY_SECONDS=20;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    set_tests_properties(ui.opengl_none PROPERTIES ENVIRONMENT
+        "QT_XCB_GL_INTEGRATION=none;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()

@@ -4,6 +4,7 @@ add_library(voxscope_core
     brick_grid.cpp
     gradient_volume.cpp
     camera.cpp
+    cpu_rasterizer.cpp
     cpu_ray_marcher.cpp
     downsample.cpp
     histogram.cpp

@@ -273,8 +273,21 @@ glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
+// The ray parameter, in local units along `ray`, where the opaque scene's surface lies under
+// pixel (column, row): the world point at its stored depth, as ray_setup.glsl finds it.
+float sceneDepthLimit(const MarchContext& context, const glm::mat4& worldFromClip, const Ray& ray,
+                      const OpaqueLayer& under, int column, int row, int width, int height) {
+    const float depth = under.depth[std::size_t(row) * std::size_t(width) + std::size_t(column)];
+    const glm::vec2 ndc{2.0f * (float(column) + 0.5f) / float(width) - 1.0f,
+                        1.0f - 2.0f * (float(row) + 0.5f) / float(height)};
+    const glm::vec4 world = worldFromClip * glm::vec4(ndc, 2.0f * depth - 1.0f, 1.0f);
+    const glm::vec3 surfaceLocal =
+        glm::vec3(context.localFromWorld * glm::vec4(glm::vec3(world) / world.w, 1.0f));
+    return glm::dot(surfaceLocal - ray.origin, ray.direction);
+}
+
 glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromClip, int column,
-                      int row, int width, int height) {
+                      int row, int width, int height, const OpaqueLayer* under) {
     const Ray worldRay = rayThroughPixel(worldFromClip, column, row, width, height);
     const glm::vec3 origin = glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f));
     const glm::vec3 direction =
@@ -282,6 +295,10 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     const Ray ray{origin, direction};
     glm::vec2 span = intersectBox(ray, context.geometry.extent);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
+    if (under) {
+        span.y = std::min(span.y, sceneDepthLimit(context, worldFromClip, ray, *under, column, row,
+                                                  width, height));
+    }
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {
         const float offset = context.settings.jitter ? jitterFraction(column, row) : 0.5f;
@@ -289,7 +306,9 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
                      ? marchMip(context, ray, span, offset)
                      : marchDvr(context, ray, span, offset);
     }
-    const glm::vec3 rgb = glm::vec3(volume) + (1.0f - volume.a) * context.settings.background;
+    const glm::vec3 behind =
+        under ? glm::vec3(under->colour.at(column, row)) : context.settings.background;
+    const glm::vec3 rgb = glm::vec3(volume) + (1.0f - volume.a) * behind;
     return {rgb, volume.a};
 }
 
@@ -308,6 +327,14 @@ float jitterFraction(unsigned column, unsigned row) {
 
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads) {
+    const float aspect = float(width) / float(height);
+    return renderCpu(scene, camera.viewMatrix(), camera.projectionMatrix(aspect), settings, width,
+                     height, threads);
+}
+
+Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
+                const RenderSettings& settings, int width, int height, int threads,
+                const OpaqueLayer* under) {
     std::optional<GradientVolume> ownGradients;
     if (readsPrecomputedGradients(settings) && !scene.gradients) {
         ownGradients.emplace(scene.volume);
@@ -315,22 +342,23 @@ Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const Rende
     VolumeScene withGradients = scene;
     withGradients.gradients = ownGradients ? &*ownGradients : scene.gradients;
     const MarchContext context = makeContext(withGradients, settings);
-    const float aspect = float(width) / float(height);
-    const glm::mat4 worldFromClip =
-        glm::inverse(camera.projectionMatrix(aspect) * camera.viewMatrix());
+    const glm::mat4 worldFromClip = glm::inverse(projection * view);
     Image image(width, height);
     const int workers =
         threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
-    std::vector<std::jthread> pool;
-    for (int worker = 0; worker < workers; ++worker) {
-        pool.emplace_back([&, worker] {
-            for (int row = worker; row < height; row += workers) {
-                for (int column = 0; column < width; ++column) {
-                    image.at(column, row) =
-                        renderPixel(context, worldFromClip, column, row, width, height);
+    {
+        // The threads join at the end of this block, before the image is returned.
+        std::vector<std::jthread> pool;
+        for (int worker = 0; worker < workers; ++worker) {
+            pool.emplace_back([&, worker] {
+                for (int row = worker; row < height; row += workers) {
+                    for (int column = 0; column < width; ++column) {
+                        image.at(column, row) =
+                            renderPixel(context, worldFromClip, column, row, width, height, under);
+                    }
                 }
-            }
-        });
+            });
+        }
     }
     return image;
 }

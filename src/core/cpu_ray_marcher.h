@@ -1,6 +1,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <vector>
 
 #include "core/camera.h"
 #include "core/image.h"
@@ -38,6 +39,21 @@ struct VolumeScene {
 /// Rows are shared out over `threads` threads (0: one per hardware thread).
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads = 0);
+
+/// The opaque scene a volume is drawn into: its colours, and its window depth per pixel in
+/// [0, 1] as OpenGL stores it (1 where nothing was drawn), both width x height, row 0 at the
+/// top. Rays end where the scene's surfaces lie, and the volume is composited over its colours.
+struct OpaqueLayer {
+    const Image& colour;
+    const std::vector<float>& depth;
+};
+
+/// The same for any camera given as view and projection matrices (OpenGL clip space), and,
+/// when `under` is given, into that opaque scene instead of over settings.background, as the
+/// GPU path does with the scene's depth texture.
+Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
+                const RenderSettings& settings, int width, int height, int threads = 0,
+                const OpaqueLayer* under = nullptr);
 
 /// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
 /// fixed integer hash, so jittered images are reproducible and the GPU can use the same one.

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "core/raw_loader.h"
 
 namespace voxscope::core {
 
@@ -20,9 +21,14 @@ std::uint64_t byteCountOf(glm::ivec3 dims, VoxelType type) {
 // its y and z fall in, and a finished output row is divided by its block sizes.
 template <class Voxel>
 void boxFilter(std::span<const Voxel> in, glm::ivec3 inDims, glm::ivec3 factors,
-               std::span<Voxel> out, glm::ivec3 outDims) {
+               std::span<Voxel> out, glm::ivec3 outDims, const DownsampleProgress& progress) {
     std::vector<std::uint64_t> sums(std::size_t(outDims.x));
     for (int oz = 0; oz < outDims.z; ++oz) {
+        // Asked once a slice of the copy: often enough for a Cancel to be heard at once (a slice
+        // reads factors.z slices of the source), rare enough to cost nothing.
+        if (progress && !progress(double(oz) / outDims.z)) {
+            throw LoadCancelled();
+        }
         const int z0 = oz * factors.z, z1 = std::min(z0 + factors.z, inDims.z);
         for (int oy = 0; oy < outDims.y; ++oy) {
             const int y0 = oy * factors.y, y1 = std::min(y0 + factors.y, inDims.y);
@@ -48,6 +54,9 @@ void boxFilter(std::span<const Voxel> in, glm::ivec3 inDims, glm::ivec3 factors,
                 outRow[ox] = Voxel((sums[std::size_t(ox)] + count / 2) / count);
             }
         }
+    }
+    if (progress) {
+        progress(1.0);  // done: a false now has nothing left to stop
     }
 }
 
@@ -86,16 +95,16 @@ glm::ivec3 downsampleFactorsToFit(glm::ivec3 dims, VoxelType type, const Texture
     return factors;
 }
 
-Volume downsample(const Volume& volume, glm::ivec3 factors) {
+Volume downsample(const Volume& volume, glm::ivec3 factors, const DownsampleProgress& progress) {
     VOXSCOPE_CHECK(factors.x >= 1 && factors.y >= 1 && factors.z >= 1);
     const glm::ivec3 inDims = volume.dims();
     const glm::ivec3 outDims = downsampledDims(inDims, factors);
     const glm::vec3 spacing = volume.spacing() * glm::vec3(inDims) / glm::vec3(outDims);
     Volume copy(outDims, spacing, volume.type());
     if (volume.type() == VoxelType::UInt8) {
-        boxFilter(volume.voxels8(), inDims, factors, copy.voxels8(), outDims);
+        boxFilter(volume.voxels8(), inDims, factors, copy.voxels8(), outDims, progress);
     } else {
-        boxFilter(volume.voxels16(), inDims, factors, copy.voxels16(), outDims);
+        boxFilter(volume.voxels16(), inDims, factors, copy.voxels16(), outDims, progress);
     }
     copy.updateValueRange();
     return copy;

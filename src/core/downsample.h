@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
@@ -36,7 +37,12 @@ glm::ivec3 downsampleFactorsToFit(glm::ivec3 dims, VoxelType type, const Texture
 /// covers (a partial block at a far edge averages the voxels it has). Same voxel type. The
 /// spacing grows by dims / downsampledDims per axis, so the physical extent (dims x spacing)
 /// and with it the box in the scene stay the same. Preconditions: every factor >= 1.
-Volume downsample(const Volume& volume, glm::ivec3 factors);
+/// progress, when given, is called before each z-slice of the copy with the fraction done so
+/// far (0 first), and with 1 at the end; when it returns false before a slice the work stops
+/// and LoadCancelled (core/raw_loader.h) is thrown, as from a cancelled load.
+using DownsampleProgress = std::function<bool(double fraction)>;
+Volume downsample(const Volume& volume, glm::ivec3 factors,
+                  const DownsampleProgress& progress = {});
 
 /// "2x" when every axis has the same factor, else "2x2x1".
 std::string formatFactors(glm::ivec3 factors);

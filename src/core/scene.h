@@ -28,6 +28,9 @@ struct Material {
     bool operator==(const Material&) const = default;
 };
 
+/// The colour of the selection outline, in every renderer.
+inline constexpr glm::vec3 kSelectionColour{1.0f, 0.55f, 0.1f};
+
 using NodeId = std::uint32_t;
 inline constexpr NodeId kNoNode = 0;
 

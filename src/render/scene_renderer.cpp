@@ -89,7 +89,7 @@ void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& world
     glUniformMatrix3fv(location(p, "normalViewFromLocal"), 1, GL_FALSE,
                        glm::value_ptr(normalViewFromLocal));
     const core::Material& m = node.material;
-    const glm::vec3 colour = outline ? kSelectionColour : m.colour;
+    const glm::vec3 colour = outline ? core::kSelectionColour : m.colour;
     glUniform3fv(location(p, "colour"), 1, glm::value_ptr(colour));
     glUniform4f(location(p, "phong"), m.ambient, m.diffuse, m.specular, m.shininess);
     glUniform1i(location(p, "flatColour"), outline ? 1 : 0);

@@ -17,9 +17,6 @@ class SceneRenderer {
 public:
     SceneRenderer();
 
-    /// The colour of the selection outline.
-    static constexpr glm::vec3 kSelectionColour{1.0f, 0.55f, 0.1f};
-
     void draw(const core::Scene& scene, const glm::mat4& view, const glm::mat4& projection,
               bool orthographic, core::NodeId selected) const;
 

@@ -2,8 +2,12 @@
 set(CMAKE_AUTOMOC ON)
 add_library(voxscope_ui
     application.cpp
+    cpu_frame_drawer.cpp
+    cpu_share.cpp
+    gl_view_canvas.cpp
     gpu_share.cpp
     main_window.cpp
+    opengl_support.cpp
     outliner_panel.cpp
     properties_panel.cpp
     render_settings_panel.cpp

@@ -46,13 +46,28 @@ int runApplication(int argc, char** argv) {
         "screenshot", "Save a picture of the window once it has drawn, then quit.", "OUT.png");
     const QCommandLineOption tfOption("tf", "Start with this transfer function (ParaView preset).",
                                       "FILE.json");
+    const QCommandLineOption rendererOption(
+        "renderer",
+        "How the views draw: gpu (OpenGL 3.3, the default; the CPU where it is missing) or cpu.",
+        "gpu|cpu", "gpu");
     parser.addOption(sceneOption);
     parser.addOption(screenshotOption);
     parser.addOption(tfOption);
+    parser.addOption(rendererOption);
     parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
+    const QString renderer = parser.value(rendererOption);
+    if (renderer != "gpu" && renderer != "cpu") {
+        std::fprintf(stderr, "voxscope: --renderer: expected gpu or cpu, found '%s'\n",
+                     qPrintable(renderer));
+        return 1;
+    }
 
-    MainWindow window;
+    MainWindow window(renderer == "cpu" ? MainWindow::ViewDrawing::Cpu
+                                        : MainWindow::ViewDrawing::Automatic);
+    // A screenshot run has nobody to answer a question or close a message box: either would
+    // wait forever. A volume too large for the GPU is shown downsampled, and said so on stderr.
+    window.setUnattended(parser.isSet(screenshotOption));
     window.show();
     bool ok = true;
     if (parser.isSet(sceneOption)) {
@@ -85,6 +100,10 @@ int runApplication(int argc, char** argv) {
             QObject::connect(window.volumeLoader(), &VolumeLoader::finished, &window,
                              takeScreenshot);
             QObject::connect(window.volumeLoader(), &VolumeLoader::failed, &window,
+                             [&] { ok = false; });
+            // Nobody cancels here: a cancelled load is one of which not even a downsampled
+            // copy fits this GPU, so the picture lacks the volume asked for.
+            QObject::connect(window.volumeLoader(), &VolumeLoader::cancelled, &window,
                              [&] { ok = false; });
         } else {
             takeScreenshot();

@@ -20,10 +20,12 @@
 #include <QTimer>
 #include <QToolBar>
 #include <algorithm>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <limits>
 
 #include "core/input_error.h"
+#include "ui/opengl_support.h"
 #include "ui/outliner_panel.h"
 #include "ui/properties_panel.h"
 #include "ui/render_settings_panel.h"
@@ -58,17 +60,18 @@ const QString kMouseHint = QObject::tr(
 
 }  // namespace
 
-MainWindow::MainWindow() : m_document(new SceneDocument(this)), m_loader(new VolumeLoader(this)) {
+MainWindow::MainWindow(ViewDrawing drawing)
+    : m_document(new SceneDocument(this)), m_loader(new VolumeLoader(this)) {
     setAcceptDrops(true);
+    connect(m_loader, &VolumeLoader::tooLarge, this, &MainWindow::volumeTooLarge);
     connect(m_loader, &VolumeLoader::loaded, this, &MainWindow::volumeLoaded);
-    connect(m_loader, &VolumeLoader::failed, this, [this](const QString& message) {
-        QMessageBox::warning(this, tr("Cannot open volume"), message);
-    });
+    connect(m_loader, &VolumeLoader::failed, this, &MainWindow::volumeFailed);
     connect(m_loader, &VolumeLoader::finished, this, [this] {
         m_startupLoad = false;
+        m_loadScene.clear();
         closeProgress();
     });
-    buildViewports();
+    buildViewports(drawing);
     buildDocks();
     buildMenus();
     m_frameTime = new QLabel;
@@ -99,7 +102,10 @@ MainWindow::MainWindow() : m_document(new SceneDocument(this)), m_loader(new Vol
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::buildViewports() {
+void MainWindow::buildViewports(ViewDrawing drawing) {
+    // Why the views draw on the CPU, or empty when they draw with OpenGL.
+    const QString cpuReason =
+        drawing == ViewDrawing::Cpu ? tr("chosen with --renderer cpu") : probeOpenGl().reason;
     auto* grid = new QWidget;
     auto* layout = new QGridLayout(grid);
     layout->setContentsMargins(2, 2, 2, 2);
@@ -107,13 +113,20 @@ void MainWindow::buildViewports() {
     const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
                                     core::ViewKind::Front, core::ViewKind::Side};
     for (int i = 0; i < 4; ++i) {
-        m_viewports[i] = new ViewportWidget(*m_document, m_gpuShare, kinds[i]);
+        m_viewports[i] =
+            new ViewportWidget(*m_document, m_gpuShare, m_cpuShare, kinds[i], cpuReason);
         layout->addWidget(m_viewports[i], i / 2, i % 2);
         connect(m_viewports[i], &ViewportWidget::frameTimed, this,
                 [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
     }
     m_viewports[0]->setFocus();
     setCentralWidget(grid);
+    if (!cpuReason.isEmpty()) {
+        auto* note = new QLabel(tr("Views drawn on the CPU (%1)").arg(cpuReason));
+        note->setObjectName("cpuViewsLabel");
+        note->setStyleSheet("color: #b35c00;");
+        statusBar()->addPermanentWidget(note);
+    }
 }
 
 void MainWindow::buildDocks() {
@@ -281,7 +294,7 @@ void MainWindow::frameSelection() {
     const auto [centre, radius] = boundingSphere(m_document->scene(), id);
     for (ViewportWidget* viewport : m_viewports) {
         viewport->camera().frame(centre, radius);
-        viewport->update();
+        viewport->redraw();
     }
 }
 
@@ -303,7 +316,7 @@ void MainWindow::frameAll() {
     }
     for (ViewportWidget* viewport : m_viewports) {
         viewport->camera().frame(centre, radius);
-        viewport->update();
+        viewport->redraw();
     }
 }
 
@@ -334,7 +347,7 @@ bool MainWindow::openScene(const QString& path) {
     try {
         m_document->load(path, &views, &volume);
     } catch (const core::InputError& e) {
-        QMessageBox::warning(this, tr("Cannot open scene"), QString::fromStdString(e.what()));
+        warn(tr("Cannot open scene"), QString::fromStdString(e.what()));
         return false;
     }
     if (views.size() == m_viewports.size()) {
@@ -344,14 +357,11 @@ bool MainWindow::openScene(const QString& path) {
     } else {
         frameAll();  // a scene written by hand, or by another tool: show all of it
     }
-    if (volume) {
-        // A relative path in a scene file is relative to the scene file's folder.
-        QString source = QString::fromStdString(volume->source);
-        if (!source.startsWith("phantom:") && QFileInfo(source).isRelative()) {
-            source = QFileInfo(path).absoluteDir().filePath(source);
-        }
+    // The document has let go of the previous volume: until this one loads, the volume node
+    // shows nothing rather than another scene's data.
+    if (volume && !m_loader->isRunning()) {
         m_startupLoad = m_startupLoad || !m_document->isModified();
-        openVolume(source);
+        startLoad(QString::fromStdString(volume->source), path);
     }
     rememberRecent(path);
     return true;
@@ -388,8 +398,27 @@ void MainWindow::openVolume(const QString& source, bool askFirst) {
             return;
         }
     }
-    m_progress = new QProgressDialog(tr("Loading %1...").arg(QFileInfo(source).fileName()),
-                                     tr("Cancel"), 0, 1000, this);
+    startLoad(source, QString());
+}
+
+void MainWindow::startLoad(const QString& source, const QString& scene) {
+    m_loadScene = scene;
+    // Asked before the load, so that the loader's thread knows at once whether the volume
+    // fits: one that does not gets no histogram or gradients of its own (a copy replaces it).
+    m_loadLimits = gpuLimits();
+    showProgress(tr("Loading %1...").arg(QFileInfo(source).fileName()));
+    m_loader->start(source,
+                    m_loadLimits ? std::optional(m_loadLimits->volumeBudget()) : std::nullopt);
+}
+
+std::optional<render::GpuLimits> MainWindow::gpuLimits() const {
+    // Views that draw on the CPU have no texture limits.
+    const ViewportWidget* view = activeViewport();
+    return view->drawsOnCpu() ? std::nullopt : queryGpuLimits(view->openGlCanvas());
+}
+
+void MainWindow::showProgress(const QString& label) {
+    m_progress = new QProgressDialog(label, tr("Cancel"), 0, 1000, this);
     m_progress->setWindowModality(Qt::WindowModal);
     m_progress->setMinimumDuration(400);  // small files load before it would show
     connect(m_progress, &QProgressDialog::canceled, m_loader, &VolumeLoader::cancel);
@@ -400,7 +429,6 @@ void MainWindow::openVolume(const QString& source, bool askFirst) {
         }
     });
     poll->start(50);
-    m_loader->start(source);
 }
 
 void MainWindow::openStartupVolume(const QString& source) {
@@ -417,20 +445,57 @@ void MainWindow::closeProgress() {
     }
 }
 
-void MainWindow::volumeLoaded(const LoadedVolume& loaded) {
-    closeProgress();  // the load is over: it must not pop up over the question below
-    // A volume the GPU cannot hold is never cut silently: the user is told and offered a
-    // downsampled copy, or keeps the current volume. Without any context, the viewports say
-    // what is wrong.
-    std::optional<LoadedVolume> shown = loaded;
-    if (const auto limits = queryGpuLimits(activeViewport())) {
-        shown = fitVolumeToGpu(this, loaded, *limits);
-    }
-    if (!shown) {
+// A volume the GPU cannot hold is never cut silently: the user is told and offered a
+// downsampled copy, which the loader makes on its thread, or keeps the current volume.
+void MainWindow::volumeTooLarge(const LoadedVolume& volume, glm::ivec3 factors) {
+    closeProgress();  // the read is over: it must not pop up over the question
+    if (!takeDownsampledCopy(volume, factors)) {
+        m_loader->decline();
         return;
     }
+    showProgress(tr("Downsampling %1...").arg(QFileInfo(volume.source).fileName()));
+    m_loader->downsample();
+}
+
+bool MainWindow::takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 factors) {
+    const render::GpuLimits& limits = *m_loadLimits;  // a load without limits has no budget
+    if (!copyFitsGpu(volume, limits, factors)) {
+        warn(tr("Volume too large"), noCopyFitsMessage(volume, limits));
+        return false;
+    }
+    if (m_unattended) {
+        warn(tr("Volume too large for the GPU"),
+             downsampledWithoutAskingNote(volume, limits, factors));
+        return true;
+    }
+    return askToLoadDownsampled(this, volume, limits, factors);
+}
+
+void MainWindow::volumeFailed(const QString& message) {
+    if (m_loadScene.isEmpty()) {
+        warn(m_loader->isDownsampling() ? tr("Cannot downsample") : tr("Cannot open volume"),
+             message);
+        return;
+    }
+    // One arg() call: a scene name holding "%2" must not be replaced by the message.
+    warn(tr("Cannot open the scene's volume"),
+         tr("%1: its volume did not load, so its volume node shows nothing (saving the scene "
+            "keeps the volume's path). %2")
+             .arg(QFileInfo(m_loadScene).fileName(), message));
+}
+
+void MainWindow::warn(const QString& title, const QString& message) {
+    if (m_unattended) {
+        // One line, as the command line reports (contracts section 4).
+        std::fprintf(stderr, "voxscope: %s\n", qPrintable(message.simplified()));
+        return;
+    }
+    QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::volumeLoaded(const LoadedVolume& loaded) {
     const bool firstNode = m_document->scene().empty();
-    m_document->setVolume(*shown);
+    m_document->setVolume(loaded);
     if (firstNode) {
         frameAll();
     }
@@ -497,8 +562,8 @@ bool MainWindow::saveAs() {
 
 bool MainWindow::saveScreenshot(const QString& path) {
     if (!grab().save(path)) {
-        QMessageBox::warning(this, tr("Cannot save screenshot"),
-                             tr("%1: expected a writable PNG file, found an error").arg(path));
+        warn(tr("Cannot save screenshot"),
+             tr("%1: expected a writable PNG file, found an error").arg(path));
         return false;
     }
     return true;

@@ -2,8 +2,11 @@
 
 #include <QMainWindow>
 #include <array>
+#include <optional>
 
 #include "core/scene.h"
+#include "render/gpu_limits.h"
+#include "ui/cpu_share.h"
 #include "ui/gpu_share.h"
 #include "ui/scene_document.h"
 #include "ui/viewport_widget.h"
@@ -28,7 +31,11 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
-    MainWindow();
+    /// How the views draw: with OpenGL where a 3.3 context can be made (else on the CPU,
+    /// saying why), or on the CPU whatever OpenGL offers (--renderer cpu).
+    enum class ViewDrawing { Automatic, Cpu };
+
+    explicit MainWindow(ViewDrawing drawing = ViewDrawing::Automatic);
     ~MainWindow() override;
 
     SceneDocument& document() { return *m_document; }
@@ -47,6 +54,10 @@ public:
     /// The volume the application starts with: once loaded it is the document's unedited
     /// state (no undo step, nothing to save).
     void openStartupVolume(const QString& source);
+    /// Nobody is there to answer (voxscope --screenshot): a volume too large for the GPU is
+    /// shown as a downsampled copy without asking, and warnings are one line each on stderr
+    /// instead of message boxes that would wait forever.
+    void setUnattended(bool unattended) { m_unattended = unattended; }
     VolumeLoader* volumeLoader() const { return m_loader; }
     /// Writes a PNG of the whole window; false (with a message box) on failure.
     bool saveScreenshot(const QString& path);
@@ -60,7 +71,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void buildViewports();
+    void buildViewports(ViewDrawing drawing);
     void buildDocks();
     void buildMenus();
     void addPrimitive(core::NodeKind kind);
@@ -69,7 +80,18 @@ private:
     bool saveAs();
     void chooseAndOpen();
     void chooseVolume();
+    /// scene: the scene file whose volume this is, named if it fails; empty for a volume alone.
+    void startLoad(const QString& source, const QString& scene);
+    /// What the GPU can hold, asked before each load (the one place that asks); nullopt where
+    /// the views draw on the CPU or no GL context can be made: a volume is then taken as it is.
+    std::optional<render::GpuLimits> gpuLimits() const;
+    void volumeTooLarge(const LoadedVolume& volume, glm::ivec3 factors);
+    bool takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 factors);
     void volumeLoaded(const LoadedVolume& loaded);
+    void volumeFailed(const QString& message);
+    /// A message box, or when unattended a line on stderr.
+    void warn(const QString& title, const QString& message);
+    void showProgress(const QString& label);
     void closeProgress();
     void chooseScreenshot();
     void frameSelection();
@@ -85,6 +107,7 @@ private:
 
     SceneDocument* m_document;
     GpuShare m_gpuShare;
+    CpuShare m_cpuShare;
     VolumeLoader* m_loader;
     QProgressDialog* m_progress = nullptr;
     std::array<ViewportWidget*, 4> m_viewports{};
@@ -98,6 +121,11 @@ private:
     QLabel* m_downsampled = nullptr;  // in the status bar while a downsampled copy shows
     bool m_singleView = false;
     bool m_startupLoad = false;
+    bool m_unattended = false;
+    // Of the load running: the limits its budget came from (the question about a volume too
+    // large quotes them), and the scene it is for (empty for a volume opened alone).
+    std::optional<render::GpuLimits> m_loadLimits;
+    QString m_loadScene;
 };
 
 }  // namespace voxscope::ui

@@ -162,6 +162,7 @@ core::NodeId SceneDocument::volumeNode() const {
 void SceneDocument::setVolume(LoadedVolume loaded) {
     const glm::vec3 extent = loaded.volume->normalizedExtent();
     const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();
+    m_volumeSource = loaded.source;
     m_loaded = std::move(loaded);
     ++m_volumeVersion;
     emit volumeChanged();
@@ -216,20 +217,36 @@ void SceneDocument::clear() {
     restore(core::Scene());
     // With the history gone nothing can bring the volume node back: the data goes too (and
     // with it, at the next frame, the GPU copy).
+    dropVolumeData();
+    m_volumeSource.clear();
+    setFilePath({});
+}
+
+void SceneDocument::dropVolumeData() {
     if (m_loaded.volume) {
         m_loaded = {};
         ++m_volumeVersion;
         emit volumeChanged();
     }
-    setFilePath({});
 }
 
 void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* views,
                          std::optional<core::VolumeState>* volume) {
     core::SceneDocument loaded = core::readScene(path.toStdString());
+    // Before anyone hears of the new scene: its volume node must never show the last scene's
+    // data, neither while its own volume loads nor after that load failed.
+    dropVolumeData();
+    m_volumeSource.clear();
     m_undoStack.clear();
     restore(loaded.scene);
     if (loaded.volume) {
+        // A relative path in a scene file is relative to the scene file's folder.
+        QString source = QString::fromStdString(loaded.volume->source);
+        if (!source.startsWith("phantom:") && QFileInfo(source).isRelative()) {
+            source = QFileInfo(path).absoluteDir().filePath(source);
+        }
+        m_volumeSource = source;
+        loaded.volume->source = source.toStdString();
         restoreTransferFunction(loaded.volume->transferFunction);
         restoreRenderSettings(loaded.volume->settings);
     }
@@ -244,10 +261,12 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
 
 void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera>& views) {
     core::SceneDocument document{m_scene, views, std::nullopt};
-    if (m_loaded.volume && volumeNode() != core::kNoNode) {
+    // The volume's path even when its data did not load (volumeSource()): a re-save must not
+    // silently drop it.
+    if (!m_volumeSource.isEmpty() && volumeNode() != core::kNoNode) {
         // Files are stored relative to the scene's folder, so a scene and its data can move
         // together (results/ refers to ../../shared/data this way).
-        QString source = m_loaded.source;
+        QString source = m_volumeSource;
         if (!source.startsWith("phantom:")) {
             source = QFileInfo(path).absoluteDir().relativeFilePath(
                 QFileInfo(source).absoluteFilePath());

@@ -59,8 +59,14 @@ public:
     void rename(core::NodeId id, const QString& name);
     bool reparent(core::NodeId id, core::NodeId newParent, int index);
 
-    /// The volume data (one volume at a time); volume is null before the first load.
+    /// The volume data (one volume at a time); volume is null before the first load, and from
+    /// the opening of a scene until its own volume has loaded (never another scene's data).
     const LoadedVolume& loadedVolume() const { return m_loaded; }
+    /// The volume the scene refers to, as a raw file's absolute path or phantom:NAME[:N]: the
+    /// loaded volume's source, or, while a scene's own volume has not loaded (failed, declined
+    /// or still loading), the one its file names. Saving writes it, so that a re-save does not
+    /// drop a volume that could not be read this time. Empty for none.
+    const QString& volumeSource() const { return m_volumeSource; }
     /// The scene's volume node, or kNoNode.
     core::NodeId volumeNode() const;
     /// Takes a newly loaded volume: the existing volume node gets its extent (and name), or a
@@ -86,8 +92,10 @@ public:
 
     /// File > New: an empty scene, no undo history, no volume data.
     void clear();
-    /// Throws core::InputError; the current scene is kept on failure. The volume's source,
-    /// transfer function and settings come back through `volume`: the caller loads its data.
+    /// Throws core::InputError; the current scene is kept on failure. The volume's source (a
+    /// relative path made absolute against the scene file's folder), transfer function and
+    /// settings come back through `volume`: the caller loads its data. The previous volume's
+    /// data is let go of either way.
     void load(const QString& path, std::vector<core::ViewCamera>* views,
               std::optional<core::VolumeState>* volume);
     /// Throws core::InputError; a failed save keeps the old file and the modified state.
@@ -110,10 +118,12 @@ private:
     void apply(const QString& text, core::Scene after, int mergeKey = 0);
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
+    void dropVolumeData();
 
     core::Scene m_scene;
     core::NodeId m_selected = core::kNoNode;
     LoadedVolume m_loaded;
+    QString m_volumeSource;
     quint64 m_volumeVersion = 0;
     core::TransferFunction m_transferFunction;
     quint64 m_transferVersion = 1;

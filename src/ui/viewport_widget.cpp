@@ -3,21 +3,17 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QSurfaceFormat>
+#include <QPainter>
 #include <QWheelEvent>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
 
-#include "core/input_error.h"
 #include "core/picking.h"
-#include "render/frame.h"
-#include "render/scene_frame.h"
-#include "render/scene_renderer.h"
-#include "render/volume_renderer.h"
-#include "ui/gpu_share.h"
+#include "ui/cpu_frame_drawer.h"
+#include "ui/cpu_share.h"
+#include "ui/gl_view_canvas.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {
@@ -28,7 +24,6 @@ namespace {
 constexpr float kOrbitDegreesPerPixel = 0.4f;
 // Zoom factor per wheel notch (120 units of angleDelta).
 constexpr float kZoomPerNotch = 1.15f;
-constexpr glm::vec3 kBackground{0.17f, 0.18f, 0.20f};
 // An interaction counts as paused after this long without a step.
 constexpr int kSettleMs = 200;
 
@@ -67,13 +62,25 @@ int nextMergeKey() {
 
 }  // namespace
 
-ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core::ViewKind kind,
-                               QWidget* parent)
-    : QOpenGLWidget(parent),
+ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, CpuShare& cpuShare,
+                               core::ViewKind kind, const QString& cpuReason, QWidget* parent)
+    : QWidget(parent),
       m_document(document),
-      m_gpuShare(gpuShare),
+      m_cpuShare(cpuShare),
       m_camera(core::ViewCamera::standard(kind)),
-      m_label(new QLabel(viewTitle(kind), this)) {
+      m_cpuReason(cpuReason),
+      m_label(nullptr) {
+    if (cpuReason.isEmpty()) {
+        m_canvas = new GlViewCanvas(*this, gpuShare);
+    } else {
+        setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted by the frame
+        m_cpuFrames = new CpuFrameDrawer(this);
+        connect(m_cpuFrames, &CpuFrameDrawer::drawn, this, [this](double ms, float scale) {
+            frameDrawn(scale, ms);
+            update();
+        });
+    }
+    m_label = new QLabel(title(), this);  // over the canvas
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
     setMinimumSize(120, 90);
@@ -82,67 +89,61 @@ ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core
     m_settle.setInterval(kSettleMs);
     connect(&m_settle, &QTimer::timeout, this, [this] {
         m_interacting = false;
-        update();  // the full-quality frame
+        redraw();  // the full-quality frame
     });
     connect(&m_document, &SceneDocument::sceneChanged, this, [this] {
         noteInteraction();  // a node dragged in another view arrives as a stream of changes
-        update();
+        redraw();
     });
-    connect(&m_document, &SceneDocument::selectionChanged, this,
-            qOverload<>(&ViewportWidget::update));
+    // A transfer-function stroke or a settings spin box also arrives as a stream of changes.
+    for (const auto changed :
+         {&SceneDocument::transferFunctionChanged, &SceneDocument::renderSettingsChanged}) {
+        connect(&m_document, changed, this, [this] {
+            noteInteraction();
+            redraw();
+        });
+    }
+    connect(&m_document, &SceneDocument::volumeChanged, this, &ViewportWidget::redraw);
+    connect(&m_document, &SceneDocument::selectionChanged, this, &ViewportWidget::redraw);
 }
 
-ViewportWidget::~ViewportWidget() {
-    releaseGl();
-    // QOpenGLWidget's destructor, which runs after this one, destroys the context: its
-    // aboutToBeDestroyed must not call releaseGl on what is by then no longer a ViewportWidget
-    // (UBSan's vptr check caught that).
-    if (QOpenGLContext* current = context()) {
-        disconnect(current, nullptr, this, nullptr);
-    }
-}
+ViewportWidget::~ViewportWidget() = default;
 
 void ViewportWidget::setCamera(const core::ViewCamera& camera) {
     m_camera = camera;
-    update();
+    redraw();
 }
 
-void ViewportWidget::releaseGl() {
-    if (m_renderer && context()) {
-        makeCurrent();
-        m_renderer.reset();
-        m_volumeRenderer.reset();  // the last viewport to let go deletes the shared textures
-        m_frame.reset();
-        doneCurrent();
+void ViewportWidget::redraw() {
+    if (m_canvas) {
+        m_canvas->update();
+    } else {
+        m_cpuFrameWanted = true;  // requested at the next paint, so changes coalesce
+        update();
     }
 }
 
-void ViewportWidget::initializeGL() {
-    // QOpenGLWidget may replace its context (re-parenting a widget does): free our objects in
-    // the old one while it is still current.
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::releaseGl,
-            Qt::UniqueConnection);
-    // A context below OpenGL 3.3, or shaders that do not compile, leave the view blank with the
-    // reason in its corner; the rest of the application works on (nothing may throw out of a
-    // Qt event handler).
-    const QSurfaceFormat format = context()->format();
-    if (!context()->isValid() || format.version() < qMakePair(3, 3)) {
-        showDrawError(
-            tr("OpenGL: expected version 3.3 or newer, found %1.%2: this view cannot draw")
-                .arg(format.majorVersion())
-                .arg(format.minorVersion()));
-        return;
+QOpenGLWidget* ViewportWidget::openGlCanvas() const { return m_canvas; }
+
+bool ViewportWidget::cpuFrameInProgress() const { return m_cpuFrames && m_cpuFrames->isDrawing(); }
+
+QImage ViewportWidget::grabFramebuffer() {
+    if (m_canvas) {
+        return m_canvas->grabFramebuffer();
     }
-    try {
-        m_renderer = std::make_unique<render::SceneRenderer>();
-        m_volumeRenderer = std::make_unique<render::VolumeRenderer>(m_gpuShare.acquire());
-        m_frame = std::make_unique<render::SceneFrame>();
-    } catch (const core::InputError& e) {
-        m_renderer.reset();
-        m_volumeRenderer.reset();
-        m_frame.reset();
-        showDrawError(QString::fromStdString(e.what()));
-    }
+    // Here and now, on this thread, as QOpenGLWidget::grabFramebuffer draws.
+    QElapsedTimer timer;
+    timer.start();
+    const float scale = frameScale();
+    QImage picture = CpuFrameDrawer::toQImage(cpuJob(scale).draw());
+    frameDrawn(scale, double(timer.nsecsElapsed()) / 1e6);
+    return picture;
+}
+
+QString ViewportWidget::title() const {
+    const QString name = viewTitle(m_camera.kind);
+    // The reason is in the status bar (MainWindow): four copies of it would hide the pictures.
+    return m_cpuReason.isEmpty() ? name : tr("%1 (drawn on the CPU)").arg(name);
 }
 
 QString ViewportWidget::labelText() const { return m_label->text(); }
@@ -154,6 +155,69 @@ void ViewportWidget::showDrawError(const QString& message) {
     m_label->setWordWrap(true);
     m_label->setMaximumWidth(std::max(200, width()));
     m_label->adjustSize();
+}
+
+void ViewportWidget::showVolumeMessage(const QString& message) {
+    if (m_drawError.isEmpty()) {
+        m_label->setText(message.isEmpty() ? title() : message);
+        m_label->adjustSize();
+    }
+}
+
+void ViewportWidget::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    m_cpuFrameWanted = true;
+    if (m_canvas) {
+        m_canvas->setGeometry(rect());
+    }
+    if (!m_drawError.isEmpty()) {
+        m_label->setMaximumWidth(std::max(200, width()));
+    }
+    m_label->adjustSize();
+}
+
+float ViewportWidget::frameScale() const {
+    if (!m_interacting || m_fullFrameMs <= m_smoothFrameMs) {
+        return 1.0f;
+    }
+    // The ray marcher's time goes with the pixel count: scale each side by the square root.
+    return std::max(kMinInteractiveScale, float(std::sqrt(m_smoothFrameMs / m_fullFrameMs)));
+}
+
+void ViewportWidget::frameDrawn(float scale, double milliseconds) {
+    m_lastScale = scale;
+    if (scale == 1.0f) {
+        m_fullFrameMs = milliseconds;
+    }
+    emit frameTimed(milliseconds);
+}
+
+CpuViewJob ViewportWidget::cpuJob(float scale) const {
+    const qreal ratio = devicePixelRatioF();
+    return m_cpuShare.job(m_document, m_camera.viewMatrix(), m_camera.projectionMatrix(aspect()),
+                          m_camera.kind != core::ViewKind::Perspective,
+                          std::max(1, int(width() * ratio * scale)),
+                          std::max(1, int(height() * ratio * scale)), kBackground);
+}
+
+void ViewportWidget::paintEvent(QPaintEvent*) {
+    if (m_canvas) {
+        return;  // the canvas draws
+    }
+    if (m_cpuFrameWanted) {
+        m_cpuFrameWanted = false;
+        const float scale = frameScale();
+        m_cpuFrames->request(cpuJob(scale), scale);
+    }
+    // Until the new frame arrives, the last one (scaled to the view's size meanwhile).
+    QPainter painter(this);
+    const QImage& picture = m_cpuFrames->latest();
+    if (picture.isNull()) {
+        painter.fillRect(rect(), QColor::fromRgbF(kBackground.r, kBackground.g, kBackground.b));
+        return;
+    }
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, picture.width() < width());
+    painter.drawImage(rect(), picture);
 }
 
 float ViewportWidget::aspect() const { return float(width()) / float(std::max(height(), 1)); }
@@ -174,69 +238,9 @@ QPointF ViewportWidget::project(glm::vec3 world) const {
     return {(ndc.x + 1.0) / 2.0 * width(), (1.0 - ndc.y) / 2.0 * height()};
 }
 
-float ViewportWidget::interactiveScale() const {
-    if (m_fullFrameMs <= m_smoothFrameMs) {
-        return 1.0f;
-    }
-    // The ray marcher's time goes with the pixel count: scale each side by the square root.
-    return std::max(kMinInteractiveScale, float(std::sqrt(m_smoothFrameMs / m_fullFrameMs)));
-}
-
 void ViewportWidget::noteInteraction() {
     m_interacting = true;
     m_settle.start();
-}
-
-void ViewportWidget::paintGL() {
-    if (!m_renderer) {
-        return;
-    }
-    QElapsedTimer timer;
-    timer.start();
-    // The opaque scene into our own colour and depth textures, the volume over it reading
-    // that depth, then the picture into the widget's framebuffer (scaled up from a reduced
-    // resolution while an interaction would otherwise stutter).
-    const qreal ratio = devicePixelRatioF();
-    const int fullWidth = int(width() * ratio), fullHeight = int(height() * ratio);
-    m_lastScale = m_interacting ? interactiveScale() : 1.0f;
-    m_frame->resize(std::max(1, int(fullWidth * m_lastScale)),
-                    std::max(1, int(fullHeight * m_lastScale)));
-    m_frame->bindForScene();
-    render::clearFrame(kBackground);
-    m_renderer->draw(m_document.scene(), m_camera.viewMatrix(), m_camera.projectionMatrix(aspect()),
-                     m_camera.kind != core::ViewKind::Perspective, m_document.selected());
-    drawVolume();
-    m_frame->copyTo(defaultFramebufferObject(), fullWidth, fullHeight);
-    render::waitForGpu();  // so the time below is the frame's, not only the CPU's share of it
-    const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
-    if (m_lastScale == 1.0f) {
-        m_fullFrameMs = milliseconds;
-    }
-    emit frameTimed(milliseconds);
-}
-
-void ViewportWidget::drawVolume() {
-    // First, with or without a volume to draw: a volume closed since the last frame lets go of
-    // its GPU copy here.
-    const QString error = m_gpuShare.update(m_document);
-    const core::NodeId node = m_document.volumeNode();
-    const bool hasVolume = node != core::kNoNode && m_document.loadedVolume().volume;
-    m_label->setText(hasVolume && !error.isEmpty() ? error : viewTitle(m_camera.kind));
-    if (!hasVolume || !error.isEmpty()) {
-        return;
-    }
-    m_frame->bindForVolume();
-    render::VolumeView view;
-    view.view = m_camera.viewMatrix();
-    view.projection = m_camera.projectionMatrix(aspect());
-    view.worldFromLocal = m_document.scene().worldMatrix(node);
-    view.viewport = {0, 0, m_frame->width(), m_frame->height()};
-    view.sceneDepthTexture = m_frame->depthTexture();
-    try {
-        m_volumeRenderer->draw(view, m_document.renderSettings());
-    } catch (const core::InputError& e) {
-        m_label->setText(QString::fromStdString(e.what()));  // the scene still draws
-    }
 }
 
 std::optional<glm::vec3> ViewportWidget::onViewPlane(QPointF position, glm::vec3 point) const {
@@ -338,7 +342,7 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
                          kOrbitDegreesPerPixel * float(delta.y()));
     }
     emit cameraChanged();
-    update();
+    redraw();
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
@@ -355,7 +359,7 @@ void ViewportWidget::wheelEvent(QWheelEvent* event) {
     noteInteraction();
     m_camera.zoomBy(std::pow(kZoomPerNotch, notches));
     emit cameraChanged();
-    update();
+    redraw();
 }
 
 }  // namespace voxscope::ui

@@ -1,13 +1,9 @@
 #pragma once
 
-// libepoxy must come before any Qt OpenGL header, which would otherwise pull in the system's
-// GL/gl.h and clash with epoxy's own declarations (render's headers include epoxy).
-#include <epoxy/gl.h>
-
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPoint>
 #include <QTimer>
-#include <memory>
+#include <QWidget>
 #include <optional>
 
 #include "core/camera.h"
@@ -15,15 +11,14 @@
 #include "core/view_camera.h"
 
 class QLabel;
-
-namespace voxscope::render {
-class SceneFrame;
-class SceneRenderer;
-class VolumeRenderer;
-}  // namespace voxscope::render
+class QOpenGLWidget;
 
 namespace voxscope::ui {
 
+class CpuFrameDrawer;
+class CpuShare;
+struct CpuViewJob;
+class GlViewCanvas;
 class GpuShare;
 class SceneDocument;
 
@@ -33,13 +28,36 @@ enum class Tool { Select, Translate, Rotate };
 /// One view of the scene. Left click picks; a left drag moves (Translate) or turns (Rotate)
 /// the selected node; right drag orbits (perspective) or pans (orthographic); middle drag or
 /// Shift + right drag pans; the wheel zooms.
-class ViewportWidget : public QOpenGLWidget {
+///
+/// It draws with OpenGL through a GlViewCanvas that fills it, or, where OpenGL 3.3 is missing,
+/// on the CPU (CpuShare: the same scene, volume and settings, the CPU reference's picture),
+/// saying so in its corner.
+class ViewportWidget : public QWidget {
     Q_OBJECT
 
 public:
-    ViewportWidget(SceneDocument& document, GpuShare& gpuShare, core::ViewKind kind,
-                   QWidget* parent = nullptr);
+    /// With cpuReason empty the view draws with OpenGL; otherwise on the CPU (why OpenGL
+    /// cannot), and its title says so.
+    ViewportWidget(SceneDocument& document, GpuShare& gpuShare, CpuShare& cpuShare,
+                   core::ViewKind kind, const QString& cpuReason = {}, QWidget* parent = nullptr);
     ~ViewportWidget() override;
+
+    static constexpr glm::vec3 kBackground{0.17f, 0.18f, 0.20f};
+
+    const SceneDocument& document() const { return m_document; }
+    /// Draws a frame at full resolution now and returns it.
+    QImage grabFramebuffer();
+    /// Schedules a frame.
+    void redraw();
+    /// True where the view draws on the CPU.
+    bool drawsOnCpu() const { return m_canvas == nullptr; }
+    QString cpuReason() const { return m_cpuReason; }
+    /// True while a CPU frame is being drawn on the worker thread.
+    bool cpuFrameInProgress() const;
+    /// The OpenGL surface, or null where the view draws on the CPU.
+    QOpenGLWidget* openGlCanvas() const;
+    /// Width over height.
+    float aspect() const;
 
     core::ViewCamera& camera() { return m_camera; }
     const core::ViewCamera& camera() const { return m_camera; }
@@ -69,14 +87,23 @@ public:
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
+    /// The fraction of the resolution (per side) to draw the next frame at.
+    float frameScale() const;
+    /// A frame was drawn at `scale` and took this long.
+    void frameDrawn(float scale, double milliseconds);
+    /// Shows why this view cannot draw, in place of its title.
+    void showDrawError(const QString& message);
+    /// Shows why the volume is not drawn (the scene still is), or the title when empty.
+    void showVolumeMessage(const QString& message);
+
 signals:
     /// Milliseconds the last frame took, GPU work included.
     void frameTimed(double milliseconds);
     void cameraChanged();
 
 protected:
-    void initializeGL() override;
-    void paintGL() override;
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
@@ -93,26 +120,24 @@ private:
         int mergeKey;
     };
     glm::mat4 worldFromClip() const;
-    float aspect() const;
-    void releaseGl();
+    /// What the next CPU frame draws, at `scale` of the resolution.
+    CpuViewJob cpuJob(float scale) const;
     void beginNodeDrag(core::NodeId id, QPointF position);
     void dragTranslate(QPointF position);
     void dragRotate(QPointF position);
     /// Where the ray under `position` meets the plane through `point` facing the camera.
     std::optional<glm::vec3> onViewPlane(QPointF position, glm::vec3 point) const;
 
-    void drawVolume();
-    /// Shows why this view cannot draw, in place of its title.
-    void showDrawError(const QString& message);
-    float interactiveScale() const;
+    QString title() const;
 
     SceneDocument& m_document;
-    GpuShare& m_gpuShare;
+    CpuShare& m_cpuShare;
     core::ViewCamera m_camera;
     Tool m_tool = Tool::Select;
-    std::unique_ptr<render::SceneRenderer> m_renderer;
-    std::unique_ptr<render::VolumeRenderer> m_volumeRenderer;
-    std::unique_ptr<render::SceneFrame> m_frame;
+    GlViewCanvas* m_canvas = nullptr;       // null where the view draws on the CPU
+    QString m_cpuReason;                    // why it does, or empty
+    CpuFrameDrawer* m_cpuFrames = nullptr;  // where it does: frames off the GUI thread
+    bool m_cpuFrameWanted = true;           // the picture is out of date
     QLabel* m_label;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;

@@ -3,14 +3,12 @@
 
 #include "ui/volume_fit.h"
 
-#include <QApplication>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLWidget>
 #include <QPushButton>
-#include <new>
 
 #include "core/downsample.h"
 
@@ -46,6 +44,22 @@ QString memoryText(const render::GpuLimits& limits) {
         .arg(QString::number(int(render::kVolumeMemoryShare * 100)) + "%");
 }
 
+// The limits the volume breaks: "it has more than 32 voxels a side (GL_MAX_3D_TEXTURE_SIZE)",
+// and/or that it needs more than the memory a volume may take.
+QString brokenLimitsText(const core::Volume& volume, const core::TextureBudget& budget) {
+    const glm::ivec3 dims = volume.dims();
+    QStringList broken;
+    if (dims.x > budget.maxSide || dims.y > budget.maxSide || dims.z > budget.maxSide) {
+        broken << QObject::tr("it has more than %1 voxels a side (GL_MAX_3D_TEXTURE_SIZE)")
+                      .arg(budget.maxSide);
+    }
+    if (budget.maxBytes && volume.byteCount() > *budget.maxBytes) {
+        broken << QObject::tr("it needs more than the %1 of GPU memory a volume may take")
+                      .arg(sizeText(*budget.maxBytes));
+    }
+    return broken.join(QObject::tr(", and "));
+}
+
 }  // namespace
 
 std::optional<render::GpuLimits> queryGpuLimits(QOpenGLWidget* viewport) {
@@ -74,16 +88,6 @@ QString tooLargeMessage(const LoadedVolume& loaded, const render::GpuLimits& lim
                         glm::ivec3 factors) {
     const core::Volume& volume = *loaded.volume;
     const glm::ivec3 dims = volume.dims();
-    const core::TextureBudget budget = limits.volumeBudget();
-    QStringList broken;
-    if (dims.x > budget.maxSide || dims.y > budget.maxSide || dims.z > budget.maxSide) {
-        broken << QObject::tr("it has more than %1 voxels a side (GL_MAX_3D_TEXTURE_SIZE)")
-                      .arg(budget.maxSide);
-    }
-    if (budget.maxBytes && volume.byteCount() > *budget.maxBytes) {
-        broken << QObject::tr("it needs more than the %1 of GPU memory a volume may take")
-                      .arg(sizeText(*budget.maxBytes));
-    }
     const glm::ivec3 copyDims = core::downsampledDims(dims, factors);
     // One arg() call: a file name holding "%3" must not be replaced by the next one.
     return QObject::tr(
@@ -92,26 +96,26 @@ QString tooLargeMessage(const LoadedVolume& loaded, const render::GpuLimits& lim
                "a block) has %8 voxels (%9) and the same physical size. The file stays as it is.")
         .arg(QFileInfo(loaded.source).fileName(), dimsText(dims),
              QString::number(core::bitsPerVoxel(volume.type())), sizeText(volume.byteCount()),
-             broken.join(QObject::tr(", and ")), memoryText(limits),
+             brokenLimitsText(volume, limits.volumeBudget()), memoryText(limits),
              QString::fromStdString(core::formatFactors(factors)), dimsText(copyDims),
              sizeText(byteCountOf(copyDims, volume.type())));
 }
 
-std::optional<LoadedVolume> fitVolumeToGpu(QWidget* parent, const LoadedVolume& loaded,
-                                           const render::GpuLimits& limits) {
+bool copyFitsGpu(const LoadedVolume& loaded, const render::GpuLimits& limits, glm::ivec3 factors) {
     const core::Volume& volume = *loaded.volume;
-    const core::TextureBudget budget = limits.volumeBudget();
-    if (core::fitsBudget(volume.dims(), volume.type(), budget)) {
-        return loaded;
-    }
-    const glm::ivec3 factors = core::downsampleFactorsToFit(volume.dims(), volume.type(), budget);
-    if (!core::fitsBudget(core::downsampledDims(volume.dims(), factors), volume.type(), budget)) {
-        QMessageBox::warning(parent, QObject::tr("Volume too large"),
-                             QObject::tr("%1: expected a volume this GPU can hold, found %2 "
-                                         "voxels; not even a downsampled copy fits. %3")
-                                 .arg(loaded.source, dimsText(volume.dims()), memoryText(limits)));
-        return std::nullopt;
-    }
+    return core::fitsBudget(core::downsampledDims(volume.dims(), factors), volume.type(),
+                            limits.volumeBudget());
+}
+
+QString noCopyFitsMessage(const LoadedVolume& loaded, const render::GpuLimits& limits) {
+    return QObject::tr(
+               "%1: expected a volume this GPU can hold, found %2 voxels; not even a "
+               "downsampled copy fits. %3")
+        .arg(loaded.source, dimsText(loaded.volume->dims()), memoryText(limits));
+}
+
+bool askToLoadDownsampled(QWidget* parent, const LoadedVolume& loaded,
+                          const render::GpuLimits& limits, glm::ivec3 factors) {
     QMessageBox box(QMessageBox::Warning, QObject::tr("Volume too large for the GPU"),
                     tooLargeMessage(loaded, limits, factors), QMessageBox::NoButton, parent);
     box.setObjectName("downsampleDialog");
@@ -121,26 +125,19 @@ std::optional<LoadedVolume> fitVolumeToGpu(QWidget* parent, const LoadedVolume& 
     box.addButton(QMessageBox::Cancel);
     box.setDefaultButton(accept);
     box.exec();
-    if (box.clickedButton() != accept) {
-        return std::nullopt;
-    }
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    LoadedVolume copy;
-    try {
-        copy.volume = std::make_shared<const core::Volume>(core::downsample(volume, factors));
-    } catch (const std::bad_alloc&) {
-        QApplication::restoreOverrideCursor();
-        QMessageBox::warning(
-            parent, QObject::tr("Cannot downsample"),
-            QObject::tr("%1: not enough memory for the downsampled copy").arg(loaded.source));
-        return std::nullopt;
-    }
-    copy.histogram = core::computeHistogram(*copy.volume, core::defaultValueDomain(*copy.volume));
-    copy.source = loaded.source;
-    copy.factors = factors;
-    copy.sourceDims = volume.dims();
-    QApplication::restoreOverrideCursor();
-    return copy;
+    return box.clickedButton() == accept;
+}
+
+QString downsampledWithoutAskingNote(const LoadedVolume& loaded, const render::GpuLimits& limits,
+                                     glm::ivec3 factors) {
+    const glm::ivec3 dims = loaded.volume->dims();
+    // One arg() call: a file name holding "%2" must not be replaced by the next one.
+    return QObject::tr(
+               "%1: too large for this GPU: %2; shown as a copy downsampled %3 (%4 -> "
+               "%5), marked so in the title and the status bar")
+        .arg(loaded.source, brokenLimitsText(*loaded.volume, limits.volumeBudget()),
+             QString::fromStdString(core::formatFactors(factors)), dimsText(dims),
+             dimsText(core::downsampledDims(dims, factors)));
 }
 
 QString downsampleNote(const LoadedVolume& loaded) {

@@ -21,13 +21,23 @@ std::optional<render::GpuLimits> queryGpuLimits(QOpenGLWidget* viewport);
 QString tooLargeMessage(const LoadedVolume& loaded, const render::GpuLimits& limits,
                         glm::ivec3 factors);
 
-/// The volume to show for a loaded one: the volume itself when it fits the GPU; when it does
-/// not, a modal dialog ("downsampleDialog") says so and offers a downsampled copy (button
-/// "loadDownsampledButton") or Cancel. Returns the copy (marked in LoadedVolume::factors) if the
-/// user takes it, nullopt on Cancel or when not even one voxel would fit. Nothing is cut
-/// silently.
-std::optional<LoadedVolume> fitVolumeToGpu(QWidget* parent, const LoadedVolume& loaded,
-                                           const render::GpuLimits& limits);
+/// True when the copy downsampled by these factors (VolumeLoader::tooLarge's) fits the GPU;
+/// false when not even that does (a budget under one voxel).
+bool copyFitsGpu(const LoadedVolume& loaded, const render::GpuLimits& limits, glm::ivec3 factors);
+/// The warning for a volume of which not even a downsampled copy fits.
+QString noCopyFitsMessage(const LoadedVolume& loaded, const render::GpuLimits& limits);
+
+/// For a volume the GPU cannot hold, of which a copy downsampled by these factors fits: a modal
+/// dialog ("downsampleDialog", tooLargeMessage) offers the copy (button "loadDownsampledButton")
+/// or Cancel. True when the user takes the copy. Nothing is cut silently.
+bool askToLoadDownsampled(QWidget* parent, const LoadedVolume& loaded,
+                          const render::GpuLimits& limits, glm::ivec3 factors);
+/// Where nobody is there to ask (voxscope --screenshot), the copy is taken and this one line
+/// says so: "big.raw: too large for this GPU: it has more than 32 voxels a side
+/// (GL_MAX_3D_TEXTURE_SIZE); shown as a copy downsampled 2x (64x64x64 -> 32x32x32), marked so
+/// in the title and the status bar".
+QString downsampledWithoutAskingNote(const LoadedVolume& loaded, const render::GpuLimits& limits,
+                                     glm::ivec3 factors);
 
 /// "downsampled 2x: 512x512x134 -> 256x256x67" for a downsampled copy, empty otherwise.
 QString downsampleNote(const LoadedVolume& loaded);

@@ -4,13 +4,21 @@
 // since llvmpipe's own (2048 a side) takes a volume too large for a test.
 #include <gtest/gtest.h>
 
+#include <epoxy/gl.h>  // before any Qt OpenGL header (see gl_view_canvas.h)
+
+#include <QElapsedTimer>
 #include <QLabel>
+#include <QOpenGLWidget>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "core/downsample.h"
 #include "modal_answerer.h"
@@ -34,6 +42,32 @@ std::string rampRawFile() {
         }
     }
     return bytes;
+}
+
+void writeFile(const QString& path, const std::string& bytes) {
+    std::ofstream(path.toStdString(), std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+// A 512 x 512 x 128 8-bit raw file (32 MiB) of a pattern that is not flat, so its gradients
+// are work like a scan's.
+void writeLargeRawFile(const QString& path) {
+    std::ofstream out(path.toStdString(), std::ios::binary);
+    out << "512 512 128\n1 1 1\n";
+    std::vector<char> slice(512 * 512);
+    for (int z = 0; z < 128; ++z) {
+        for (std::size_t i = 0; i < slice.size(); ++i) {
+            slice[i] = char((i % 512 + 3 * (i / 512) + 5 * std::size_t(z)) % 251);
+        }
+        out.write(slice.data(), std::streamsize(slice.size()));
+    }
+}
+
+// For people to look at, in the build's test-output folder (not compared).
+void savePicture(const QImage& picture, const char* name) {
+    const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(folder);
+    EXPECT_TRUE(picture.save(QString::fromStdString((folder / name).string())));
 }
 
 class DownsampleUiTest : public testing::Test {
@@ -62,21 +96,13 @@ protected:
     SceneDocument& document() { return m_window->document(); }
     QLabel* statusLabel() { return m_window->statusBar()->findChild<QLabel*>("downsampledLabel"); }
 
-    static void savePicture(const QImage& picture, const char* name) {
-        const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(folder);
-        EXPECT_TRUE(picture.save(QString::fromStdString((folder / name).string())));
-    }
-
     std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(DownsampleUiTest, AVolumeOverTheSideLimitIsOfferedAsAMarkedDownsampledCopy) {
     const QTemporaryDir scratch;
     const QString path = scratch.filePath("ramp.raw");
-    const std::string bytes = rampRawFile();
-    std::ofstream(path.toStdString(), std::ios::binary)
-        .write(bytes.data(), std::streamsize(bytes.size()));
+    writeFile(path, rampRawFile());
     qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
     ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
     openVolume(path);
@@ -103,6 +129,10 @@ TEST_F(DownsampleUiTest, AVolumeOverTheSideLimitIsOfferedAsAMarkedDownsampledCop
     EXPECT_EQ(loaded.sourceDims, glm::ivec3(64, 40, 10));
     // Voxel (5, 7, 3) averages x = 10, 11 and y = 14, 15 at z = 3: 10.5 + 3 * 14.5 + 21 = 75.
     EXPECT_EQ(copy.at(5, 7, 3), 75);
+    // Its histogram and gradients came with it from the loader's thread.
+    EXPECT_EQ(loaded.histogram.total(), copy.voxelCount());
+    ASSERT_TRUE(loaded.gradients);
+    EXPECT_EQ(loaded.gradients->dims(), copy.dims());
     const core::NodeId node = document().volumeNode();
     ASSERT_NE(node, core::kNoNode);
     EXPECT_EQ(document().scene().node(node).boxExtent, glm::vec3(1.0f, 40.0f / 64, 20.0f / 64));
@@ -123,6 +153,91 @@ TEST_F(DownsampleUiTest, AVolumeOverTheSideLimitIsOfferedAsAMarkedDownsampledCop
     EXPECT_FALSE(statusLabel()->isVisible());
     document().undoStack().undo();
     EXPECT_TRUE(m_window->windowTitle().contains(note));
+}
+
+// The copy is made on the loader's thread, not the GUI's: while it is made, a timer on the GUI
+// thread sees the phase part-way (progress strictly between 0 and 1), which it could not if the
+// GUI thread did the work. The full-size volume got no histogram or gradients (the copy
+// replaces it), and the copy arrives with both. One finished() at the end of it all.
+TEST_F(DownsampleUiTest, TheCopyIsMadeOnTheLoadersThreadAndArrivesWithItsGradients) {
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("large.raw");
+    writeLargeRawFile(path);
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "256");
+    VolumeLoader* loader = m_window->volumeLoader();
+    bool fullSizeHadGradients = true;
+    std::uint64_t fullSizeHistogramTotal = 1;
+    std::vector<double> progressSeen;
+    QElapsedTimer copyTime;
+    QObject observer;  // after what its lambdas capture: it and its connections go first
+    QObject::connect(loader, &VolumeLoader::tooLarge, &observer,
+                     [&](const LoadedVolume& volume, glm::ivec3) {
+                         fullSizeHadGradients = volume.gradients != nullptr;
+                         fullSizeHistogramTotal = volume.histogram.total();
+                     });
+    QTimer sampler;
+    QObject::connect(&sampler, &QTimer::timeout, &observer, [&] {
+        if (loader->isRunning() && loader->isDownsampling()) {
+            if (progressSeen.empty()) {
+                copyTime.start();
+            }
+            progressSeen.push_back(loader->progress());
+        }
+    });
+    sampler.start(1);
+    QSignalSpy finished(loader, &VolumeLoader::finished);
+    ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+    m_window->openVolume(path);
+    ASSERT_TRUE(finished.wait(60000));
+    const qint64 copyMs = copyTime.isValid() ? copyTime.elapsed() : -1;
+    sampler.stop();
+    QTest::qWait(100);
+    EXPECT_EQ(finished.count(), 1);
+
+    EXPECT_EQ(answerer.seen().size(), 1u);
+    EXPECT_FALSE(fullSizeHadGradients);
+    EXPECT_EQ(fullSizeHistogramTotal, 0u);
+    const auto partWay = std::count_if(progressSeen.begin(), progressSeen.end(),
+                                       [](double p) { return p > 0.0 && p < 1.0; });
+    std::printf("the GUI thread ran %zu times in the %lld ms of the copy, %td of them part-way\n",
+                progressSeen.size(), static_cast<long long>(copyMs), partWay);
+    EXPECT_GT(partWay, 0);
+
+    const LoadedVolume& loaded = document().loadedVolume();
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_EQ(loaded.volume->dims(), glm::ivec3(256, 256, 128));
+    EXPECT_EQ(loaded.factors, glm::ivec3(2, 2, 1));
+    EXPECT_EQ(loaded.histogram.total(), loaded.volume->voxelCount());
+    ASSERT_TRUE(loaded.gradients);
+    EXPECT_EQ(loaded.gradients->dims(), loaded.volume->dims());
+}
+
+// Cancel while the copy is made (the progress dialog's Cancel calls the same cancel()): the
+// current volume and the scene stay as they were.
+TEST_F(DownsampleUiTest, CancelWhileTheCopyIsMadeKeepsTheCurrentVolume) {
+    openVolume("phantom:marschner-lobb:16");
+    const std::shared_ptr<const core::Volume> before = document().loadedVolume().volume;
+    ASSERT_TRUE(before);
+    const int undoSteps = document().undoStack().count();
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("large.raw");
+    writeLargeRawFile(path);
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "256");
+    VolumeLoader* loader = m_window->volumeLoader();
+    QObject observer;
+    // Connected after the window's own slot, which has answered and started the copy by now.
+    QObject::connect(loader, &VolumeLoader::tooLarge, &observer, [loader] { loader->cancel(); });
+    int loadedCount = 0;
+    QObject::connect(loader, &VolumeLoader::loaded, &observer, [&] { ++loadedCount; });
+    QSignalSpy cancelled(loader, &VolumeLoader::cancelled);
+    ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
+    openVolume(path);
+    EXPECT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(cancelled.count(), 1);
+    EXPECT_EQ(loadedCount, 0);
+    EXPECT_EQ(document().loadedVolume().volume, before);
+    EXPECT_EQ(document().undoStack().count(), undoSteps);
+    EXPECT_FALSE(statusLabel()->isVisible());
 }
 
 TEST_F(DownsampleUiTest, CancelKeepsTheCurrentVolumeAndScene) {
@@ -212,7 +327,7 @@ TEST(DownsampleHiddenWindowTest, TheLimitsAreAskedWithoutAViewportContextToo) {
     qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
     {
         MainWindow window;
-        ASSERT_EQ(window.viewport(0)->context(), nullptr);
+        ASSERT_EQ(window.viewport(0)->openGlCanvas()->context(), nullptr);
         ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
         QSignalSpy finished(window.volumeLoader(), &VolumeLoader::finished);
         window.openVolume("phantom:marschner-lobb:48");
@@ -225,6 +340,78 @@ TEST(DownsampleHiddenWindowTest, TheLimitsAreAskedWithoutAViewportContextToo) {
         window.document().undoStack().setClean();
     }
     qunsetenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE");
+}
+
+// `voxscope FILE --screenshot OUT.png`, the real executable, has nobody to answer the question:
+// it shows the downsampled copy (marked in the status bar, so the picture shows it), says so in
+// one line on stderr, and exits 0.
+struct ScreenshotRun {
+    bool finished = false;
+    int exitCode = -1;
+    QString standardError;
+};
+
+ScreenshotRun runScreenshot(const QStringList& arguments) {
+    QProcess voxscope;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
+    voxscope.setProcessEnvironment(environment);
+    voxscope.start(VOXSCOPE_BINARY, arguments);
+    ScreenshotRun run;
+    // A run that waits for an answer fails here instead of hanging the tests.
+    run.finished = voxscope.waitForFinished(60000);
+    if (!run.finished) {
+        voxscope.kill();
+        voxscope.waitForFinished(5000);
+    }
+    run.exitCode = voxscope.exitCode();
+    run.standardError = QString::fromUtf8(voxscope.readAllStandardError());
+    return run;
+}
+
+// Pixels of the status bar's downsampled mark's colour (#b35c00, main_window.cpp).
+int markPixels(const QImage& picture) {
+    int count = 0;
+    for (int y = 0; y < picture.height(); ++y) {
+        for (int x = 0; x < picture.width(); ++x) {
+            const QColor c = picture.pixelColor(x, y);
+            count += std::abs(c.red() - 0xb3) + std::abs(c.green() - 0x5c) + c.blue() < 40;
+        }
+    }
+    return count;
+}
+
+TEST(DownsampleScreenshotTest, ATooLargeFileIsShotAsAMarkedDownsampledCopyWithoutAsking) {
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("ramp.raw");
+    writeFile(path, rampRawFile());
+    const QString picture = scratch.filePath("shot.png");
+    const ScreenshotRun run = runScreenshot({path, "--screenshot", picture});
+    ASSERT_TRUE(run.finished) << "voxscope waited for an answer";
+    EXPECT_EQ(run.exitCode, 0) << run.standardError.toStdString();
+    EXPECT_EQ(run.standardError,
+              "voxscope: " + path +
+                  ": too large for this GPU: it has more than 32 voxels a side "
+                  "(GL_MAX_3D_TEXTURE_SIZE); shown as a copy downsampled 2x2x1 (64x40x10 -> "
+                  "32x20x10), marked so in the title and the status bar\n");
+    const QImage shot(picture);
+    ASSERT_FALSE(shot.isNull());
+    EXPECT_GT(markPixels(shot), 20) << "no downsampled mark in the status bar";
+    savePicture(shot, "downsampled-screenshot.png");
+}
+
+// The same unattended run with a file that does not load: the reason on stderr, exit 1, no
+// message box waiting for anyone. (Where not even a downsampled copy fits, it ends the same way;
+// the environment overrides cannot make a budget that small.)
+TEST(DownsampleScreenshotTest, AFileThatFailsToLoadExitsOneWithTheReasonWithoutAsking) {
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("missing.raw");
+    const ScreenshotRun run = runScreenshot({path, "--screenshot", scratch.filePath("shot.png")});
+    ASSERT_TRUE(run.finished) << "voxscope waited for an answer";
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_TRUE(run.standardError.startsWith("voxscope: " + path + ": "))
+        << run.standardError.toStdString();
+    EXPECT_EQ(run.standardError.count('\n'), 1) << run.standardError.toStdString();
 }
 
 }  // namespace

@@ -373,6 +373,8 @@ TEST(Monkey, RandomInputForAWhileCrashesNothing) {
         MainWindow window;
         window.resize(1000, 750);
         window.show();
+        std::printf("monkey: the views draw %s\n",
+                    window.viewport(0)->drawsOnCpu() ? "on the CPU" : "with OpenGL");
         ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
         window.activateWindow();  // keys go to its focus widget
         EXPECT_TRUE(QTest::qWaitForWindowActive(&window));

@@ -176,3 +176,72 @@ TEST(CpuRayMarcher, ThreadCountDoesNotChangeTheImage) {
 
 }  // namespace
 }  // namespace voxscope::core
+
+namespace voxscope::core {
+namespace {
+
+using voxscope::test::constantFunction;
+using voxscope::test::constantVolume;
+using voxscope::test::headOn;
+using voxscope::test::unshaded;
+
+// An opaque scene of one colour whose surface lies at world depth z everywhere (or nowhere).
+struct FlatLayer {
+    Image colour;
+    std::vector<float> depth;
+    FlatLayer(const OrbitCamera& camera, int size, glm::vec3 rgb, std::optional<float> z)
+        : colour(size, size, glm::vec4(rgb, 1.0f)),
+          depth(std::size_t(size) * std::size_t(size), 1.0f) {
+        if (z) {
+            const glm::vec4 clip = camera.projectionMatrix(1.0f) * camera.viewMatrix() *
+                                   glm::vec4(0.0f, 0.0f, *z, 1.0f);
+            std::fill(depth.begin(), depth.end(), clip.z / clip.w * 0.5f + 0.5f);
+        }
+    }
+    OpaqueLayer layer() const { return {colour, depth}; }
+};
+
+class CpuRayMarcherOverAScene : public testing::Test {
+protected:
+    // 16 x 16 x 8 voxels: the box is 1 x 1 x 0.5 (z from -0.25 to 0.25), 8 samples head on.
+    Volume m_volume = constantVolume({16, 16, 8}, 50);
+    TransferFunction m_function = constantFunction({0.8f, 0.5f, 0.25f, 0.1f});
+    OrbitCamera m_camera = headOn();
+
+    Image render(const OpaqueLayer* under) const {
+        return renderCpu({m_volume, m_function, defaultValueDomain(m_volume)},
+                         m_camera.viewMatrix(), m_camera.projectionMatrix(1.0f), unshaded(), 9, 9,
+                         0, under);
+    }
+};
+
+TEST_F(CpuRayMarcherOverAScene, AnEmptySceneOfTheBackgroundColourChangesNothing) {
+    const Image plain =
+        renderCpu({m_volume, m_function, defaultValueDomain(m_volume)}, m_camera, unshaded(), 9, 9);
+    const FlatLayer empty(m_camera, 9, unshaded().background, std::nullopt);
+    const OpaqueLayer layer = empty.layer();
+    EXPECT_EQ(render(&layer).pixels, plain.pixels);
+    EXPECT_EQ(render(nullptr).pixels, plain.pixels);
+}
+
+TEST_F(CpuRayMarcherOverAScene, ASurfaceInFrontOfTheVolumeHidesIt) {
+    const FlatLayer wall(m_camera, 9, {0.0f, 1.0f, 0.0f}, 0.3f);
+    const OpaqueLayer layer = wall.layer();
+    EXPECT_EQ(render(&layer).at(4, 4), glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+}
+
+TEST_F(CpuRayMarcherOverAScene, ASurfaceHalfWayThroughKeepsTheSamplesInFrontOfIt) {
+    // The surface at z = 0 leaves the 4 samples at z = 0.21875 ... 0.03125: 1 - 0.9^4 of opacity,
+    // and the surface's colour shows through the rest.
+    const glm::vec3 wallColour{0.0f, 0.0f, 1.0f};
+    const FlatLayer wall(m_camera, 9, wallColour, 0.0f);
+    const OpaqueLayer layer = wall.layer();
+    const glm::vec4 centre = render(&layer).at(4, 4);
+    const float alpha = 1.0f - std::pow(0.9f, 4.0f);
+    EXPECT_NEAR(centre.a, alpha, 1e-5f);
+    EXPECT_NEAR(centre.r, 0.8f * alpha, 1e-5f);
+    EXPECT_NEAR(centre.b, 0.25f * alpha + (1.0f - alpha) * wallColour.b, 1e-5f);
+}
+
+}  // namespace
+}  // namespace voxscope::core

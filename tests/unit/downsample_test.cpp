@@ -1,8 +1,12 @@
 #include "core/downsample.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <vector>
+
+#include "core/raw_loader.h"
 
 namespace voxscope::core {
 namespace {
@@ -122,6 +126,34 @@ TEST(Downsample, FactorOneIsAnExactCopy) {
     for (std::uint64_t i = 0; i < volume.voxelCount(); ++i) {
         EXPECT_EQ(copy.voxels16()[i], volume.voxels16()[i]);
     }
+}
+
+// The copy's 5 z-slices (10 / 2): one call before each, 0, 0.2, ..., 0.8, then 1 at the end;
+// the copy is the same as without a progress callback.
+TEST(Downsample, ReportsProgressOncePerSliceOfTheCopyEndingAtOne) {
+    const Volume volume = makeVolume({6, 4, 10}, {1.0f, 1.0f, 1.0f}, VoxelType::UInt8,
+                                     [](int x, int y, int z) { return x + 6 * y + 24 * z; });
+    std::vector<double> fractions;
+    const Volume copy = downsample(volume, {2, 2, 2}, [&](double fraction) {
+        fractions.push_back(fraction);
+        return true;
+    });
+    EXPECT_THAT(fractions, testing::ElementsAre(0.0, 0.2, 0.4, 0.6, 0.8, 1.0));
+    const Volume plain = downsample(volume, {2, 2, 2});
+    ASSERT_EQ(copy.dims(), plain.dims());
+    for (std::uint64_t i = 0; i < plain.voxelCount(); ++i) {
+        EXPECT_EQ(copy.voxels8()[i], plain.voxels8()[i]) << i;
+    }
+}
+
+// A false from the callback stops before the next slice, as a cancelled load does.
+TEST(Downsample, AFalseFromTheProgressCallbackCancels) {
+    const Volume volume = makeVolume({4, 4, 8}, {1.0f, 1.0f, 1.0f}, VoxelType::UInt16,
+                                     [](int x, int, int) { return 100 * x; });
+    int calls = 0;
+    const auto cancelAtTheThirdSlice = [&](double) { return ++calls < 3; };
+    EXPECT_THROW(downsample(volume, {1, 1, 1}, cancelAtTheThirdSlice), LoadCancelled);
+    EXPECT_EQ(calls, 3);
 }
 
 TEST(DownsampleFactors, TheSmallestPerAxisFactorsThatFitTheSideLimit) {

@@ -1,0 +1,61 @@
+#include "ui/cpu_frame_drawer.h"
+
+#include <QElapsedTimer>
+#include <QMetaObject>
+
+namespace voxscope::ui {
+
+CpuFrameDrawer::~CpuFrameDrawer() {
+    if (m_worker.joinable()) {
+        m_worker.join();  // its queued result is dropped with this object's posted events
+    }
+}
+
+QImage CpuFrameDrawer::toQImage(const core::Image& image) {
+    QImage picture(image.width, image.height, QImage::Format_RGB888);
+    for (int row = 0; row < image.height; ++row) {
+        uchar* line = picture.scanLine(row);
+        for (int column = 0; column < image.width; ++column) {
+            const glm::vec4& pixel = image.at(column, row);
+            for (int c = 0; c < 3; ++c) {
+                line[3 * column + c] = core::toByte(pixel[c]);
+            }
+        }
+    }
+    return picture;
+}
+
+void CpuFrameDrawer::request(CpuViewJob job, float scale) {
+    m_waiting = Request{std::move(job), scale};
+    if (!m_drawing) {
+        startNext();
+    }
+}
+
+void CpuFrameDrawer::startNext() {
+    if (!m_waiting) {
+        return;
+    }
+    if (m_worker.joinable()) {
+        m_worker.join();  // the previous frame has reported already: it only has to end
+    }
+    m_drawing = true;
+    m_worker = std::thread([this, request = std::move(*m_waiting)] {
+        QElapsedTimer timer;
+        timer.start();
+        QImage picture = toQImage(request.job.draw());
+        const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
+        QMetaObject::invokeMethod(
+            this,
+            [this, picture = std::move(picture), milliseconds, scale = request.scale] {
+                m_latest = picture;
+                m_drawing = false;
+                emit drawn(milliseconds, scale);
+                startNext();
+            },
+            Qt::QueuedConnection);
+    });
+    m_waiting.reset();
+}
+
+}  // namespace voxscope::ui

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <QImage>
+#include <QObject>
+#include <optional>
+#include <thread>
+
+#include "ui/cpu_share.h"
+
+namespace voxscope::ui {
+
+/// Draws one view's CPU frames on a worker thread, so that the window keeps answering while a
+/// frame takes its half second: one frame at a time; a request made meanwhile waits, and of
+/// those waiting only the newest is drawn. The picture arrives on the GUI thread.
+class CpuFrameDrawer : public QObject {
+    Q_OBJECT
+
+public:
+    explicit CpuFrameDrawer(QObject* parent = nullptr) : QObject(parent) {}
+    ~CpuFrameDrawer() override;  // waits for the frame being drawn
+
+    /// `scale`: the fraction of the view's resolution the job is drawn at, handed back.
+    void request(CpuViewJob job, float scale);
+    bool isDrawing() const { return m_drawing; }
+    /// The newest finished picture (null before the first).
+    const QImage& latest() const { return m_latest; }
+
+    /// A core image as the 8-bit RGB picture a QPainter draws.
+    static QImage toQImage(const core::Image& image);
+
+signals:
+    void drawn(double milliseconds, float scale);
+
+private:
+    void startNext();
+
+    struct Request {
+        CpuViewJob job;
+        float scale;
+    };
+    std::optional<Request> m_waiting;
+    bool m_drawing = false;
+    QImage m_latest;
+    std::thread m_worker;
+};
+
+}  // namespace voxscope::ui

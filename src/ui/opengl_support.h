@@ -1,0 +1,20 @@
+#pragma once
+
+#include <QString>
+
+namespace voxscope::ui {
+
+/// Whether the views can draw with OpenGL 3.3, and if not, why.
+struct OpenGlSupport {
+    bool usable = false;
+    QString reason;  // empty when usable
+};
+
+/// Makes a context of the default format (ui::prepareOpenGl asks for 3.3 core) on an offscreen
+/// surface and reads its version. Where none can be made, or it is older than 3.3, the views
+/// draw on the CPU instead: a window holding a QOpenGLWidget on a platform without OpenGL
+/// crashes inside Qt's backing store, so the check comes before any view is made. Needs a
+/// QGuiApplication.
+OpenGlSupport probeOpenGl();
+
+}  // namespace voxscope::ui

@@ -1,0 +1,241 @@
+// Where OpenGL 3.3 is missing the views draw on the CPU (ui/opengl_support.h, ui/cpu_share.h):
+// the same scene, volume and settings, and the same picture as the OpenGL views give.
+//
+// The OpenGlMissing tests are run by their own CTest entries with the driver made to lack
+// OpenGL 3.3 (MESA_GL_VERSION_OVERRIDE=3.0) or the platform made to lack OpenGL altogether
+// (QT_XCB_GL_INTEGRATION=none); in the main run, where OpenGL works, they skip.
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTest>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/image.h"
+#include "image_compare.h"
+#include "ui/main_window.h"
+#include "ui/opengl_support.h"
+#include "ui/scene_document.h"
+#include "ui/volume_loader.h"
+
+namespace voxscope::ui {
+namespace {
+
+core::Image toImage(const QImage& picture) {
+    const QImage rgba = picture.convertToFormat(QImage::Format_RGBA8888);
+    core::Image image(rgba.width(), rgba.height());
+    for (int row = 0; row < rgba.height(); ++row) {
+        for (int column = 0; column < rgba.width(); ++column) {
+            const QColor c = rgba.pixelColor(column, row);
+            image.at(column, row) = {c.redF(), c.greenF(), c.blueF(), 1.0f};
+        }
+    }
+    return image;
+}
+
+void savePicture(const QImage& picture, const char* name) {
+    const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(folder);
+    EXPECT_TRUE(picture.save(QString::fromStdString((folder / name).string())));
+}
+
+std::unique_ptr<MainWindow> showWindow(MainWindow::ViewDrawing drawing) {
+    auto window = std::make_unique<MainWindow>(drawing);
+    window->resize(1200, 900);
+    window->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    return window;
+}
+
+void openVolume(MainWindow& window, const QString& source) {
+    QSignalSpy finished(window.volumeLoader(), &VolumeLoader::finished);
+    window.openVolume(source);
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_TRUE(window.document().loadedVolume().volume);
+}
+
+// A cube half inside the volume, so the volume's rays must end on the cube's faces.
+void addCubeIntoTheVolume(MainWindow& window) {
+    core::Transform transform;
+    transform.translation = {0.35f, 0.1f, 0.2f};
+    transform.scale = glm::vec3(0.4f);
+    window.document().addNode(core::NodeKind::Cube, "cube", transform);
+}
+
+void closeWindow(std::unique_ptr<MainWindow>& window) {
+    window->document().undoStack().setClean();
+    window->close();
+    window.reset();
+}
+
+// The share of pixels that differ from the view's background by more than a few steps.
+double shareNotBackground(const core::Image& image) {
+    const glm::vec3 background = ViewportWidget::kBackground;
+    int drawn = 0;
+    for (const glm::vec4& pixel : image.pixels) {
+        const glm::vec3 d = glm::abs(glm::vec3(pixel) - background);
+        drawn += std::max({d.r, d.g, d.b}) > 4.0f / 255.0f;
+    }
+    return double(drawn) / double(image.pixels.size());
+}
+
+TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
+    if (!probeOpenGl().usable) {
+        GTEST_SKIP() << "no OpenGL 3.3 here to compare with";
+    }
+    std::unique_ptr<MainWindow> gl = showWindow(MainWindow::ViewDrawing::Automatic);
+    std::unique_ptr<MainWindow> cpu = showWindow(MainWindow::ViewDrawing::Cpu);
+    for (MainWindow* window : {gl.get(), cpu.get()}) {
+        openVolume(*window, "phantom:shepp-logan-modified:64");
+        addCubeIntoTheVolume(*window);
+    }
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_FALSE(gl->viewport(i)->drawsOnCpu());
+        EXPECT_TRUE(cpu->viewport(i)->drawsOnCpu());
+        EXPECT_TRUE(cpu->viewport(i)->labelText().contains("drawn on the CPU"));
+    }
+    for (MainWindow* window : {gl.get(), cpu.get()}) {
+        window->document().select(core::kNoNode);  // outlines are compared in the GL tests
+    }
+    QTest::qWait(400);            // past the interactive frames that opening starts
+    for (const int i : {0, 2}) {  // perspective and front
+        ViewportWidget* glView = gl->viewport(i);
+        ViewportWidget* cpuView = cpu->viewport(i);
+        ASSERT_EQ(glView->size(), cpuView->size());
+        ASSERT_EQ(glView->camera().viewMatrix(), cpuView->camera().viewMatrix());
+        const QImage glPicture = glView->grabFramebuffer();
+        const QImage cpuPicture = cpuView->grabFramebuffer();
+        savePicture(glPicture, i == 0 ? "views-gl-perspective.png" : "views-gl-front.png");
+        savePicture(cpuPicture, i == 0 ? "views-cpu-perspective.png" : "views-cpu-front.png");
+        const core::Image a = toImage(glPicture), b = toImage(cpuPicture);
+        ASSERT_EQ(a.width, b.width);
+        EXPECT_GT(shareNotBackground(b), 0.05);  // the volume and the cube are there
+        const double decibels = test::psnr(a, b);
+        std::printf("view %d (%dx%d): OpenGL against CPU %.1f dB PSNR\n", i, a.width, a.height,
+                    decibels);
+        EXPECT_GT(decibels, 45.0);  // measured: 53 and 57 dB
+    }
+    closeWindow(gl);
+    closeWindow(cpu);
+}
+
+TEST(CpuViews, PickAndDropToAReducedResolutionWhileInteracting) {
+    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    openVolume(*window, "phantom:marschner-lobb:32");
+    const core::NodeId volume = window->document().volumeNode();
+    ViewportWidget* view = window->viewport(0);
+    window->document().select(core::kNoNode);
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->project({0, 0, 0}).toPoint());
+    EXPECT_EQ(window->document().selected(), volume);
+    view->setSmoothFrameMs(0.0);  // every full frame is too slow: the lowest resolution
+    EXPECT_TRUE(QTest::qWaitFor([view] { return !view->isInteracting(); }, 20000));
+    view->grabFramebuffer();
+    EXPECT_EQ(view->lastFrameScale(), 1.0f);
+    view->noteInteraction();
+    const QImage reduced = view->grabFramebuffer();
+    EXPECT_EQ(view->lastFrameScale(), ViewportWidget::kMinInteractiveScale);
+    EXPECT_LT(reduced.width(), view->width());
+    // The interaction pauses: the full frame comes by itself.
+    EXPECT_TRUE(QTest::qWaitFor(
+        [view] { return !view->isInteracting() && view->lastFrameScale() == 1.0f; }, 20000));
+    closeWindow(window);
+}
+
+// A CPU frame is drawn off the GUI thread: painting the view only asks for it, and the picture
+// arrives later, so the window answers meanwhile.
+TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
+    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    openVolume(*window, "phantom:shepp-logan-modified:128");
+    ViewportWidget* view = window->viewport(0);
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !view->cpuFrameInProgress(); }, 20000));
+    QSignalSpy frames(view, &ViewportWidget::frameTimed);
+    view->redraw();
+    view->repaint();  // the paint event, now
+    EXPECT_TRUE(view->cpuFrameInProgress());
+    EXPECT_TRUE(frames.isEmpty());
+    ASSERT_TRUE(frames.wait(30000));
+    std::printf("a %dx%d CPU frame of a 128^3 volume: %.0f ms\n", view->width(), view->height(),
+                frames.front().front().toDouble());
+    closeWindow(window);
+}
+
+// A transfer-function or render-settings edit changes every view's picture, so every view draws
+// a new frame, with OpenGL and on the CPU alike.
+TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
+    for (const auto drawing : {MainWindow::ViewDrawing::Automatic, MainWindow::ViewDrawing::Cpu}) {
+        std::unique_ptr<MainWindow> window = showWindow(drawing);
+        openVolume(*window, "phantom:marschner-lobb:16");
+        QTest::qWait(500);  // past the frames that opening draws
+        const auto everyViewDraws = [&](const std::function<void()>& edit, const char* what) {
+            std::vector<std::unique_ptr<QSignalSpy>> frames;
+            for (int i = 0; i < 4; ++i) {
+                frames.push_back(
+                    std::make_unique<QSignalSpy>(window->viewport(i), &ViewportWidget::frameTimed));
+            }
+            edit();
+            for (int i = 0; i < 4; ++i) {
+                EXPECT_TRUE(QTest::qWaitFor([&] { return !frames[i]->isEmpty(); }, 10000))
+                    << what << ": view " << i
+                    << (drawing == MainWindow::ViewDrawing::Cpu ? " (CPU)" : " (OpenGL)");
+            }
+        };
+        SceneDocument& document = window->document();
+        everyViewDraws(
+            [&] {
+                core::TransferFunction function = document.transferFunction();
+                function.setEntry(200, {1.0f, 0.0f, 0.0f, 1.0f});
+                document.setTransferFunction(function, "edit");
+            },
+            "transfer function");
+        everyViewDraws(
+            [&] {
+                core::RenderSettings settings = document.renderSettings();
+                settings.mode = core::RenderMode::MaximumIntensityProjection;
+                document.setRenderSettings(settings);
+            },
+            "render settings");
+        closeWindow(window);
+    }
+}
+
+// Run by ui.opengl_3_0 and ui.opengl_none (tests/CMakeLists.txt).
+TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
+    const bool old = qEnvironmentVariableIsSet("MESA_GL_VERSION_OVERRIDE");
+    const bool none = qgetenv("QT_XCB_GL_INTEGRATION") == "none";
+    if (!old && !none) {
+        GTEST_SKIP() << "run with MESA_GL_VERSION_OVERRIDE=3.0 or QT_XCB_GL_INTEGRATION=none";
+    }
+    const OpenGlSupport support = probeOpenGl();
+    EXPECT_FALSE(support.usable);
+    std::printf("OpenGL here: %s\n", qPrintable(support.reason));
+    EXPECT_TRUE(support.reason.contains(none ? "found none" : "found 3.0"))
+        << support.reason.toStdString();
+    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Automatic);
+    openVolume(*window, "phantom:shepp-logan-modified:64");
+    addCubeIntoTheVolume(*window);
+    QTest::qWait(400);
+    for (int i = 0; i < 4; ++i) {
+        ViewportWidget* view = window->viewport(i);
+        EXPECT_TRUE(view->drawsOnCpu());
+        EXPECT_EQ(view->cpuReason(), support.reason);
+        EXPECT_TRUE(view->labelText().contains("drawn on the CPU"));
+        EXPECT_TRUE(view->drawError().isEmpty());
+        EXPECT_GT(shareNotBackground(toImage(view->grabFramebuffer())), 0.05) << "view " << i;
+    }
+    const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
+    ASSERT_NE(note, nullptr);
+    EXPECT_TRUE(note->text().contains(support.reason)) << note->text().toStdString();
+    // The whole window as a person sees it, through the same path as --screenshot.
+    const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(folder);
+    const auto screenshot = folder / (none ? "window-without-opengl.png" : "window-opengl-3.0.png");
+    EXPECT_TRUE(window->saveScreenshot(QString::fromStdString(screenshot.string())));
+    closeWindow(window);
+}
+
+}  // namespace
+}  // namespace voxscope::ui
