@@ -7,6 +7,8 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
@@ -560,7 +562,26 @@ bool MainWindow::saveAs() {
     return true;
 }
 
+void MainWindow::waitForCpuFrames() {
+    // CPU views draw on worker threads; a picture of the window waits for their frames (a few
+    // seconds at most for the largest volumes on two cores), answering events meanwhile.
+    constexpr int kLongestWaitMs = 120000;
+    QElapsedTimer waited;
+    waited.start();
+    const auto pending = [this] {
+        return std::any_of(m_viewports.begin(), m_viewports.end(), [](ViewportWidget* view) {
+            return view->isVisible() && view->cpuFramePending();
+        });
+    };
+    while (pending() && waited.elapsed() < kLongestWaitMs) {
+        QEventLoop loop;
+        QTimer::singleShot(20, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+}
+
 bool MainWindow::saveScreenshot(const QString& path) {
+    waitForCpuFrames();
     if (!grab().save(path)) {
         warn(tr("Cannot save screenshot"),
              tr("%1: expected a writable PNG file, found an error").arg(path));

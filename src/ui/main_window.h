@@ -59,7 +59,8 @@ public:
     /// instead of message boxes that would wait forever.
     void setUnattended(bool unattended) { m_unattended = unattended; }
     VolumeLoader* volumeLoader() const { return m_loader; }
-    /// Writes a PNG of the whole window; false (with a message box) on failure.
+    /// Writes a PNG of the whole window, once views that draw on the CPU have their frames;
+    /// false (with a message box) on failure.
     bool saveScreenshot(const QString& path);
     void setTool(Tool tool);
     /// One large view (the one with focus) or all four.
@@ -94,6 +95,7 @@ private:
     void showProgress(const QString& label);
     void closeProgress();
     void chooseScreenshot();
+    void waitForCpuFrames();
     void frameSelection();
     /// Frames every view on the whole scene.
     void frameAll();

@@ -54,6 +54,8 @@ public:
     QString cpuReason() const { return m_cpuReason; }
     /// True while a CPU frame is being drawn on the worker thread.
     bool cpuFrameInProgress() const;
+    /// True while the picture a CPU view shows is not yet the one its state asks for.
+    bool cpuFramePending() const { return m_cpuFrameWanted || cpuFrameInProgress(); }
     /// The OpenGL surface, or null where the view draws on the CPU.
     QOpenGLWidget* openGlCanvas() const;
     /// Width over height.

@@ -163,6 +163,30 @@ TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
     closeWindow(window);
 }
 
+// A picture of the window waits for the CPU views' frames, which are drawn on other threads:
+// right after a change, each view in it shows the volume, not the empty frame before it.
+TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
+    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    openVolume(*window, "phantom:shepp-logan-modified:64");
+    window->document().select(core::kNoNode);
+    for (int i = 0; i < 4; ++i) {
+        window->viewport(i)->redraw();
+    }
+    const auto path = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR) / "window-cpu-views.png";
+    std::filesystem::create_directories(path.parent_path());
+    ASSERT_TRUE(window->saveScreenshot(QString::fromStdString(path.string())));
+    const QImage picture(QString::fromStdString(path.string()));
+    for (int i = 0; i < 4; ++i) {
+        ViewportWidget* view = window->viewport(i);
+        EXPECT_FALSE(view->cpuFramePending());
+        const QRect area(view->mapTo(window.get(), QPoint(0, 0)), view->size());
+        const qreal ratio = picture.devicePixelRatio();
+        const QImage region = picture.copy(QRect(area.topLeft() * ratio, area.size() * ratio));
+        EXPECT_GT(shareNotBackground(toImage(region)), 0.05) << "view " << i;
+    }
+    closeWindow(window);
+}
+
 // A transfer-function or render-settings edit changes every view's picture, so every view draws
 // a new frame, with OpenGL and on the CPU alike.
 TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
