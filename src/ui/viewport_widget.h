@@ -55,7 +55,9 @@ public:
     /// True while a CPU frame is being drawn on the worker thread.
     bool cpuFrameInProgress() const;
     /// True while the picture a CPU view shows is not yet the one its state asks for.
-    bool cpuFramePending() const { return m_cpuFrameWanted || cpuFrameInProgress(); }
+    bool cpuFramePending() const {
+        return m_cpuFrames && (m_cpuFrameWanted || cpuFrameInProgress());
+    }
     /// The OpenGL surface, or null where the view draws on the CPU.
     QOpenGLWidget* openGlCanvas() const;
     /// Width over height.

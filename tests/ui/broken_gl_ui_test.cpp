@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/viewport_widget.h"
@@ -34,18 +35,11 @@ protected:
     }
     void TearDown() override {
         unsetenv("VOXSCOPE_SHADER_DIR");
-        if (m_window) {
-            m_window->document().undoStack().setClean();
-            m_window->close();
-        }
-        m_window.reset();
+        test::closeWithoutAsking(m_window);
         std::filesystem::remove_all(m_folder);
     }
     void showWindow() {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 900);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window = test::showMainWindow();
         QTest::qWait(200);
     }
 

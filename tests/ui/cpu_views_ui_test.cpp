@@ -17,6 +17,7 @@
 
 #include "core/image.h"
 #include "image_compare.h"
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/opengl_support.h"
 #include "ui/scene_document.h"
@@ -44,11 +45,7 @@ void savePicture(const QImage& picture, const char* name) {
 }
 
 std::unique_ptr<MainWindow> showWindow(MainWindow::ViewDrawing drawing) {
-    auto window = std::make_unique<MainWindow>(drawing);
-    window->resize(1200, 900);
-    window->show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-    return window;
+    return test::showMainWindow({1200, 900}, drawing);
 }
 
 void openVolume(MainWindow& window, const QString& source) {
@@ -66,11 +63,7 @@ void addCubeIntoTheVolume(MainWindow& window) {
     window.document().addNode(core::NodeKind::Cube, "cube", transform);
 }
 
-void closeWindow(std::unique_ptr<MainWindow>& window) {
-    window->document().undoStack().setClean();
-    window->close();
-    window.reset();
-}
+void closeWindow(std::unique_ptr<MainWindow>& window) { test::closeWithoutAsking(window); }
 
 // The share of pixels that differ from the view's background by more than a few steps.
 double shareNotBackground(const core::Image& image) {
@@ -114,7 +107,7 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
         const core::Image a = toImage(glPicture), b = toImage(cpuPicture);
         ASSERT_EQ(a.width, b.width);
         EXPECT_GT(shareNotBackground(b), 0.05);  // the volume and the cube are there
-        const double decibels = test::psnr(a, b);
+        const double decibels = voxscope::test::psnr(a, b);
         std::printf("view %d (%dx%d): OpenGL against CPU %.1f dB PSNR\n", i, a.width, a.height,
                     decibels);
         EXPECT_GT(decibels, 45.0);  // measured: 53 and 57 dB

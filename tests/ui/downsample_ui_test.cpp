@@ -22,6 +22,7 @@
 
 #include "core/downsample.h"
 #include "modal_answerer.h"
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/volume_loader.h"
@@ -72,18 +73,11 @@ void savePicture(const QImage& picture, const char* name) {
 
 class DownsampleUiTest : public testing::Test {
 protected:
-    void SetUp() override {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1400, 1000);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
-    }
+    void SetUp() override { m_window = test::showMainWindow({1400, 1000}); }
     void TearDown() override {
         qunsetenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE");
         qunsetenv("VOXSCOPE_GPU_MEMORY_MB");
-        m_window->document().undoStack().setClean();
-        m_window->close();
-        m_window.reset();
+        test::closeWithoutAsking(m_window);
     }
 
     // Through the same code path as Add > Volume (the file dialog bypassed), then waits.

@@ -9,6 +9,7 @@
 
 #include "core/primitive_shape.h"
 #include "core/scene_io.h"
+#include "shown_window.h"
 #include "ui/outliner_panel.h"
 #include "ui/scene_document.h"
 
@@ -28,15 +29,10 @@ protected:
     void SetUp() override {
         g_messages.clear();
         m_previousHandler = qInstallMessageHandler(recordMessage);
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 900);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window = test::showMainWindow();
     }
     void TearDown() override {
-        m_window->document().undoStack().setClean();  // no "save changes?" prompt
-        m_window->close();
-        m_window.reset();
+        test::closeWithoutAsking(m_window);
         qInstallMessageHandler(m_previousHandler);
         EXPECT_TRUE(g_messages.isEmpty()) << g_messages.join("\n").toStdString();
     }

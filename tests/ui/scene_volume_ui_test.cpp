@@ -10,6 +10,7 @@
 
 #include "core/scene_io.h"
 #include "modal_answerer.h"
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/volume_loader.h"
@@ -23,16 +24,9 @@ class SceneVolumeUiTest : public testing::Test {
 protected:
     void SetUp() override {
         ASSERT_TRUE(m_scratch.isValid());
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 900);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window = test::showMainWindow();
     }
-    void TearDown() override {
-        m_window->document().undoStack().setClean();
-        m_window->close();
-        m_window.reset();
-    }
+    void TearDown() override { test::closeWithoutAsking(m_window); }
 
     SceneDocument& document() { return m_window->document(); }
 

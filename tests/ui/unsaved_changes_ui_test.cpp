@@ -16,6 +16,7 @@
 
 #include "file_size_limit.h"
 #include "modal_answerer.h"
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
@@ -48,16 +49,9 @@ class UnsavedChangesTest : public testing::Test {
 protected:
     void SetUp() override {
         ASSERT_TRUE(m_scratch.isValid());
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 900);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window = test::showMainWindow();
     }
-    void TearDown() override {
-        m_window->document().undoStack().setClean();
-        m_window->close();
-        m_window.reset();
-    }
+    void TearDown() override { test::closeWithoutAsking(m_window); }
 
     SceneDocument& document() { return m_window->document(); }
 

@@ -17,6 +17,7 @@
 
 #include "core/phantom.h"
 #include "image_compare.h"
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
@@ -29,17 +30,8 @@ namespace {
 
 class VolumeUiTest : public testing::Test {
 protected:
-    void SetUp() override {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1400, 1000);
-        m_window->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
-    }
-    void TearDown() override {
-        m_window->document().undoStack().setClean();
-        m_window->close();
-        m_window.reset();
-    }
+    void SetUp() override { m_window = test::showMainWindow({1400, 1000}); }
+    void TearDown() override { test::closeWithoutAsking(m_window); }
 
     // Opens through the same code path as Add > Volume (the dialog itself bypassed) and waits.
     void openVolume(const QString& source) {
