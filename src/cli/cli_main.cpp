@@ -24,8 +24,10 @@ void reportError(std::ostream& err, std::string message) {
 int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
     CLI::App app{
         "Voxscope: a volume viewer for CT, MRI, micro-CT and simulations.\n"
-        "`voxscope [FILE]` starts the application (without FILE: the built-in\n"
-        "phantom); the commands below run without a display.",
+        "`voxscope [FILE] [--scene S.json] [--tf F.json] [--screenshot OUT.png]\n"
+        "[--renderer gpu|cpu]` starts the application (without FILE: the built-in\n"
+        "phantom; --renderer cpu: the views draw on the CPU, as they do where OpenGL 3.3\n"
+        "is missing); the commands below run without a display.",
         "voxscope"};
     app.set_version_flag("--version", "voxscope 0.1.0");
     app.require_subcommand(0, 1);
