@@ -65,7 +65,7 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
         return 0;
     }
     if (*render) {
-        runRender(renderOptions, renderOutput);
+        runRender(renderOptions, renderOutput, err);
         return 0;
     }
     if (*bench) {

@@ -6,6 +6,7 @@
 #include "core/cpu_ray_marcher.h"
 #include "core/transfer_function_io.h"
 #include "core/volume_source.h"
+#include "render/headless_context.h"
 #include "render/headless_volume_renderer.h"
 
 namespace voxscope::cli {
@@ -29,12 +30,21 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
     return gpu.read();
 }
 
-void runRender(const RenderOptions& options, const std::string& outputPng) {
+void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes) {
     const RenderJob job = makeRenderJob(options);
     const core::Volume volume = core::openVolume(options.source);
     const core::TransferFunction transferFunction =
         loadTransferFunction(options.transferFunctionFile);
-    core::Image image = renderImage(job, volume, transferFunction);
+    core::Image image;
+    try {
+        image = renderImage(job, volume, transferFunction);
+    } catch (const render::NoOpenGlContext& e) {
+        // The same picture within 40 dB (the GL tests' bound), rather than none.
+        notes << "voxscope: " << e.what() << "; rendered with the CPU reference instead\n";
+        RenderJob onCpu = job;
+        onCpu.cpuRenderer = true;
+        image = renderImage(onCpu, volume, transferFunction);
+    }
     for (glm::vec4& pixel : image.pixels) {
         pixel.a = 1.0f;  // the picture is composited over an opaque background
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "cli/render_options.h"
@@ -17,7 +18,9 @@ core::TransferFunction loadTransferFunction(const std::string& file);
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction);
 
-/// `voxscope render FILE -o OUT.png [options]`. Throws core::InputError on bad input.
-void runRender(const RenderOptions& options, const std::string& outputPng);
+/// `voxscope render FILE -o OUT.png [options]`. Throws core::InputError on bad input. Where no
+/// OpenGL 3.3 context can be made, the picture comes from the CPU reference, and one line on
+/// `notes` says so.
+void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes);
 
 }  // namespace voxscope::cli

@@ -125,7 +125,7 @@ HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {
                  }(eglGetError()) +
                  ")";
     }
-    throw core::InputError(
+    throw NoOpenGlContext(
         "OpenGL: expected a headless OpenGL 3.3 core context through EGL, "
         "found none: tried " +
         tried);

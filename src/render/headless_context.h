@@ -3,6 +3,8 @@
 #include <memory>
 #include <string>
 
+#include "core/input_error.h"
+
 namespace voxscope::render {
 
 /// An OpenGL 3.3 core context with no window and no display server, made with EGL: first
@@ -16,6 +18,13 @@ namespace voxscope::render {
 /// library no longer there to name; kept loaded, they stay reachable. Harmless otherwise: the
 /// mappings go when the process does. HeadlessContext calls it for itself.
 void keepGlDriverLoaded();
+
+/// What HeadlessContext throws when no platform gives a 3.3 core context (an InputError, so
+/// the CLI reports it in one line; `render` takes the CPU reference instead).
+class NoOpenGlContext : public core::InputError {
+public:
+    using core::InputError::InputError;
+};
 
 class HeadlessContext {
 public:
