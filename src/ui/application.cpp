@@ -9,6 +9,7 @@
 
 #include "core/input_error.h"
 #include "core/transfer_function_io.h"
+#include "render/headless_context.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/volume_loader.h"
@@ -110,6 +111,9 @@ int runApplication(int argc, char** argv) {
         }
     }
     const int status = app.exec();
+    // QApplication's destructor unloads the OpenGL driver, whose blocks would then look leaked
+    // to LeakSanitizer (render/headless_context.h); kept mapped, they stay reachable.
+    render::keepGlDriverLoaded();
     return status != 0 ? status : (ok ? 0 : 1);
 }
 

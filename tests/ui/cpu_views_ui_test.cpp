@@ -142,16 +142,17 @@ TEST(CpuViews, PickAndDropToAReducedResolutionWhileInteracting) {
 // arrives later, so the window answers meanwhile.
 TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
     std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
-    openVolume(*window, "phantom:shepp-logan-modified:128");
+    openVolume(*window, "phantom:shepp-logan-modified:64");
     ViewportWidget* view = window->viewport(0);
-    EXPECT_TRUE(QTest::qWaitFor([&] { return !view->cpuFrameInProgress(); }, 20000));
+    // The frames that opening asks for first (seconds each under AddressSanitizer).
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !view->cpuFramePending(); }, 120000));
     QSignalSpy frames(view, &ViewportWidget::frameTimed);
     view->redraw();
     view->repaint();  // the paint event, now
     EXPECT_TRUE(view->cpuFrameInProgress());
     EXPECT_TRUE(frames.isEmpty());
-    ASSERT_TRUE(frames.wait(30000));
-    std::printf("a %dx%d CPU frame of a 128^3 volume: %.0f ms\n", view->width(), view->height(),
+    ASSERT_TRUE(frames.wait(120000));
+    std::printf("a %dx%d CPU frame of a 64^3 volume: %.0f ms\n", view->width(), view->height(),
                 frames.front().front().toDouble());
     closeWindow(window);
 }
