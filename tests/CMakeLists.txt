@@ -125,11 +125,11 @@ set_tests_properties(ui.monkey_cpu_views PROPERTIES LABELS ui TIMEOUT 300
 if(VOXSCOPE_SANITIZE)
     # LeakSanitizer reports in third-party libraries (libdbus), listed and explained there.
     set_tests_properties(ui.main_window ui.monkey PROPERTIES
-        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
     set_tests_properties(ui.opengl_3_0 PROPERTIES ENVIRONMENT
-        "MESA_GL_VERSION_OVERRIDE=3.0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+        "MESA_GL_VERSION_OVERRIDE=3.0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
     set_tests_properties(ui.monkey_cpu_views PROPERTIES ENVIRONMENT
-        "QT_XCB_GL_INTEGRATION=none;VOXSCOPE_MONKEY_SECONDS=20;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+        "QT_XCB_GL_INTEGRATION=none;VOXSCOPE_MONKEY_SECONDS=20;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
     set_tests_properties(ui.opengl_none PROPERTIES ENVIRONMENT
-        "QT_XCB_GL_INTEGRATION=none;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+        "QT_XCB_GL_INTEGRATION=none;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
