@@ -94,10 +94,13 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
     for (MainWindow* window : {gl.get(), cpu.get()}) {
         window->document().select(core::kNoNode);  // outlines are compared in the GL tests
     }
-    QTest::qWait(400);            // past the interactive frames that opening starts
     for (const int i : {0, 2}) {  // perspective and front
         ViewportWidget* glView = gl->viewport(i);
         ViewportWidget* cpuView = cpu->viewport(i);
+        // Past the interactive frames that opening starts: full frames from here on.
+        for (ViewportWidget* view : {glView, cpuView}) {
+            ASSERT_TRUE(QTest::qWaitFor([view] { return !view->isInteracting(); }, 60000));
+        }
         ASSERT_EQ(glView->size(), cpuView->size());
         ASSERT_EQ(glView->camera().viewMatrix(), cpuView->camera().viewMatrix());
         const QImage glPicture = glView->grabFramebuffer();

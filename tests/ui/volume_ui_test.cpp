@@ -225,8 +225,8 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     openVolume(QString::fromStdString(path.string()));
     ViewportWidget* perspective = m_window->viewport(0);
     document().select(core::kNoNode);  // no selection outline in the picture
-    QTest::qWait(400);                 // past the interactive frames that opening starts
-    ASSERT_EQ(perspective->lastFrameScale(), 1.0f);
+    // Past the interactive frames that opening starts (a frame takes seconds under ASan).
+    ASSERT_TRUE(QTest::qWaitFor([perspective] { return !perspective->isInteracting(); }, 60000));
     const QImage grabbed = perspective->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
     core::Image viewport(grabbed.width(), grabbed.height());
     for (int row = 0; row < grabbed.height(); ++row) {
