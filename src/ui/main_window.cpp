@@ -441,6 +441,9 @@ void MainWindow::openStartupVolume(const QString& source) {
 void MainWindow::closeProgress() {
     if (m_progress) {
         // Hidden now: the deletion waits for this event loop, and a question may come first.
+        // reset() also stops the dialog's own timer, which setValue(0) starts and which would
+        // show it again after 400 ms, window-modal over that question.
+        m_progress->reset();
         m_progress->hide();
         m_progress->deleteLater();
         m_progress = nullptr;

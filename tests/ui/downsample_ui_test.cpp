@@ -6,10 +6,14 @@
 
 #include <epoxy/gl.h>  // before any Qt OpenGL header (see gl_view_canvas.h)
 
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QMessageBox>
 #include <QOpenGLWidget>
 #include <QProcess>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -92,6 +96,48 @@ protected:
 
     std::unique_ptr<MainWindow> m_window;
 };
+
+// A load that ends before its progress dialog's 400 ms are up must not have that dialog come
+// back over the question that follows: window-modal, it would cover the question (and, in
+// this test's ModalAnswerer, which leaves progress dialogs alone, hang it: seen once in CI).
+TEST_F(DownsampleUiTest, NoProgressDialogComesBackOverTheQuestion) {
+    const QTemporaryDir scratch;
+    const QString path = scratch.filePath("ramp.raw");
+    writeFile(path, rampRawFile());  // 25 KiB: read long before 400 ms
+    qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
+    bool progressShown = false, answered = false;
+    QElapsedTimer sinceQuestion;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        for (QWidget* widget : QApplication::topLevelWidgets()) {
+            progressShown =
+                progressShown || (qobject_cast<QProgressDialog*>(widget) && widget->isVisible());
+        }
+        auto* question = m_window->findChild<QMessageBox*>("downsampleDialog");
+        if (!question || !question->isVisible() || answered) {
+            return;
+        }
+        if (!sinceQuestion.isValid()) {
+            sinceQuestion.start();
+        } else if (sinceQuestion.elapsed() > 800) {  // past the progress dialog's 400 ms
+            question->findChild<QPushButton*>("loadDownsampledButton")->click();
+            answered = true;
+        }
+    });
+    poll.start(20);
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    m_window->openVolume(path);
+    // What the window's 50 ms progress poll does when the read has not begun yet (seen under
+    // load): setValue(0) starts the dialog's own timer to show itself after 400 ms.
+    auto* progress = m_window->findChild<QProgressDialog*>();
+    ASSERT_NE(progress, nullptr);
+    progress->setValue(0);
+    ASSERT_TRUE(finished.wait(30000));
+    EXPECT_TRUE(answered);
+    EXPECT_FALSE(progressShown);
+    ASSERT_TRUE(document().loadedVolume().volume);
+    EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(32, 20, 10));
+}
 
 TEST_F(DownsampleUiTest, AVolumeOverTheSideLimitIsOfferedAsAMarkedDownsampledCopy) {
     const QTemporaryDir scratch;
