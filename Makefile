@@ -34,14 +34,13 @@ test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
 # Every test (unit, GL on llvmpipe, the widget tests and the 60 s monkey) under
-# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer; any report fails (a crash of
-# LeakSanitizer's own tracer at exit gets one rerun: scripts/sanitize_ctest.sh).
+# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer; any report fails.
 sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="-O1" \
 	    -DVOXSCOPE_SANITIZE=ON -DVOXSCOPE_WERROR=ON -DVOXSCOPE_BUILD_BENCH=OFF
 	cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	    bash scripts/sanitize_ctest.sh $(SANITIZE_DIR) -j$(JOBS)
+	    ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 # Each libFuzzer target for FUZZ_SECONDS, from its seed corpus in fuzz/corpus (new inputs it
 # finds go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*).

@@ -6,7 +6,6 @@
 #include <link.h>
 
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "core/input_error.h"
@@ -84,14 +83,15 @@ EGLContext makeCurrentContext(EGLDisplay display) {
 }  // namespace
 
 void keepGlDriverLoaded() {
+    // Every library mapped by now, not only the driver's own: one the driver pulled in with
+    // thread-local storage and that eglTerminate then unloaded left a stale entry in the
+    // threads' TLS vectors, on which LeakSanitizer's tracer crashed at exit ("DTLS 9 at
+    // 0x...0e5e", "Tracer caught signal 11"), in the GL tests under ctest.
     dl_iterate_phdr(
         [](dl_phdr_info* info, std::size_t, void*) {
             const char* name = info->dlpi_name;
-            for (const char* driver :
-                 {"_dri.so", "libGLX_mesa", "libEGL_mesa", "libgallium", "libglapi", "libLLVM"}) {
-                if (name && std::strstr(name, driver)) {
-                    dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // no new load
-                }
+            if (name && name[0] != '\0') {
+                dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // no new load
             }
             return 0;
         },
@@ -132,6 +132,7 @@ HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {
 }
 
 HeadlessContext::~HeadlessContext() {
+    keepGlDriverLoaded();  // what the driver loaded while drawing, too
     eglMakeCurrent(m_state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(m_state->display, m_state->context);
     eglTerminate(m_state->display);

@@ -12,11 +12,12 @@ namespace voxscope::render {
 /// platform (NVIDIA without X), then the default display. It is current on the creating thread
 /// from construction until destruction. Throws core::InputError when none can be made, saying
 /// what each platform answered.
-/// Keeps the OpenGL driver's libraries (Mesa's DRI/gallium driver, LLVM) mapped until the
-/// process ends. eglTerminate and QApplication's destructor unload the driver (dlclose), and the
-/// blocks its globals pointed to would then look leaked to LeakSanitizer, with stacks in a
-/// library no longer there to name; kept loaded, they stay reachable. Harmless otherwise: the
-/// mappings go when the process does. HeadlessContext calls it for itself.
+/// Keeps every library mapped so far (the OpenGL driver's: Mesa's DRI/gallium driver, LLVM, and
+/// what they pulled in) mapped until the process ends. eglTerminate and QApplication's destructor
+/// unload the driver (dlclose): the blocks its globals pointed to would then look leaked to
+/// LeakSanitizer, and a library with thread-local storage would leave a stale entry that crashes
+/// LeakSanitizer's tracer at exit; kept loaded, neither happens. Harmless otherwise: the
+/// mappings go when the process does. HeadlessContext calls it when made and when destroyed.
 void keepGlDriverLoaded();
 
 /// What HeadlessContext throws when no platform gives a 3.3 core context (an InputError, so
