@@ -57,8 +57,10 @@ VolumeTextures::VolumeTextures() : m_transfer(createTexture()), m_geometry(place
     glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA32F, core::kTransferEntryCount, 0, GL_RGBA, GL_FLOAT,
                  core::TransferFunction().data());
-    setVolume(placeholderVolume());
+    clearVolume();
 }
+
+void VolumeTextures::clearVolume() { setVolume(placeholderVolume()); }
 
 void VolumeTextures::setVolume(const core::Volume& volume) {
     GLint maxSize = 0;

@@ -28,6 +28,9 @@ public:
     /// Uploads the volume and takes its default domain. Throws core::InputError when a side
     /// exceeds GL_MAX_3D_TEXTURE_SIZE.
     void setVolume(const core::Volume& volume);
+    /// Back to a one-voxel volume of 0, letting go of the last volume's GPU copy: what draws
+    /// before any volume and after one is closed.
+    void clearVolume();
     /// Re-uploads the 1D texture and the bricks' occupancy (a few kB), nothing else.
     void setTransferFunction(const core::TransferFunction& transferFunction);
     void setValueDomain(core::ValueDomain domain);

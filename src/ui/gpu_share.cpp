@@ -5,17 +5,6 @@
 
 namespace voxscope::ui {
 
-namespace {
-
-core::Volume emptyVolume() {
-    core::Volume volume({1, 1, 1}, glm::vec3(1.0f), core::VoxelType::UInt8);
-    volume.voxels8()[0] = 0;
-    volume.updateValueRange();
-    return volume;
-}
-
-}  // namespace
-
 std::shared_ptr<render::VolumeTextures> GpuShare::acquire() {
     std::shared_ptr<State> state = m_state.lock();
     if (!state) {
@@ -38,7 +27,7 @@ QString GpuShare::update(const SceneDocument& document) {
             if (loaded.volume) {
                 state->textures.setVolume(*loaded.volume);
             } else {
-                state->textures.setVolume(emptyVolume());
+                state->textures.clearVolume();
             }
             state->error.clear();
         } catch (const core::InputError& e) {
