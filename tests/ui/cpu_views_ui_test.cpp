@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "grabbed_image.h"
 #include "image_compare.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
@@ -26,26 +27,10 @@
 namespace voxscope::ui {
 namespace {
 
-core::Image toImage(const QImage& picture) {
-    const QImage rgba = picture.convertToFormat(QImage::Format_RGBA8888);
-    core::Image image(rgba.width(), rgba.height());
-    for (int row = 0; row < rgba.height(); ++row) {
-        for (int column = 0; column < rgba.width(); ++column) {
-            const QColor c = rgba.pixelColor(column, row);
-            image.at(column, row) = {c.redF(), c.greenF(), c.blueF(), 1.0f};
-        }
-    }
-    return image;
-}
-
 void savePicture(const QImage& picture, const char* name) {
     const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
     std::filesystem::create_directories(folder);
     EXPECT_TRUE(picture.save(QString::fromStdString((folder / name).string())));
-}
-
-std::unique_ptr<MainWindow> showWindow(MainWindow::ViewDrawing drawing) {
-    return test::showMainWindow({1200, 900}, drawing);
 }
 
 void openVolume(MainWindow& window, const QString& source) {
@@ -63,8 +48,6 @@ void addCubeIntoTheVolume(MainWindow& window) {
     window.document().addNode(core::NodeKind::Cube, "cube", transform);
 }
 
-void closeWindow(std::unique_ptr<MainWindow>& window) { test::closeWithoutAsking(window); }
-
 // The share of pixels that differ from the view's background by more than a few steps.
 double shareNotBackground(const core::Image& image) {
     const glm::vec3 background = ViewportWidget::kBackground;
@@ -80,8 +63,10 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
     if (!probeOpenGl().usable) {
         GTEST_SKIP() << "no OpenGL 3.3 here to compare with";
     }
-    std::unique_ptr<MainWindow> gl = showWindow(MainWindow::ViewDrawing::Automatic);
-    std::unique_ptr<MainWindow> cpu = showWindow(MainWindow::ViewDrawing::Cpu);
+    std::unique_ptr<MainWindow> gl =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Automatic);
+    std::unique_ptr<MainWindow> cpu =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     for (MainWindow* window : {gl.get(), cpu.get()}) {
         openVolume(*window, "phantom:shepp-logan-modified:64");
         addCubeIntoTheVolume(*window);
@@ -107,7 +92,8 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
         const QImage cpuPicture = cpuView->grabFramebuffer();
         savePicture(glPicture, i == 0 ? "views-gl-perspective.png" : "views-gl-front.png");
         savePicture(cpuPicture, i == 0 ? "views-cpu-perspective.png" : "views-cpu-front.png");
-        const core::Image a = toImage(glPicture), b = toImage(cpuPicture);
+        const core::Image a = voxscope::test::imageOf(glPicture),
+                          b = voxscope::test::imageOf(cpuPicture);
         ASSERT_EQ(a.width, b.width);
         EXPECT_GT(shareNotBackground(b), 0.05);  // the volume and the cube are there
         const double decibels = voxscope::test::psnr(a, b);
@@ -115,12 +101,13 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
                     decibels);
         EXPECT_GT(decibels, 45.0);  // measured: 53 and 57 dB
     }
-    closeWindow(gl);
-    closeWindow(cpu);
+    test::closeWithoutAsking(gl);
+    test::closeWithoutAsking(cpu);
 }
 
 TEST(CpuViews, PickAndDropToAReducedResolutionWhileInteracting) {
-    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    std::unique_ptr<MainWindow> window =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     openVolume(*window, "phantom:marschner-lobb:32");
     const core::NodeId volume = window->document().volumeNode();
     ViewportWidget* view = window->viewport(0);
@@ -138,13 +125,14 @@ TEST(CpuViews, PickAndDropToAReducedResolutionWhileInteracting) {
     // The interaction pauses: the full frame comes by itself.
     EXPECT_TRUE(QTest::qWaitFor(
         [view] { return !view->isInteracting() && view->lastFrameScale() == 1.0f; }, 20000));
-    closeWindow(window);
+    test::closeWithoutAsking(window);
 }
 
 // A CPU frame is drawn off the GUI thread: painting the view only asks for it, and the picture
 // arrives later, so the window answers meanwhile.
 TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
-    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    std::unique_ptr<MainWindow> window =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     ViewportWidget* view = window->viewport(0);
     // The frames that opening asks for first (seconds each under AddressSanitizer).
@@ -157,13 +145,14 @@ TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
     ASSERT_TRUE(frames.wait(120000));
     std::printf("a %dx%d CPU frame of a 64^3 volume: %.0f ms\n", view->width(), view->height(),
                 frames.front().front().toDouble());
-    closeWindow(window);
+    test::closeWithoutAsking(window);
 }
 
 // A picture of the window waits for the CPU views' frames, which are drawn on other threads:
 // right after a change, each view in it shows the volume, not the empty frame before it.
 TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
-    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Cpu);
+    std::unique_ptr<MainWindow> window =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     window->document().select(core::kNoNode);
     for (int i = 0; i < 4; ++i) {
@@ -179,16 +168,16 @@ TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
         const QRect area(view->mapTo(window.get(), QPoint(0, 0)), view->size());
         const qreal ratio = picture.devicePixelRatio();
         const QImage region = picture.copy(QRect(area.topLeft() * ratio, area.size() * ratio));
-        EXPECT_GT(shareNotBackground(toImage(region)), 0.05) << "view " << i;
+        EXPECT_GT(shareNotBackground(voxscope::test::imageOf(region)), 0.05) << "view " << i;
     }
-    closeWindow(window);
+    test::closeWithoutAsking(window);
 }
 
 // A transfer-function or render-settings edit changes every view's picture, so every view draws
 // a new frame, with OpenGL and on the CPU alike.
 TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
     for (const auto drawing : {MainWindow::ViewDrawing::Automatic, MainWindow::ViewDrawing::Cpu}) {
-        std::unique_ptr<MainWindow> window = showWindow(drawing);
+        std::unique_ptr<MainWindow> window = test::showMainWindow({1200, 900}, drawing);
         openVolume(*window, "phantom:marschner-lobb:16");
         QTest::qWait(500);  // past the frames that opening draws
         const auto everyViewDraws = [&](const std::function<void()>& edit, const char* what) {
@@ -219,7 +208,7 @@ TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
                 document.setRenderSettings(settings);
             },
             "render settings");
-        closeWindow(window);
+        test::closeWithoutAsking(window);
     }
 }
 
@@ -235,7 +224,8 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     std::printf("OpenGL here: %s\n", qPrintable(support.reason));
     EXPECT_TRUE(support.reason.contains(none ? "found none" : "found 3.0"))
         << support.reason.toStdString();
-    std::unique_ptr<MainWindow> window = showWindow(MainWindow::ViewDrawing::Automatic);
+    std::unique_ptr<MainWindow> window =
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Automatic);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     addCubeIntoTheVolume(*window);
     QTest::qWait(400);
@@ -245,7 +235,8 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
         EXPECT_EQ(view->cpuReason(), support.reason);
         EXPECT_TRUE(view->labelText().contains("drawn on the CPU"));
         EXPECT_TRUE(view->drawError().isEmpty());
-        EXPECT_GT(shareNotBackground(toImage(view->grabFramebuffer())), 0.05) << "view " << i;
+        EXPECT_GT(shareNotBackground(voxscope::test::imageOf(view->grabFramebuffer())), 0.05)
+            << "view " << i;
     }
     const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
     ASSERT_NE(note, nullptr);
@@ -255,7 +246,7 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     std::filesystem::create_directories(folder);
     const auto screenshot = folder / (none ? "window-without-opengl.png" : "window-opengl-3.0.png");
     EXPECT_TRUE(window->saveScreenshot(QString::fromStdString(screenshot.string())));
-    closeWindow(window);
+    test::closeWithoutAsking(window);
 }
 
 }  // namespace

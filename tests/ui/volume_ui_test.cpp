@@ -16,6 +16,7 @@
 #include <QTest>
 
 #include "core/phantom.h"
+#include "grabbed_image.h"
 #include "image_compare.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
@@ -227,14 +228,7 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     document().select(core::kNoNode);  // no selection outline in the picture
     // Past the interactive frames that opening starts (a frame takes seconds under ASan).
     ASSERT_TRUE(QTest::qWaitFor([perspective] { return !perspective->isInteracting(); }, 60000));
-    const QImage grabbed = perspective->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
-    core::Image viewport(grabbed.width(), grabbed.height());
-    for (int row = 0; row < grabbed.height(); ++row) {
-        for (int column = 0; column < grabbed.width(); ++column) {
-            const QColor c = grabbed.pixelColor(column, row);
-            viewport.at(column, row) = {c.redF(), c.greenF(), c.blueF(), 1.0f};
-        }
-    }
+    const core::Image viewport = voxscope::test::imageOf(perspective->grabFramebuffer());
 
     const core::OrbitCamera& camera = perspective->camera().orbit;
     ASSERT_EQ(camera.target, glm::vec3(0.0f));  // render always looks at the volume's centre
@@ -243,7 +237,7 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     render.start(VOXSCOPE_BINARY,
                  {"render", QString::fromStdString(path.string()), "-o",
                   QString::fromStdString(png.string()), "--size",
-                  QString("%1x%2").arg(grabbed.width()).arg(grabbed.height()), "--azimuth",
+                  QString("%1x%2").arg(viewport.width).arg(viewport.height), "--azimuth",
                   QString::number(camera.azimuthDeg, 'g', 9), "--elevation",
                   QString::number(camera.elevationDeg, 'g', 9), "--distance",
                   QString::number(camera.distance, 'g', 9), "--fov",
