@@ -114,7 +114,7 @@ void MainWindow::buildViewports(ViewDrawing drawing) {
     layout->setSpacing(2);
     const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
                                     core::ViewKind::Front, core::ViewKind::Side};
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < kViewCount; ++i) {
         m_viewports[i] =
             new ViewportWidget(*m_document, m_gpuShare, m_cpuShare, kinds[i], cpuReason);
         layout->addWidget(m_viewports[i], i / 2, i % 2);

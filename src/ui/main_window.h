@@ -35,6 +35,8 @@ public:
     /// saying why), or on the CPU whatever OpenGL offers (--renderer cpu).
     enum class ViewDrawing { Automatic, Cpu };
 
+    static constexpr int kViewCount = 4;  // perspective, top, front and side
+
     explicit MainWindow(ViewDrawing drawing = ViewDrawing::Automatic);
     ~MainWindow() override;
 
@@ -112,7 +114,7 @@ private:
     CpuShare m_cpuShare;
     VolumeLoader* m_loader;
     QProgressDialog* m_progress = nullptr;
-    std::array<ViewportWidget*, 4> m_viewports{};
+    std::array<ViewportWidget*, kViewCount> m_viewports{};
     OutlinerPanel* m_outliner = nullptr;
     PropertiesPanel* m_properties = nullptr;
     TransferFunctionPanel* m_transferFunction = nullptr;

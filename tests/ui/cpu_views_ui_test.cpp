@@ -71,7 +71,7 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
         openVolume(*window, "phantom:shepp-logan-modified:64");
         addCubeIntoTheVolume(*window);
     }
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         EXPECT_FALSE(gl->viewport(i)->drawsOnCpu());
         EXPECT_TRUE(cpu->viewport(i)->drawsOnCpu());
         EXPECT_TRUE(cpu->viewport(i)->labelText().contains("drawn on the CPU"));
@@ -155,14 +155,14 @@ TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
         test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     window->document().select(core::kNoNode);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         window->viewport(i)->redraw();
     }
     const auto path = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR) / "window-cpu-views.png";
     std::filesystem::create_directories(path.parent_path());
     ASSERT_TRUE(window->saveScreenshot(QString::fromStdString(path.string())));
     const QImage picture(QString::fromStdString(path.string()));
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         ViewportWidget* view = window->viewport(i);
         EXPECT_FALSE(view->cpuFramePending());
         const QRect area(view->mapTo(window.get(), QPoint(0, 0)), view->size());
@@ -182,12 +182,12 @@ TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
         QTest::qWait(500);  // past the frames that opening draws
         const auto everyViewDraws = [&](const std::function<void()>& edit, const char* what) {
             std::vector<std::unique_ptr<QSignalSpy>> frames;
-            for (int i = 0; i < 4; ++i) {
+            for (int i = 0; i < MainWindow::kViewCount; ++i) {
                 frames.push_back(
                     std::make_unique<QSignalSpy>(window->viewport(i), &ViewportWidget::frameTimed));
             }
             edit();
-            for (int i = 0; i < 4; ++i) {
+            for (int i = 0; i < MainWindow::kViewCount; ++i) {
                 EXPECT_TRUE(QTest::qWaitFor([&] { return !frames[i]->isEmpty(); }, 10000))
                     << what << ": view " << i
                     << (drawing == MainWindow::ViewDrawing::Cpu ? " (CPU)" : " (OpenGL)");

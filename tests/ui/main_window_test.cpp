@@ -70,7 +70,7 @@ TEST_F(MainWindowTest, ClickOnAPrimitivesProjectedCentreSelectsItInEachView) {
     core::Transform placed;
     placed.translation = {0.4f, 0.3f, -0.2f};
     const core::NodeId sphere = document().addNode(core::NodeKind::Sphere, "ball", placed);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         document().select(core::kNoNode);
         const QPointF centre = view(i)->project(placed.translation);
         QTest::mouseClick(view(i), Qt::LeftButton, {}, centre.toPoint());
@@ -160,7 +160,7 @@ TEST_F(MainWindowTest, LoadsAScenePaintsAndQuitsWithoutWarnings) {
     core::writeScene(path, saved);
     ASSERT_TRUE(m_window->openScene(QString::fromStdString(path.string())));
     EXPECT_EQ(document().scene().size(), 2u);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         view(i)->repaint();
     }
     QTest::qWait(50);

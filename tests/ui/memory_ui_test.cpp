@@ -1,6 +1,7 @@
 // Loading and closing a volume many times in one process keeps memory flat: the main window
-// opens a volume as Add > Volume does, draws it (so the GPU copy is made), and File > New
-// closes it, 50 times. The resident set size is sampled after each round.
+// opens a volume as Add > Volume does, draws it in every view (so the GPU copy is made), and
+// File > New closes it, 50 times. After each round nothing may still hold the volume or its
+// gradients, and the resident set size is sampled.
 #include <gtest/gtest.h>
 #include <malloc.h>
 #include <unistd.h>
@@ -10,9 +11,11 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <vector>
 
 #include "ui/main_window.h"
@@ -51,6 +54,23 @@ QString volumeFile(const QTemporaryDir& scratch) {
     return path;
 }
 
+// Every view draws a frame now, as a user sees all four: a view left holding an earlier
+// frame keeps, inside the driver, the GPU copy of the volume it drew last (llvmpipe let go of
+// it only once that view drew again: up to 80 MiB per view of foot.raw, seen in CI).
+void drawEveryView(MainWindow& window) {
+    for (int view = 0; view < MainWindow::kViewCount; ++view) {
+        window.viewport(view)->grabFramebuffer();
+    }
+}
+
+// The median of rss[first - 1 .. last - 1] (rounds first to last): a round that the driver
+// or the heap happened to leave high does not move it.
+double medianMiB(std::vector<std::uint64_t> rss, int first, int last) {
+    std::vector<std::uint64_t> rounds(rss.begin() + first - 1, rss.begin() + last);
+    std::nth_element(rounds.begin(), rounds.begin() + rounds.size() / 2, rounds.end());
+    return double(rounds[rounds.size() / 2]) / kMiB;
+}
+
 TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "under AddressSanitizer freed memory waits in its quarantine (256 MB), so the "
@@ -77,14 +97,20 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
         QSignalSpy finished(window.volumeLoader(), &VolumeLoader::finished);
         window.openVolume(file, true);  // Add > Volume's path, the file dialog bypassed
         ASSERT_TRUE(finished.wait(30000)) << "round " << round;
-        ASSERT_TRUE(window.document().loadedVolume().volume) << "round " << round;
-        volumeBytes = window.document().loadedVolume().volume->byteCount();
-        window.viewport(0)->grabFramebuffer();     // a frame now: the volume goes to the GPU
+        const LoadedVolume& loaded = window.document().loadedVolume();
+        ASSERT_TRUE(loaded.volume) << "round " << round;
+        volumeBytes = loaded.volume->byteCount();
+        const std::weak_ptr<const core::Volume> volume = loaded.volume;
+        const std::weak_ptr<const core::GradientVolume> gradients = loaded.gradients;
+        drawEveryView(window);                     // the volume goes to the GPU
         window.document().undoStack().setClean();  // as if saved: New does not ask
         newScene->trigger();
         ASSERT_FALSE(window.document().loadedVolume().volume) << "round " << round;
-        window.viewport(0)->grabFramebuffer();  // the frame that lets go of the GPU copy
+        drawEveryView(window);  // the frames that let go of the GPU copy
         QCoreApplication::processEvents();
+        // Ours, exactly: nothing (a view, the loader, the undo stack) still holds the volume.
+        ASSERT_TRUE(volume.expired()) << "round " << round;
+        ASSERT_TRUE(gradients.expired()) << "round " << round;
         malloc_trim(0);  // hand back what glibc keeps of freed blocks: less noise, not less leak
         rss.push_back(residentBytes());
     }
@@ -95,18 +121,17 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
     for (int round : {1, 2, 5, 10, 20, 30, 40, 50}) {
         std::printf(" round %d %.1f,", round, rss[round - 1] / kMiB);
     }
-    std::printf("\n");
-    // From round 5 (after the allocator, Mesa and Qt have warmed up) to round 50. Each round
-    // allocates the volume and its precomputed gradients (4 bytes a voxel) on the CPU, and both
-    // again as llvmpipe textures in host memory: 10 volume sizes for 8-bit data, 160 MiB here.
-    // A leak of only the volume per round adds 45 x 16 MiB = 720 MiB (a deliberate one made
-    // round 50 710 MiB above round 5), of the gradients 2.8 GiB. What is freed does not always
-    // leave at once (glibc's heap, Mesa's deferred texture release), so the RSS has stepped up
-    // and down by up to 80 MiB between rounds. The margin is one round's 160 MiB: twice that
-    // noise, and under a quarter of the smallest whole-object leak.
-    const double margin = 10.0 * double(volumeBytes);
-    EXPECT_LE(double(rss[kRounds - 1]), double(rss[4]) + margin)
-        << "round 5: " << rss[4] / kMiB << " MiB, round 50: " << rss[kRounds - 1] / kMiB << " MiB";
+    const double start = medianMiB(rss, 5, 14), end = medianMiB(rss, 41, 50);
+    std::printf(" median of rounds 5-14 %.1f, of rounds 41-50 %.1f\n", start, end);
+    // The whole process, driver included. Each round allocates the volume and its precomputed
+    // gradients (4 bytes a voxel) on the CPU, and both again as llvmpipe textures in host
+    // memory: 10 volume sizes for 8-bit data, 160 MiB here. A leak of only the volume per round
+    // moves the median by 36 x 16 MiB = 576 MiB, of the gradients 2.3 GiB. What is freed does
+    // not always leave at once (glibc's heap, Mesa's deferred release), so a single round has
+    // stood 80 MiB above its neighbours; the median leaves such a round out. The margin is one
+    // round's 160 MiB: under a third of the smallest whole-object leak.
+    const double marginMiB = 10.0 * double(volumeBytes) / kMiB;
+    EXPECT_LE(end, start + marginMiB);
 }
 
 }  // namespace

@@ -159,7 +159,7 @@ TEST_F(VolumeUiTest, TheVolumeNodeIsPickedMovedAndUndoneLikeAnyNode) {
     openVolume("phantom:shepp-logan-modified:32");
     const core::NodeId volume = document().volumeNode();
     ASSERT_NE(volume, core::kNoNode);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < MainWindow::kViewCount; ++i) {
         ViewportWidget* view = m_window->viewport(i);
         document().select(core::kNoNode);
         QTest::mouseClick(view, Qt::LeftButton, {}, view->project({0, 0, 0}).toPoint());
