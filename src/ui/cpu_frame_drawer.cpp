@@ -40,11 +40,14 @@ void CpuFrameDrawer::startNext() {
         m_worker.join();  // the previous frame has reported already: it only has to end
     }
     m_drawing = true;
-    m_worker = std::thread([this, request = std::move(*m_waiting)] {
+    m_worker = std::thread([this, request = std::move(*m_waiting)]() mutable {
         QElapsedTimer timer;
         timer.start();
         QImage picture = toQImage(request.job.draw());
         const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
+        // Before the frame is reported, not when the thread ends: once a view has its frame,
+        // nothing of a volume closed meanwhile is held here.
+        request.job = CpuViewJob();
         QMetaObject::invokeMethod(
             this,
             [this, picture = std::move(picture), milliseconds, scale = request.scale] {

@@ -35,23 +35,31 @@ std::uint64_t residentBytes() {
 
 constexpr double kMiB = 1024.0 * 1024.0;
 
-// A 256^3 8-bit volume (16 MiB): foot.raw from the real data, else one written here.
-QString volumeFile(const QTemporaryDir& scratch) {
-    const auto foot = std::filesystem::path(VOXSCOPE_DATA_DIR) / "foot.raw";
-    if (std::filesystem::exists(foot)) {
-        return QString::fromStdString(foot.string());
-    }
+[[maybe_unused]] constexpr const char* kUnderAddressSanitizer =
+    "under AddressSanitizer freed memory waits in its quarantine (256 MB), so the resident size "
+    "says nothing about leaks; LeakSanitizer checks them instead";
+
+// An 8-bit volume of side^3 voxels written here, its values ramps along the three axes.
+QString generatedVolume(const QTemporaryDir& scratch, int side) {
     const QString path = scratch.filePath("generated.raw");
     std::ofstream out(path.toStdString(), std::ios::binary);
-    out << "256 256 256\n1 1 1\n";
-    std::vector<char> slice(256 * 256);
-    for (int z = 0; z < 256; ++z) {
-        for (std::size_t i = 0; i < slice.size(); ++i) {
-            slice[i] = char((i % 256 + i / 256 + std::size_t(z)) % 256);
+    out << side << ' ' << side << ' ' << side << "\n1 1 1\n";
+    const std::size_t sliceVoxels = std::size_t(side) * std::size_t(side);
+    std::vector<char> slice(sliceVoxels);
+    for (int z = 0; z < side; ++z) {
+        for (std::size_t i = 0; i < sliceVoxels; ++i) {
+            slice[i] = char((i % side + i / side + std::size_t(z)) % 256);
         }
         out.write(slice.data(), std::streamsize(slice.size()));
     }
     return path;
+}
+
+// A 256^3 8-bit volume (16 MiB): foot.raw from the real data, else one written here.
+QString footOrGenerated(const QTemporaryDir& scratch) {
+    const auto foot = std::filesystem::path(VOXSCOPE_DATA_DIR) / "foot.raw";
+    return std::filesystem::exists(foot) ? QString::fromStdString(foot.string())
+                                         : generatedVolume(scratch, 256);
 }
 
 // Every view draws a frame now, as a user sees all four: a view left holding an earlier
@@ -63,23 +71,35 @@ void drawEveryView(MainWindow& window) {
     }
 }
 
+// CPU views draw on worker threads too: a frame asked for before New may still hold the volume.
+bool cpuFramesPending(const MainWindow& window) {
+    for (int view = 0; view < MainWindow::kViewCount; ++view) {
+        if (window.viewport(view)->cpuFramePending()) {
+            return true;
+        }
+    }
+    return false;
+}
+
 // The median of rss[first - 1 .. last - 1] (rounds first to last): a round that the driver
 // or the heap happened to leave high does not move it.
-double medianMiB(std::vector<std::uint64_t> rss, int first, int last) {
+double medianMiB(const std::vector<std::uint64_t>& rss, int first, int last) {
     std::vector<std::uint64_t> rounds(rss.begin() + first - 1, rss.begin() + last);
     std::nth_element(rounds.begin(), rounds.begin() + rounds.size() / 2, rounds.end());
     return double(rounds[rounds.size() / 2]) / kMiB;
 }
 
-TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
-#if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "under AddressSanitizer freed memory waits in its quarantine (256 MB), so the "
-                    "resident size says nothing about leaks; LeakSanitizer checks them instead";
-#endif
-    const QTemporaryDir scratch;
-    const QString file = volumeFile(scratch);
-    MainWindow window;
-    window.resize(900, 700);
+// Opens and closes the volume in this file 50 times in a window of this size whose views
+// draw so.
+void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing,
+                            QSize windowSize) {
+    // Blocks of a MiB or more (volumes, gradients, llvmpipe's textures) straight from mmap and
+    // back at free, as glibc does until a freed one raises its threshold to 32 MiB: otherwise
+    // each thread's heap may keep the free space of one volume (seen: 10 MiB steps of RSS with
+    // a 128^3 volume while malloc's bytes in use stayed at 6.0 MiB). Less noise, not less leak.
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    MainWindow window(drawing);
+    window.resize(windowSize);
     window.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     QAction* newScene = nullptr;
@@ -102,11 +122,12 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
         volumeBytes = loaded.volume->byteCount();
         const std::weak_ptr<const core::Volume> volume = loaded.volume;
         const std::weak_ptr<const core::GradientVolume> gradients = loaded.gradients;
-        drawEveryView(window);                     // the volume goes to the GPU
+        drawEveryView(window);                     // the volume goes to the GPU or the CPU views
         window.document().undoStack().setClean();  // as if saved: New does not ask
         newScene->trigger();
         ASSERT_FALSE(window.document().loadedVolume().volume) << "round " << round;
         drawEveryView(window);  // the frames that let go of the GPU copy
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !cpuFramesPending(window); }, 30000));
         QCoreApplication::processEvents();
         // Ours, exactly: nothing (a view, the loader, the undo stack) still holds the volume.
         ASSERT_TRUE(volume.expired()) << "round " << round;
@@ -116,7 +137,8 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
     }
     window.close();
 
-    std::printf("RSS after a load and close of %s (%.1f MiB), MiB:", qPrintable(file),
+    std::printf("%s views, RSS after a load and close of %s (%.1f MiB), MiB:",
+                drawing == MainWindow::ViewDrawing::Cpu ? "CPU" : "OpenGL", qPrintable(file),
                 volumeBytes / kMiB);
     for (int round : {1, 2, 5, 10, 20, 30, 40, 50}) {
         std::printf(" round %d %.1f,", round, rss[round - 1] / kMiB);
@@ -124,14 +146,34 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
     const double start = medianMiB(rss, 5, 14), end = medianMiB(rss, 41, 50);
     std::printf(" median of rounds 5-14 %.1f, of rounds 41-50 %.1f\n", start, end);
     // The whole process, driver included. Each round allocates the volume and its precomputed
-    // gradients (4 bytes a voxel) on the CPU, and both again as llvmpipe textures in host
-    // memory: 10 volume sizes for 8-bit data, 160 MiB here. A leak of only the volume per round
-    // moves the median by 36 x 16 MiB = 576 MiB, of the gradients 2.3 GiB. What is freed does
-    // not always leave at once (glibc's heap, Mesa's deferred release), so a single round has
-    // stood 80 MiB above its neighbours; the median leaves such a round out. The margin is one
-    // round's 160 MiB: under a third of the smallest whole-object leak.
+    // gradients (4 bytes a voxel) on the CPU, and with OpenGL views both again as llvmpipe
+    // textures in host memory: 10 volume sizes for 8-bit data, 160 MiB for foot.raw. A leak of
+    // only the volume per round moves the median by 36 volume sizes (576 MiB for foot.raw), of
+    // the gradients by 144. Mesa does not always free a texture at once, so a single round
+    // has stood 80 MiB above its neighbours; the median leaves such a round out. The margin is
+    // one round's 10 volume sizes: under a third of the smallest whole-object leak.
     const double marginMiB = 10.0 * double(volumeBytes) / kMiB;
     EXPECT_LE(end, start + marginMiB);
+}
+
+TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << kUnderAddressSanitizer;
+#endif
+    const QTemporaryDir scratch;
+    loadAndCloseFiftyTimes(footOrGenerated(scratch), MainWindow::ViewDrawing::Automatic,
+                           {900, 700});
+}
+
+// The CPU views hold the volume in their frame jobs and its bricks in CpuShare: all of it
+// must go with the volume too. A 128^3 volume (2 MiB, so a 20 MiB margin) and a small window
+// keep the 400 CPU frames quick (with foot.raw it took 7 minutes here, beside a CI run).
+TEST(Memory, WithCpuViewsLoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << kUnderAddressSanitizer;
+#endif
+    const QTemporaryDir scratch;
+    loadAndCloseFiftyTimes(generatedVolume(scratch, 128), MainWindow::ViewDrawing::Cpu, {480, 400});
 }
 
 }  // namespace
