@@ -88,7 +88,8 @@ void VolumeLoader::runOnWorker(const QString& outOfMemory, std::function<void()>
 
 void VolumeLoader::finish(std::function<void()> emitOutcome) {
     // Queued even from the GUI thread, so an outcome never arrives inside the call that caused
-    // it; a loader destroyed meanwhile drops it.
+    // it; a loader destroyed meanwhile drops it. The callers move the volume into emitOutcome,
+    // so once it is posted the worker holds none of it (a volume closed at once is freed).
     QMetaObject::invokeMethod(
         this,
         [this, emitOutcome = std::move(emitOutcome)] {
@@ -107,7 +108,7 @@ void VolumeLoader::read(const QString& source, std::optional<core::TextureBudget
     if (!budget || core::fitsBudget(volume.dims(), volume.type(), *budget)) {
         LoadedVolume loaded = withDerivedData(std::move(volume), source);
         m_progress = 1.0;
-        finish([this, loaded] { emit this->loaded(loaded); });
+        finish([this, loaded = std::move(loaded)] { emit this->loaded(loaded); });
         return;
     }
     if (m_cancel) {
@@ -120,7 +121,7 @@ void VolumeLoader::read(const QString& source, std::optional<core::TextureBudget
     m_progress = 1.0;
     QMetaObject::invokeMethod(
         this,
-        [this, tooLarge, factors] {
+        [this, tooLarge = std::move(tooLarge), factors] {
             m_tooLarge = tooLarge;
             m_factors = factors;
             emit this->tooLarge(tooLarge, factors);
@@ -141,7 +142,7 @@ void VolumeLoader::makeCopy(LoadedVolume volume, glm::ivec3 factors) {
     loaded.factors = factors;
     loaded.sourceDims = sourceDims;
     m_progress = 1.0;
-    finish([this, loaded] { emit this->loaded(loaded); });
+    finish([this, loaded = std::move(loaded)] { emit this->loaded(loaded); });
 }
 
 }  // namespace voxscope::ui
