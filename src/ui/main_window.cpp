@@ -565,18 +565,19 @@ bool MainWindow::saveAs() {
     return true;
 }
 
+bool MainWindow::cpuFramesPending() const {
+    return std::any_of(m_viewports.begin(), m_viewports.end(), [](const ViewportWidget* view) {
+        return view->isVisible() && view->cpuFramePending();
+    });
+}
+
 void MainWindow::waitForCpuFrames() {
     // CPU views draw on worker threads; a picture of the window waits for their frames (a few
     // seconds at most for the largest volumes on two cores), answering events meanwhile.
     constexpr int kLongestWaitMs = 120000;
     QElapsedTimer waited;
     waited.start();
-    const auto pending = [this] {
-        return std::any_of(m_viewports.begin(), m_viewports.end(), [](ViewportWidget* view) {
-            return view->isVisible() && view->cpuFramePending();
-        });
-    };
-    while (pending() && waited.elapsed() < kLongestWaitMs) {
+    while (cpuFramesPending() && waited.elapsed() < kLongestWaitMs) {
         QEventLoop loop;
         QTimer::singleShot(20, &loop, &QEventLoop::quit);
         loop.exec();

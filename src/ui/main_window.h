@@ -46,6 +46,9 @@ public:
     PropertiesPanel* properties() const { return m_properties; }
     TransferFunctionPanel* transferFunctionPanel() const { return m_transferFunction; }
     RenderSettingsPanel* renderSettingsPanel() const { return m_renderSettings; }
+    /// A visible view drawing on the CPU has a frame asked for and not yet shown; its worker
+    /// thread may still hold the document's volume.
+    bool cpuFramesPending() const;
 
     /// Opens a scene file; on failure shows the message and keeps the current scene.
     bool openScene(const QString& path);

@@ -71,16 +71,6 @@ void drawEveryView(MainWindow& window) {
     }
 }
 
-// CPU views draw on worker threads too: a frame asked for before New may still hold the volume.
-bool cpuFramesPending(const MainWindow& window) {
-    for (int view = 0; view < MainWindow::kViewCount; ++view) {
-        if (window.viewport(view)->cpuFramePending()) {
-            return true;
-        }
-    }
-    return false;
-}
-
 // The median of rss[first - 1 .. last - 1] (rounds first to last): a round that the driver
 // or the heap happened to leave high does not move it.
 double medianMiB(const std::vector<std::uint64_t>& rss, int first, int last) {
@@ -127,7 +117,8 @@ void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing
         newScene->trigger();
         ASSERT_FALSE(window.document().loadedVolume().volume) << "round " << round;
         drawEveryView(window);  // the frames that let go of the GPU copy
-        ASSERT_TRUE(QTest::qWaitFor([&] { return !cpuFramesPending(window); }, 30000));
+        // CPU views draw on worker threads too: a frame asked for before New may hold the volume.
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !window.cpuFramesPending(); }, 30000));
         QCoreApplication::processEvents();
         // Ours, exactly: nothing (a view, the loader, the undo stack) still holds the volume.
         ASSERT_TRUE(volume.expired()) << "round " << round;
