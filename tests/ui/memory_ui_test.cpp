@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <QAction>
-#include <QMenuBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -18,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/volume_loader.h"
@@ -88,16 +88,9 @@ void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing
     // each thread's heap may keep the free space of one volume (seen: 10 MiB steps of RSS with
     // a 128^3 volume while malloc's bytes in use stayed at 6.0 MiB). Less noise, not less leak.
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
-    MainWindow window(drawing);
-    window.resize(windowSize);
-    window.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-    QAction* newScene = nullptr;
-    for (QAction* menu : window.menuBar()->actions()) {
-        for (QAction* action : menu->menu() ? menu->menu()->actions() : QList<QAction*>()) {
-            newScene = action->text() == "&New" ? action : newScene;
-        }
-    }
+    std::unique_ptr<MainWindow> shown = test::showMainWindow(windowSize, drawing);
+    MainWindow& window = *shown;
+    QAction* newScene = test::fileMenuAction(window, "&New");
     ASSERT_NE(newScene, nullptr);
 
     constexpr int kRounds = 50;
@@ -126,7 +119,7 @@ void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing
         malloc_trim(0);  // hand back what glibc keeps of freed blocks: less noise, not less leak
         rss.push_back(residentBytes());
     }
-    window.close();
+    test::closeWithoutAsking(shown);
 
     std::printf("%s views, RSS after a load and close of %s (%.1f MiB), MiB:",
                 drawing == MainWindow::ViewDrawing::Cpu ? "CPU" : "OpenGL", qPrintable(file),

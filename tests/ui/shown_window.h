@@ -1,9 +1,13 @@
 #pragma once
 
-// The main window as the widget tests use it: made, sized, shown and exposed; and closed at the
-// end without the unsaved-edits question (its answer is tested on its own).
+// The main window as the widget tests use it: made, sized, shown and exposed; its File menu's
+// actions; and closed at the end without the unsaved-edits question (its answer is tested on
+// its own).
 #include <gtest/gtest.h>
 
+#include <QAction>
+#include <QMenu>
+#include <QMenuBar>
 #include <QSize>
 #include <QTest>
 #include <memory>
@@ -21,6 +25,21 @@ inline std::unique_ptr<ui::MainWindow> showMainWindow(
     window->show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
     return window;
+}
+
+// The File menu's action of this text, as a person would pick it.
+inline QAction* fileMenuAction(const ui::MainWindow& window, const QString& text) {
+    for (QAction* menu : window.menuBar()->actions()) {
+        if (menu->text() == "&File") {
+            for (QAction* action : menu->menu()->actions()) {
+                if (action->text() == text) {
+                    return action;
+                }
+            }
+        }
+    }
+    ADD_FAILURE() << "no File menu action " << text.toStdString();
+    return nullptr;
 }
 
 inline void closeWithoutAsking(std::unique_ptr<ui::MainWindow>& window) {

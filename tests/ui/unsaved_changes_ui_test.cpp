@@ -6,7 +6,6 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDir>
-#include <QMenuBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -55,21 +54,6 @@ protected:
 
     SceneDocument& document() { return m_window->document(); }
 
-    // The File menu's action of this text, as a person would pick it.
-    QAction* fileAction(const QString& text) {
-        for (QAction* menu : m_window->menuBar()->actions()) {
-            if (menu->text() == "&File") {
-                for (QAction* action : menu->menu()->actions()) {
-                    if (action->text() == text) {
-                        return action;
-                    }
-                }
-            }
-        }
-        ADD_FAILURE() << "no File menu action " << text.toStdString();
-        return nullptr;
-    }
-
     // A scene saved to scene.json, then edited: the file holds one node, the document two.
     QString savedThenEdited() {
         const QString path = m_scratch.filePath("scene.json");
@@ -93,7 +77,7 @@ TEST_F(UnsavedChangesTest, AFailedSaveShowsTheErrorAndKeepsTheOldFileAndTheEdits
     ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::Ok));
     {
         const FileSizeLimit limit(64);  // the scene is longer than that
-        fileAction("&Save")->trigger();
+        test::fileMenuAction(*m_window, "&Save")->trigger();
     }
     ASSERT_EQ(answerer.seen().size(), 1u);
     EXPECT_EQ(answerer.seen().front().title, "Cannot save scene");
@@ -105,7 +89,7 @@ TEST_F(UnsavedChangesTest, AFailedSaveShowsTheErrorAndKeepsTheOldFileAndTheEdits
     EXPECT_TRUE(document().isModified());
     EXPECT_TRUE(m_window->isWindowModified());
     // With room again, the same action saves.
-    fileAction("&Save")->trigger();
+    test::fileMenuAction(*m_window, "&Save")->trigger();
     EXPECT_EQ(answerer.seen().size(), 1u);
     EXPECT_FALSE(document().isModified());
     EXPECT_NE(readFile(path), old);
@@ -163,17 +147,17 @@ TEST_F(UnsavedChangesTest, NewAndOpenSceneAskFirst) {
     document().addNode(core::NodeKind::Cone, "unsaved cone");
     {
         ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Cancel));
-        fileAction("&New")->trigger();
+        test::fileMenuAction(*m_window, "&New")->trigger();
         EXPECT_EQ(document().scene().size(), 1u);
         // Cancel in the question: no file dialog follows.
-        fileAction("&Open scene...")->trigger();
+        test::fileMenuAction(*m_window, "&Open scene...")->trigger();
         EXPECT_EQ(document().scene().size(), 1u);
         ASSERT_EQ(answerer.seen().size(), 2u);
         EXPECT_EQ(answerer.seen()[0].title, "Unsaved changes");
         EXPECT_EQ(answerer.seen()[1].title, "Unsaved changes");
     }
     ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Discard));
-    fileAction("&New")->trigger();
+    test::fileMenuAction(*m_window, "&New")->trigger();
     EXPECT_EQ(document().scene().size(), 0u);
     EXPECT_FALSE(document().isModified());
 }
