@@ -71,12 +71,13 @@ void drawEveryView(MainWindow& window) {
     }
 }
 
-// The median of rss[first - 1 .. last - 1] (rounds first to last): a round that the driver
-// or the heap happened to leave high does not move it.
-double medianMiB(const std::vector<std::uint64_t>& rss, int first, int last) {
-    std::vector<std::uint64_t> rounds(rss.begin() + first - 1, rss.begin() + last);
-    std::nth_element(rounds.begin(), rounds.begin() + rounds.size() / 2, rounds.end());
-    return double(rounds[rounds.size() / 2]) / kMiB;
+// The smallest of rss[first - 1 .. last - 1] (rounds first to last). What is freed and not
+// yet handed back only ever adds to the RSS, for a round or for many (Mesa kept one GPU copy
+// of foot.raw, 80 MiB, through most of rounds 41-50 of one run: their median 322.6 MiB,
+// round 50 242.5), so the smallest round of a stretch tells what is really held; a leak
+// raises every round, the smallest too.
+double smallestMiB(const std::vector<std::uint64_t>& rss, int first, int last) {
+    return double(*std::min_element(rss.begin() + first - 1, rss.begin() + last)) / kMiB;
 }
 
 // Opens and closes the volume in this file 50 times in a window of this size whose views
@@ -127,15 +128,14 @@ void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing
     for (int round : {1, 2, 5, 10, 20, 30, 40, 50}) {
         std::printf(" round %d %.1f,", round, rss[round - 1] / kMiB);
     }
-    const double start = medianMiB(rss, 5, 14), end = medianMiB(rss, 41, 50);
-    std::printf(" median of rounds 5-14 %.1f, of rounds 41-50 %.1f\n", start, end);
+    const double start = smallestMiB(rss, 5, 14), end = smallestMiB(rss, 41, 50);
+    std::printf(" smallest of rounds 5-14 %.1f, of rounds 41-50 %.1f\n", start, end);
     // The whole process, driver included. Each round allocates the volume and its precomputed
     // gradients (4 bytes a voxel) on the CPU, and with OpenGL views both again as llvmpipe
     // textures in host memory: 10 volume sizes for 8-bit data, 160 MiB for foot.raw. A leak of
-    // only the volume per round moves the median by 36 volume sizes (576 MiB for foot.raw), of
-    // the gradients by 144. Mesa does not always free a texture at once, so a single round
-    // has stood 80 MiB above its neighbours; the median leaves such a round out. The margin is
-    // one round's 10 volume sizes: under a third of the smallest whole-object leak.
+    // only the volume per round raises the smallest by 36 volume sizes (576 MiB for foot.raw),
+    // of the gradients by 144. The margin is one round's 10 volume sizes: under a third of the
+    // smallest whole-object leak, and two of the GPU copies that Mesa was seen to keep.
     const double marginMiB = 10.0 * double(volumeBytes) / kMiB;
     EXPECT_LE(end, start + marginMiB);
 }
