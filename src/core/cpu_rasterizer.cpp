@@ -30,15 +30,8 @@ const Mesh& meshOf(NodeKind kind) {
     return meshes[std::size_t(kind)];
 }
 
-// The unit cube's corners and its 12 edges: a box outline without the faces' diagonals.
-constexpr std::array<glm::vec3, 8> kCubeCorners{{{-0.5f, -0.5f, -0.5f},
-                                                 {0.5f, -0.5f, -0.5f},
-                                                 {0.5f, 0.5f, -0.5f},
-                                                 {-0.5f, 0.5f, -0.5f},
-                                                 {-0.5f, -0.5f, 0.5f},
-                                                 {0.5f, -0.5f, 0.5f},
-                                                 {0.5f, 0.5f, 0.5f},
-                                                 {-0.5f, 0.5f, 0.5f}}};
+// The unit cube's 12 edges, as pairs of kUnitCubeCorners: a box outline without the faces'
+// diagonals.
 constexpr std::array<int, 24> kCubeEdges{0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6,
                                          6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
 
@@ -241,8 +234,8 @@ void drawOutline(Rasterizer& rasterizer, const SceneNode& node, const glm::mat4&
             glm::scale(glm::mat4(1.0f), volumeBox ? node.boxExtent : glm::vec3(1.0f));
         const VertexStage stage(view, projection, worldFromLocal * boxScale);
         for (std::size_t i = 0; i < kCubeEdges.size(); i += 2) {
-            rasterizer.line(stage(kCubeCorners[std::size_t(kCubeEdges[i])], {}),
-                            stage(kCubeCorners[std::size_t(kCubeEdges[i + 1])], {}),
+            rasterizer.line(stage(kUnitCubeCorners[std::size_t(kCubeEdges[i])], {}),
+                            stage(kUnitCubeCorners[std::size_t(kCubeEdges[i + 1])], {}),
                             kSelectionColour);
         }
         return;

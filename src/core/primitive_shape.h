@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <optional>
@@ -14,6 +15,17 @@ namespace voxscope::core {
 ///   cube [-0.5, 0.5]^3; sphere of radius 0.5; cylinder and cone of radius 0.5 along y from
 ///   -0.5 to 0.5 (the cone's apex at +0.5); torus about y with radii 0.35 and 0.15; plane the
 ///   square [-0.5, 0.5]^2 in x and z at y = 0; volume the box [-extent / 2, extent / 2].
+/// The unit cube's corners: 0-3 go round the face z = -0.5 through (-,-), (+,-), (+,+), (-,+)
+/// in x and y, and 4-7 the same at z = +0.5. The GPU's box triangles and the CPU rasterizer's
+/// outline edges index them.
+inline constexpr std::array<glm::vec3, 8> kUnitCubeCorners{{{-0.5f, -0.5f, -0.5f},
+                                                            {0.5f, -0.5f, -0.5f},
+                                                            {0.5f, 0.5f, -0.5f},
+                                                            {-0.5f, 0.5f, -0.5f},
+                                                            {-0.5f, -0.5f, 0.5f},
+                                                            {0.5f, -0.5f, 0.5f},
+                                                            {0.5f, 0.5f, 0.5f},
+                                                            {-0.5f, 0.5f, 0.5f}}};
 inline constexpr float kTorusMajorRadius = 0.35f;
 inline constexpr float kTorusMinorRadius = 0.15f;
 

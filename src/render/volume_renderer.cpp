@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/primitive_shape.h"
 #include "render/gl_state_scope.h"
 #include "render/shader_program.h"
 
@@ -14,16 +15,8 @@ namespace voxscope::render {
 
 namespace {
 
-// The unit cube's corners and its 12 triangles, counter-clockwise seen from outside; scaled to
-// the extent in the vertex data.
-constexpr std::array<glm::vec3, 8> kCorners{{{-0.5f, -0.5f, -0.5f},
-                                             {0.5f, -0.5f, -0.5f},
-                                             {0.5f, 0.5f, -0.5f},
-                                             {-0.5f, 0.5f, -0.5f},
-                                             {-0.5f, -0.5f, 0.5f},
-                                             {0.5f, -0.5f, 0.5f},
-                                             {0.5f, 0.5f, 0.5f},
-                                             {-0.5f, 0.5f, 0.5f}}};
+// The unit cube's 12 triangles over core::kUnitCubeCorners, counter-clockwise seen from
+// outside; clipFromLocal scales the corners to the volume's extent.
 constexpr std::array<GLubyte, 36> kTriangles{
     0, 3, 2, 0, 2, 1,  // -z
     4, 5, 6, 4, 6, 7,  // +z
@@ -61,7 +54,8 @@ VolumeRenderer::VolumeRenderer(std::shared_ptr<VolumeTextures> textures)
       m_boxIndices(createBuffer()) {
     glBindVertexArray(m_boxArray.id());
     glBindBuffer(GL_ARRAY_BUFFER, m_boxVertices.id());
-    glBufferData(GL_ARRAY_BUFFER, sizeof kCorners, kCorners.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, sizeof core::kUnitCubeCorners, core::kUnitCubeCorners.data(),
+                 GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_boxIndices.id());
@@ -73,7 +67,7 @@ VolumeRenderer::VolumeRenderer(std::shared_ptr<VolumeTextures> textures)
 // so the back faces must be rasterised instead (the rays start at the near plane).
 bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
     const glm::mat4 clipFromLocal = view.projection * view.view * view.worldFromLocal;
-    for (const glm::vec3& corner : kCorners) {
+    for (const glm::vec3& corner : core::kUnitCubeCorners) {
         const glm::vec4 clip =
             clipFromLocal * glm::vec4(corner * m_textures->geometry().extent, 1.0f);
         if (clip.w <= 0.0f || clip.z < -clip.w) {
