@@ -174,17 +174,6 @@ TEST(CpuRayMarcher, ThreadCountDoesNotChangeTheImage) {
     EXPECT_EQ(one.pixels, three.pixels);
 }
 
-}  // namespace
-}  // namespace voxscope::core
-
-namespace voxscope::core {
-namespace {
-
-using voxscope::test::constantFunction;
-using voxscope::test::constantVolume;
-using voxscope::test::headOn;
-using voxscope::test::unshaded;
-
 // An opaque scene of one colour whose surface lies at world depth z everywhere (or nowhere).
 struct FlatLayer {
     Image colour;
