@@ -9,10 +9,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/brick_grid.h"
-#include "core/gradient_volume.h"
-#include "core/histogram.h"
-#include "core/raw_loader.h"
+#include "core/io/raw_loader.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
+#include "core/volume/histogram.h"
 
 namespace {
 

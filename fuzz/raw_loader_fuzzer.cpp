@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/input_error.h"
-#include "core/raw_loader.h"
+#include "core/base/input_error.h"
+#include "core/io/raw_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // loadRaw reads a path; one scratch file per fuzzer process, rewritten for each input.

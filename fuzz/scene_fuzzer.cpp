@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/input_error.h"
-#include "core/scene_io.h"
+#include "core/base/input_error.h"
+#include "core/io/scene_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -11,8 +11,8 @@ Run it with Debian's /usr/bin/python3 (python3-vtk9; no pip packages). It re-run
 xvfb-run so that VTK renders offscreen on Mesa llvmpipe, the same OpenGL as voxscope's headless
 context on a machine without a GPU. `make bench-compare` is the usual way in.
 
-How the two worlds are matched (contracts sections 1-2, src/core/camera.cpp,
-src/core/cpu_ray_marcher.cpp):
+How the two worlds are matched (contracts sections 1-2, src/core/scene/camera.cpp,
+src/core/cpu/cpu_ray_marcher.cpp):
 - Voxscope's local space is the volume centred at the origin with its longest physical side 1.
   VTK gets the volume in physical units (spacing as in the file), centred the same way with voxel
   i's centre at (i + 0.5) * spacing - size / 2, and every camera length is scaled by the longest

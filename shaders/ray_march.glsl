@@ -1,4 +1,4 @@
-// The ray marcher, function for function the twin of src/core/cpu_ray_marcher.cpp: change one,
+// The ray marcher, function for function the twin of src/core/cpu/cpu_ray_marcher.cpp: change one,
 // change the other (the GL tests compare their pictures). Needs ray_march_constants.glsl. Only
 // the ways of skipping differ (leaps over cubes of empty bricks, MIP's stop at the volume's
 // largest value): they change how many samples are taken, never what a sample gives.

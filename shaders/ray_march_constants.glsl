@@ -1,4 +1,4 @@
-// Constants shared by the GLSL ray marcher and the CPU reference (src/core/cpu_ray_marcher.cpp).
+// Constants shared by the GLSL ray marcher and the CPU reference (src/core/cpu/cpu_ray_marcher.cpp).
 // Every line is valid GLSL and valid C++, so both read the very same numbers.
 #ifndef VOXSCOPE_RAY_MARCH_CONSTANTS
 #define VOXSCOPE_RAY_MARCH_CONSTANTS

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "cli/render_command.h"
-#include "core/brick_grid.h"
-#include "core/cpu_ray_marcher.h"
-#include "core/gradient_volume.h"
-#include "core/input_error.h"
-#include "core/volume_source.h"
+#include "core/base/input_error.h"
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/io/volume_source.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
 #include "render/headless_volume_renderer.h"
 
 namespace voxscope::cli {

@@ -9,7 +9,7 @@
 #include "cli/bench_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 
 namespace voxscope::cli {
 

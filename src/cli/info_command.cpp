@@ -3,9 +3,9 @@
 #include <charconv>
 #include <nlohmann/json.hpp>
 
-#include "core/histogram.h"
-#include "core/volume.h"
-#include "core/volume_source.h"
+#include "core/io/volume_source.h"
+#include "core/volume/histogram.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::cli {
 

@@ -2,10 +2,10 @@
 
 #include <optional>
 
-#include "core/brick_grid.h"
-#include "core/cpu_ray_marcher.h"
-#include "core/transfer_function_io.h"
-#include "core/volume_source.h"
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/io/transfer_function_io.h"
+#include "core/io/volume_source.h"
+#include "core/volume/brick_grid.h"
 #include "render/headless_context.h"
 #include "render/headless_volume_renderer.h"
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "cli/render_options.h"
-#include "core/image.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/base/image.h"
+#include "core/transfer/transfer_function.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::cli {
 

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 
 namespace voxscope::cli {
 

@@ -3,8 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "core/camera.h"
-#include "core/render_settings.h"
+#include "core/scene/camera.h"
+#include "core/scene/render_settings.h"
 
 namespace voxscope::cli {
 

@@ -1,29 +1,35 @@
-# core: no Qt, no GL. Volumes, loaders, histogram, transfer function and its files.
+# core: no Qt, no GL. One library in rooms by concern (architecture.md):
+#   base/      errors, checks, the RGBA image and its PNG file
+#   volume/    the volume, its geometry, histogram, gradients, bricks, downsampling, phantoms
+#   io/        files: raw volumes, transfer functions, scenes, atomic writes
+#   transfer/  the transfer function and the value range it spans
+#   scene/     the scene graph, primitives, meshes, picking, cameras, render settings
+#   cpu/       the CPU reference ray marcher (the oracle) and the primitives' rasteriser
 add_library(voxscope_core
-    atomic_file.cpp
-    brick_grid.cpp
-    gradient_volume.cpp
-    camera.cpp
-    cpu_rasterizer.cpp
-    cpu_ray_marcher.cpp
-    downsample.cpp
-    histogram.cpp
-    image.cpp
-    mesh.cpp
-    phantom.cpp
-    picking.cpp
-    primitive_shape.cpp
-    raw_loader.cpp
-    scene.cpp
-    scene_io.cpp
-    transfer_function.cpp
-    transfer_function_io.cpp
-    transform.cpp
-    value_domain.cpp
-    view_camera.cpp
-    volume.cpp
-    volume_geometry.cpp
-    volume_source.cpp
+    base/image.cpp
+    cpu/cpu_rasterizer.cpp
+    cpu/cpu_ray_marcher.cpp
+    io/atomic_file.cpp
+    io/raw_loader.cpp
+    io/scene_io.cpp
+    io/transfer_function_io.cpp
+    io/volume_source.cpp
+    scene/camera.cpp
+    scene/mesh.cpp
+    scene/picking.cpp
+    scene/primitive_shape.cpp
+    scene/scene.cpp
+    scene/transform.cpp
+    scene/view_camera.cpp
+    transfer/transfer_function.cpp
+    transfer/value_domain.cpp
+    volume/brick_grid.cpp
+    volume/downsample.cpp
+    volume/gradient_volume.cpp
+    volume/histogram.cpp
+    volume/phantom.cpp
+    volume/volume.cpp
+    volume/volume_geometry.cpp
 )
 target_include_directories(voxscope_core
     PUBLIC ${PROJECT_SOURCE_DIR}/src

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "core/downsample.h"
+#include "core/volume/downsample.h"
 
 namespace voxscope::render {
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 
 namespace voxscope::render {
 

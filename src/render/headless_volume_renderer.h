@@ -3,11 +3,11 @@
 #include <memory>
 #include <string>
 
-#include "core/camera.h"
-#include "core/image.h"
-#include "core/render_settings.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/base/image.h"
+#include "core/scene/camera.h"
+#include "core/scene/render_settings.h"
+#include "core/transfer/transfer_function.h"
+#include "core/volume/volume.h"
 #include "render/headless_context.h"
 #include "render/offscreen_target.h"
 #include "render/volume_renderer.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 
 namespace voxscope::render {
 

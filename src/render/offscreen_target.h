@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/image.h"
+#include "core/base/image.h"
 #include "render/gl_object.h"
 
 namespace voxscope::render {

@@ -6,7 +6,7 @@
 #include <glm/matrix.hpp>
 #include <vector>
 
-#include "core/primitive_shape.h"
+#include "core/scene/primitive_shape.h"
 #include "render/gl_state_scope.h"
 #include "render/shader_program.h"
 

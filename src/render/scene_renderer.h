@@ -5,7 +5,7 @@
 #include <glm/mat4x4.hpp>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "render/gl_object.h"
 
 namespace voxscope::render {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "render/shader_library.h"
 
 namespace voxscope::render {

@@ -6,8 +6,8 @@
 #include <glm/matrix.hpp>
 #include <string>
 
-#include "core/input_error.h"
-#include "core/primitive_shape.h"
+#include "core/base/input_error.h"
+#include "core/scene/primitive_shape.h"
 #include "render/gl_state_scope.h"
 #include "render/shader_program.h"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "core/render_settings.h"
+#include "core/scene/render_settings.h"
 #include "render/gl_object.h"
 #include "render/volume_textures.h"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/gradient_volume.h"
-#include "core/input_error.h"
+#include "core/base/input_error.h"
+#include "core/volume/gradient_volume.h"
 
 namespace voxscope::render {
 

@@ -3,11 +3,11 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/brick_grid.h"
-#include "core/transfer_function.h"
-#include "core/value_domain.h"
-#include "core/volume.h"
-#include "core/volume_geometry.h"
+#include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/volume.h"
+#include "core/volume/volume_geometry.h"
 #include "render/gl_object.h"
 
 namespace voxscope::core {

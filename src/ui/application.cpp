@@ -7,8 +7,8 @@
 
 #include <cstdio>
 
-#include "core/input_error.h"
-#include "core/transfer_function_io.h"
+#include "core/base/input_error.h"
+#include "core/io/transfer_function_io.h"
 #include "render/headless_context.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"

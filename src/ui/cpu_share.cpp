@@ -1,7 +1,7 @@
 #include "ui/cpu_share.h"
 
-#include "core/cpu_rasterizer.h"
-#include "core/cpu_ray_marcher.h"
+#include "core/cpu/cpu_rasterizer.h"
+#include "core/cpu/cpu_ray_marcher.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {

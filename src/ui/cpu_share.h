@@ -5,13 +5,13 @@
 #include <glm/vec3.hpp>
 #include <memory>
 
-#include "core/brick_grid.h"
-#include "core/gradient_volume.h"
-#include "core/image.h"
-#include "core/render_settings.h"
-#include "core/scene.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/base/image.h"
+#include "core/scene/render_settings.h"
+#include "core/scene/scene.h"
+#include "core/transfer/transfer_function.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::ui {
 

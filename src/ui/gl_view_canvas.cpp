@@ -4,7 +4,7 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "render/frame.h"
 #include "render/scene_frame.h"
 #include "render/scene_renderer.h"

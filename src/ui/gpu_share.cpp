@@ -1,6 +1,6 @@
 #include "ui/gpu_share.h"
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {

@@ -26,7 +26,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "ui/opengl_support.h"
 #include "ui/outliner_panel.h"
 #include "ui/properties_panel.h"

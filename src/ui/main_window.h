@@ -4,7 +4,7 @@
 #include <array>
 #include <optional>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "render/gpu_limits.h"
 #include "ui/cpu_share.h"
 #include "ui/gpu_share.h"

@@ -2,7 +2,7 @@
 
 #include <QTreeWidget>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace voxscope::ui {
 

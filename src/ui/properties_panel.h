@@ -3,7 +3,7 @@
 #include <QWidget>
 #include <array>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 class QDoubleSpinBox;
 class QFormLayout;

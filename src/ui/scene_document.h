@@ -6,13 +6,13 @@
 #include <glm/vec3.hpp>
 #include <memory>
 
-#include "core/gradient_volume.h"
-#include "core/histogram.h"
-#include "core/render_settings.h"
-#include "core/scene.h"
-#include "core/scene_io.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/io/scene_io.h"
+#include "core/scene/render_settings.h"
+#include "core/scene/scene.h"
+#include "core/transfer/transfer_function.h"
+#include "core/volume/gradient_volume.h"
+#include "core/volume/histogram.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::ui {
 

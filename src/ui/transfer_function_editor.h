@@ -4,7 +4,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "core/transfer_function.h"
+#include "core/transfer/transfer_function.h"
 
 namespace voxscope::ui {
 

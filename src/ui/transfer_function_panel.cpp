@@ -9,8 +9,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "core/input_error.h"
-#include "core/transfer_function_io.h"
+#include "core/base/input_error.h"
+#include "core/io/transfer_function_io.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 

@@ -3,7 +3,7 @@
 #include <QWidget>
 #include <array>
 
-#include "core/transfer_function.h"
+#include "core/transfer/transfer_function.h"
 
 class QCheckBox;
 class QPushButton;

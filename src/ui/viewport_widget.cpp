@@ -10,7 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
 
-#include "core/picking.h"
+#include "core/scene/picking.h"
 #include "ui/cpu_frame_drawer.h"
 #include "ui/cpu_share.h"
 #include "ui/gl_view_canvas.h"

@@ -6,9 +6,9 @@
 #include <QWidget>
 #include <optional>
 
-#include "core/camera.h"
-#include "core/scene.h"
-#include "core/view_camera.h"
+#include "core/scene/camera.h"
+#include "core/scene/scene.h"
+#include "core/scene/view_camera.h"
 
 class QLabel;
 class QOpenGLWidget;

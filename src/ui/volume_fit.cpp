@@ -10,7 +10,7 @@
 #include <QOpenGLWidget>
 #include <QPushButton>
 
-#include "core/downsample.h"
+#include "core/volume/downsample.h"
 
 namespace voxscope::ui {
 

@@ -4,8 +4,8 @@
 #include <new>
 #include <utility>
 
-#include "core/raw_loader.h"
-#include "core/volume_source.h"
+#include "core/io/raw_loader.h"
+#include "core/io/volume_source.h"
 
 namespace voxscope::ui {
 

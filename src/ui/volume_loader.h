@@ -7,7 +7,7 @@
 #include <optional>
 #include <thread>
 
-#include "core/downsample.h"
+#include "core/volume/downsample.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "core/image.h"
+#include "core/base/image.h"
 
 namespace voxscope::test {
 

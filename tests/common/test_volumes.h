@@ -6,10 +6,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/camera.h"
-#include "core/render_settings.h"
-#include "core/transfer_function.h"
-#include "core/volume.h"
+#include "core/scene/camera.h"
+#include "core/scene/render_settings.h"
+#include "core/transfer/transfer_function.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::test {
 

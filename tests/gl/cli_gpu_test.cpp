@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "cli/cli_main.h"
-#include "core/image.h"
+#include "core/base/image.h"
 
 namespace voxscope::cli {
 namespace {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/phantom.h"
-#include "core/raw_loader.h"
+#include "core/io/raw_loader.h"
+#include "core/volume/phantom.h"
 #include "image_compare.h"
 #include "render/headless_volume_renderer.h"
 #include "test_volumes.h"

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_main.h"
-#include "core/image.h"
+#include "core/base/image.h"
 #include "image_compare.h"
 #include "render/headless_context.h"
 

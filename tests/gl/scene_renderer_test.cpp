@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <glm/gtc/quaternion.hpp>
 
-#include "core/cpu_rasterizer.h"
-#include "core/view_camera.h"
+#include "core/cpu/cpu_rasterizer.h"
+#include "core/scene/view_camera.h"
 #include "image_compare.h"
 #include "render/headless_context.h"
 #include "render/offscreen_target.h"

@@ -8,10 +8,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/cpu_ray_marcher.h"
-#include "core/phantom.h"
-#include "core/raw_loader.h"
-#include "core/transfer_function_io.h"
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/io/raw_loader.h"
+#include "core/io/transfer_function_io.h"
+#include "core/volume/phantom.h"
 #include "image_compare.h"
 #include "render/headless_volume_renderer.h"
 #include "test_volumes.h"

@@ -15,7 +15,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/image.h"
+#include "core/base/image.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
 #include "shown_window.h"

@@ -24,7 +24,7 @@
 #include <fstream>
 #include <vector>
 
-#include "core/downsample.h"
+#include "core/volume/downsample.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
 #include "ui/main_window.h"

@@ -5,7 +5,7 @@
 #include <QColor>
 #include <QImage>
 
-#include "core/image.h"
+#include "core/base/image.h"
 
 namespace voxscope::test {
 

@@ -7,8 +7,8 @@
 #include <QMouseEvent>
 #include <QTest>
 
-#include "core/primitive_shape.h"
-#include "core/scene_io.h"
+#include "core/io/scene_io.h"
+#include "core/scene/primitive_shape.h"
 #include "shown_window.h"
 #include "ui/outliner_panel.h"
 #include "ui/scene_document.h"

@@ -8,7 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "core/scene_io.h"
+#include "core/io/scene_io.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
 #include "ui/main_window.h"

@@ -15,7 +15,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
-#include "core/phantom.h"
+#include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
 #include "shown_window.h"

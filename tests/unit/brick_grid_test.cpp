@@ -1,10 +1,10 @@
-#include "core/brick_grid.h"
+#include "core/volume/brick_grid.h"
 
 #include <gtest/gtest.h>
 
-#include "core/cpu_ray_marcher.h"
-#include "core/raw_loader.h"
-#include "core/transfer_function_io.h"
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/io/raw_loader.h"
+#include "core/io/transfer_function_io.h"
 #include "test_files.h"
 #include "test_volumes.h"
 

@@ -1,4 +1,4 @@
-#include "core/camera.h"
+#include "core/scene/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // The CPU rasterizer on scenes whose pictures a person can work out: which pixels a cube covers
 // seen face-on in an orthographic view, the colour mesh.frag gives a face turned to the eye,
 // which of two overlapping shapes is in front, the outline of the selection.
-#include "core/cpu_rasterizer.h"
+#include "core/cpu/cpu_rasterizer.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "core/view_camera.h"
+#include "core/scene/view_camera.h"
 
 namespace voxscope::core {
 namespace {

@@ -1,11 +1,11 @@
 // Analytic checks of the CPU reference ray marcher: cases whose answer a person can work out.
-#include "core/cpu_ray_marcher.h"
+#include "core/cpu/cpu_ray_marcher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/phantom.h"
+#include "core/volume/phantom.h"
 #include "image_compare.h"
 #include "test_volumes.h"
 

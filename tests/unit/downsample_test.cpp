@@ -1,4 +1,4 @@
-#include "core/downsample.h"
+#include "core/volume/downsample.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/raw_loader.h"
+#include "core/io/raw_loader.h"
 
 namespace voxscope::core {
 namespace {

@@ -1,11 +1,11 @@
-#include "core/gradient_volume.h"
+#include "core/volume/gradient_volume.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/cpu_ray_marcher.h"
-#include "core/phantom.h"
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/volume/phantom.h"
 #include "glm_expect.h"
 #include "image_compare.h"
 

@@ -1,8 +1,8 @@
-#include "core/histogram.h"
+#include "core/volume/histogram.h"
 
 #include <gtest/gtest.h>
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::core {
 namespace {

@@ -1,8 +1,8 @@
-#include "core/image.h"
+#include "core/base/image.h"
 
 #include <gtest/gtest.h>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "test_files.h"
 
 namespace voxscope::core {

@@ -1,12 +1,12 @@
-#include "core/phantom.h"
+#include "core/volume/phantom.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "core/input_error.h"
-#include "core/volume_source.h"
+#include "core/base/input_error.h"
+#include "core/io/volume_source.h"
 
 namespace voxscope::core {
 namespace {

@@ -1,11 +1,11 @@
-#include "core/picking.h"
+#include "core/scene/picking.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/primitive_shape.h"
+#include "core/scene/primitive_shape.h"
 
 namespace voxscope::core {
 namespace {

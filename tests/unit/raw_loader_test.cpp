@@ -1,9 +1,9 @@
-#include "core/raw_loader.h"
+#include "core/io/raw_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "test_files.h"
 
 namespace voxscope::core {

@@ -1,8 +1,8 @@
 // Loads the real volumes of ../shared/data; each test skips with a message when it is absent.
 #include <gtest/gtest.h>
 
-#include "core/histogram.h"
-#include "core/raw_loader.h"
+#include "core/io/raw_loader.h"
+#include "core/volume/histogram.h"
 #include "test_files.h"
 
 namespace voxscope::core {

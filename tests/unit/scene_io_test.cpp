@@ -1,9 +1,9 @@
-#include "core/scene_io.h"
+#include "core/io/scene_io.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "test_files.h"
 
 namespace voxscope::core {

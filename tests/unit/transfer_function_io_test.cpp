@@ -1,4 +1,4 @@
-#include "core/transfer_function_io.h"
+#include "core/io/transfer_function_io.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "core/input_error.h"
+#include "core/base/input_error.h"
 #include "test_files.h"
 
 namespace voxscope::core {

@@ -1,4 +1,4 @@
-#include "core/transfer_function.h"
+#include "core/transfer/transfer_function.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/view_camera.h"
+#include "core/scene/view_camera.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 #include <gtest/gtest.h>
 

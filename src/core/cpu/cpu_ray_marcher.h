@@ -1,0 +1,62 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <vector>
+
+#include "core/base/image.h"
+#include "core/scene/camera.h"
+#include "core/scene/render_settings.h"
+#include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
+#include "core/volume/volume.h"
+
+namespace voxscope::core {
+
+class BrickGrid;
+class GradientVolume;
+
+/// What the ray marcher needs to know about the volume node it draws.
+struct VolumeScene {
+    const Volume& volume;
+    const TransferFunction& transferFunction;
+    ValueDomain domain;
+    glm::mat4 worldFromLocal{1.0f};  // the node's model transform
+    /// When given, rays leap over bricks that cannot change the picture: DVR over bricks the
+    /// transfer function makes fully transparent, MIP over bricks whose maximum is no larger
+    /// than the ray's so far. The image stays exactly the same.
+    const BrickGrid* bricks = nullptr;
+    /// The volume's precomputed gradients, for settings that read them
+    /// (readsPrecomputedGradients); when null, renderCpu computes them for the call.
+    const GradientVolume* gradients = nullptr;
+};
+
+/// The CPU reference ray marcher: the oracle of the GPU path, written to mirror the shader
+/// function by function (intersectBox, sampleVolume, classify, correctOpacity, gradientAt,
+/// shade, compositing) with the constants of shaders/ray_march_constants.glsl.
+///
+/// Each pixel's rgb is the volume composited over settings.background; its alpha is the
+/// volume's own accumulated opacity (0 where the ray missed), so tests can read both.
+/// Rows are shared out over `threads` threads (0: one per hardware thread).
+Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
+                int width, int height, int threads = 0);
+
+/// The opaque scene a volume is drawn into: its colours, and its window depth per pixel in
+/// [0, 1] as OpenGL stores it (1 where nothing was drawn), both width x height, row 0 at the
+/// top. Rays end where the scene's surfaces lie, and the volume is composited over its colours.
+struct OpaqueLayer {
+    const Image& colour;
+    const std::vector<float>& depth;
+};
+
+/// The same for any camera given as view and projection matrices (OpenGL clip space), and,
+/// when `under` is given, into that opaque scene instead of over settings.background, as the
+/// GPU path does with the scene's depth texture.
+Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
+                const RenderSettings& settings, int width, int height, int threads = 0,
+                const OpaqueLayer* under = nullptr);
+
+/// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
+/// fixed integer hash, so jittered images are reproducible and the GPU can use the same one.
+float jitterFraction(unsigned column, unsigned row);
+
+}  // namespace voxscope::core

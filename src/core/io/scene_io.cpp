@@ -1,0 +1,244 @@
+#include "core/io/scene_io.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/json_input.h"
+#include "core/io/transfer_function_io.h"
+
+namespace voxscope::core {
+
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::string_view kFormat = "voxscope-scene";
+constexpr int kVersion = 1;
+constexpr std::uintmax_t kMaxSceneBytes = 64 * 1024 * 1024;
+
+Json toJson(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
+
+glm::vec3 vec3From(const Json& value) {
+    if (!value.is_array() || value.size() != 3) {
+        throw Json::type_error::create(302, "expected an array of 3 numbers, found " + value.dump(),
+                                       &value);
+    }
+    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
+}
+
+Json nodeToJson(const Scene& scene, NodeId id) {
+    const SceneNode& node = scene.node(id);
+    const Transform& t = node.transform;
+    const Material& m = node.material;
+    Json json = {
+        {"name", node.name},
+        {"kind", nodeKindName(node.kind)},
+        {"transform",
+         {{"translation", toJson(t.translation)},
+          {"rotation", Json::array({t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z})},
+          {"scale", toJson(t.scale)}}},
+        {"material",
+         {{"colour", toJson(m.colour)},
+          {"ambient", m.ambient},
+          {"diffuse", m.diffuse},
+          {"specular", m.specular},
+          {"shininess", m.shininess}}},
+        {"children", Json::array()},
+    };
+    if (node.kind == NodeKind::Volume) {
+        json["extent"] = toJson(node.boxExtent);
+    }
+    for (const NodeId child : node.children) {
+        json["children"].push_back(nodeToJson(scene, child));
+    }
+    return json;
+}
+
+Json viewToJson(const ViewCamera& view) {
+    const OrbitCamera& o = view.orbit;
+    return {{"kind", viewKindName(view.kind)},
+            {"azimuth", o.azimuthDeg},
+            {"elevation", o.elevationDeg},
+            {"distance", o.distance},
+            {"fov", o.fovDeg},
+            {"ortho_height", o.orthoHeight},
+            {"target", toJson(o.target)}};
+}
+
+void requireFinite(glm::vec3 v, const char* what) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+        throw Json::other_error::create(501, std::string(what) + " must be finite", nullptr);
+    }
+}
+
+void addNodeFromJson(Scene& scene, const Json& json, NodeId parent) {
+    const std::string kindName = json.at("kind").get<std::string>();
+    const auto kind = nodeKindFromName(kindName);
+    if (!kind) {
+        throw Json::other_error::create(501, "unknown node kind '" + kindName + "'", &json);
+    }
+    Transform transform;
+    const Json& t = json.at("transform");
+    transform.translation = vec3From(t.at("translation"));
+    const Json& q = t.at("rotation");
+    if (!q.is_array() || q.size() != 4) {
+        throw Json::other_error::create(501, "rotation must be 4 numbers w, x, y, z", &q);
+    }
+    transform.rotation =
+        glm::quat(q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>());
+    // Renormalise only a hand-edited rotation, so that a saved one reads back bit for bit.
+    const float length = glm::length(transform.rotation);
+    if (!(length > 0.0f)) {
+        throw Json::other_error::create(501, "rotation must not be zero", &q);
+    }
+    if (std::abs(length - 1.0f) > 1e-5f) {
+        transform.rotation = transform.rotation / length;
+    }
+    transform.scale = vec3From(t.at("scale"));
+    requireFinite(transform.translation, "translation");
+    requireFinite(transform.scale, "scale");
+    const NodeId id = scene.add(*kind, json.at("name").get<std::string>(), parent, transform);
+    SceneNode& node = scene.node(id);
+    if (json.contains("material")) {
+        const Json& m = json.at("material");
+        node.material.colour = glm::clamp(vec3From(m.at("colour")), 0.0f, 1.0f);
+        node.material.ambient = m.at("ambient").get<float>();
+        node.material.diffuse = m.at("diffuse").get<float>();
+        node.material.specular = m.at("specular").get<float>();
+        node.material.shininess = m.at("shininess").get<float>();
+    }
+    if (json.contains("extent")) {
+        node.boxExtent = vec3From(json.at("extent"));
+    }
+    for (const Json& child : json.value("children", Json::array())) {
+        addNodeFromJson(scene, child, id);
+    }
+}
+
+ViewCamera viewFromJson(const Json& json) {
+    const std::string kindName = json.at("kind").get<std::string>();
+    for (const ViewKind kind :
+         {ViewKind::Perspective, ViewKind::Top, ViewKind::Front, ViewKind::Side}) {
+        if (kindName == viewKindName(kind)) {
+            ViewCamera view = ViewCamera::standard(kind);
+            view.orbit.azimuthDeg = json.at("azimuth").get<float>();
+            view.orbit.elevationDeg = json.at("elevation").get<float>();
+            view.orbit.distance = json.at("distance").get<float>();
+            view.orbit.fovDeg = json.at("fov").get<float>();
+            view.orbit.orthoHeight = json.at("ortho_height").get<float>();
+            view.orbit.target = vec3From(json.at("target"));
+            return view;
+        }
+    }
+    throw Json::other_error::create(501, "unknown view kind '" + kindName + "'", &json);
+}
+
+Json settingsToJson(const RenderSettings& s) {
+    return {{"mode", s.mode == RenderMode::MaximumIntensityProjection ? "mip" : "dvr"},
+            {"compositing",
+             s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
+            {"shading", s.shading},
+            {"ambient", s.phong.ambient},
+            {"diffuse", s.phong.diffuse},
+            {"specular", s.phong.specular},
+            {"shininess", s.phong.shininess},
+            {"step", s.stepVoxels},
+            {"gradient_step", s.gradientStepVoxels},
+            {"jitter", s.jitter},
+            {"background", toJson(s.background)}};
+}
+
+RenderSettings settingsFromJson(const Json& json) {
+    RenderSettings s;
+    s.mode = json.at("mode").get<std::string>() == "mip" ? RenderMode::MaximumIntensityProjection
+                                                         : RenderMode::DirectVolumeRendering;
+    s.compositing = json.at("compositing").get<std::string>() == "back-to-front"
+                        ? Compositing::BackToFront
+                        : Compositing::FrontToBack;
+    s.shading = json.at("shading").get<bool>();
+    s.phong = {json.at("ambient").get<float>(), json.at("diffuse").get<float>(),
+               json.at("specular").get<float>(), json.at("shininess").get<float>()};
+    s.stepVoxels = json.at("step").get<float>();
+    s.gradientStepVoxels = json.at("gradient_step").get<float>();
+    s.jitter = json.at("jitter").get<bool>();
+    s.background = vec3From(json.at("background"));
+    if (!(s.stepVoxels > 0.0f) || !(s.gradientStepVoxels > 0.0f)) {
+        throw Json::other_error::create(501, "step and gradient_step must be positive", &json);
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string formatScene(const SceneDocument& document) {
+    Json nodes = Json::array();
+    for (const NodeId id : document.scene.topLevel()) {
+        nodes.push_back(nodeToJson(document.scene, id));
+    }
+    Json views = Json::array();
+    for (const ViewCamera& view : document.views) {
+        views.push_back(viewToJson(view));
+    }
+    Json json = {{"format", kFormat}, {"version", kVersion}, {"nodes", nodes}, {"views", views}};
+    if (document.volume) {
+        // The transfer function as the ParaView preset its own files hold (contracts section 2).
+        json["volume"] = {{"source", document.volume->source},
+                          {"transfer_function", Json::parse(formatTransferFunction(
+                                                    document.volume->transferFunction, "scene"))},
+                          {"settings", settingsToJson(document.volume->settings)}};
+    }
+    return json.dump(2) + "\n";
+}
+
+SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
+    const InputErrorSource err(sourceName);
+    const Json json = parseJsonOrRefuse(text, err, "a JSON scene file");
+    // Checked by hand, not with json.value(): that throws type_error for a "version" that is
+    // not a number (found by fuzzing), outside the refusals below.
+    const auto format = json.is_object() ? json.find("format") : json.end();
+    if (!json.is_object() || format == json.end() || *format != kFormat) {
+        err.fail("", "a Voxscope scene (\"format\": \"voxscope-scene\")", "something else");
+    }
+    const auto version = json.find("version");
+    if (version == json.end() || !version->is_number_integer() || *version != kVersion) {
+        err.fail("", "scene format version 1",
+                 version == json.end() ? std::string("none") : version->dump());
+    }
+    SceneDocument document;
+    try {
+        for (const Json& node : json.at("nodes")) {
+            addNodeFromJson(document.scene, node, kNoNode);
+        }
+        for (const Json& view : json.value("views", Json::array())) {
+            document.views.push_back(viewFromJson(view));
+        }
+        if (json.contains("volume")) {
+            const Json& volume = json.at("volume");
+            VolumeState state;
+            state.source = volume.at("source").get<std::string>();
+            state.transferFunction =
+                parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
+            state.settings = settingsFromJson(volume.at("settings"));
+            document.volume = std::move(state);
+        }
+    } catch (const Json::exception& e) {
+        // nlohmann's messages start with "[json.exception.type_error.302] "; keep what follows.
+        const std::string what = e.what();
+        const std::size_t bracket = what.find("] ");
+        err.fail("", "a valid scene",
+                 bracket == std::string::npos ? what : what.substr(bracket + 2));
+    }
+    return document;
+}
+
+SceneDocument readScene(const std::filesystem::path& path) {
+    return parseScene(readWholeFile(path, kMaxSceneBytes), path.string());
+}
+
+void writeScene(const std::filesystem::path& path, const SceneDocument& document) {
+    writeFileAtomically(path, formatScene(document));
+}
+
+}  // namespace voxscope::core

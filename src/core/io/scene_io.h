@@ -1,0 +1,40 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/scene/render_settings.h"
+#include "core/scene/scene.h"
+#include "core/scene/view_camera.h"
+#include "core/transfer/transfer_function.h"
+
+namespace voxscope::core {
+
+/// The volume node's data: where it came from and how it is drawn.
+struct VolumeState {
+    std::string source;  // a raw file's path or phantom:NAME[:N] (volume_source.h)
+    TransferFunction transferFunction;
+    RenderSettings settings;
+};
+
+/// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
+struct SceneDocument {
+    Scene scene;
+    std::vector<ViewCamera> views;
+    std::optional<VolumeState> volume;
+};
+
+/// The scene as JSON: {"format": "voxscope-scene", "version": 1, "nodes": [...], "views": [...]},
+/// nodes nested as in the tree (ids are not stored; loading makes new ones).
+std::string formatScene(const SceneDocument& document);
+/// Throws InputError naming the source and what is wrong; nothing is half-loaded.
+SceneDocument parseScene(std::string_view json, std::string_view sourceName);
+
+SceneDocument readScene(const std::filesystem::path& path);
+/// Atomic (writeFileAtomically): a failed save keeps the old file.
+void writeScene(const std::filesystem::path& path, const SceneDocument& document);
+
+}  // namespace voxscope::core

@@ -1,0 +1,65 @@
+#include "core/io/volume_source.h"
+
+#include <charconv>
+#include <filesystem>
+
+#include "core/base/input_error.h"
+#include "core/io/raw_loader.h"
+#include "core/volume/phantom.h"
+
+namespace voxscope::core {
+
+namespace {
+
+constexpr std::string_view kPhantomPrefix = "phantom:";
+constexpr int kMinPhantomSize = 2;
+constexpr int kMaxPhantomSize = 512;
+
+int parsePhantomSize(std::string_view text, std::string_view source) {
+    int size = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), size);
+    if (ec != std::errc() || end != text.data() + text.size() || size < kMinPhantomSize ||
+        size > kMaxPhantomSize) {
+        throw InputError(std::string(source) + ": expected a phantom size from " +
+                         std::to_string(kMinPhantomSize) + " to " +
+                         std::to_string(kMaxPhantomSize) + ", found '" + std::string(text) + "'");
+    }
+    return size;
+}
+
+Volume openPhantom(std::string_view spec, std::string_view source) {
+    const std::size_t colon = spec.find(':');
+    const std::string_view name = spec.substr(0, colon);
+    const bool sized = colon != std::string_view::npos;
+    const auto sizeOr = [&](int fallback) {
+        return sized ? parsePhantomSize(spec.substr(colon + 1), source) : fallback;
+    };
+    if (name == "shepp-logan") {
+        return makeSheppLogan(sizeOr(128), SheppLoganContrast::Original);
+    }
+    if (name == "shepp-logan-modified") {
+        return makeSheppLogan(sizeOr(128), SheppLoganContrast::Modified);
+    }
+    if (name == "marschner-lobb") {
+        return makeMarschnerLobb(sizeOr(41));
+    }
+    throw InputError(std::string(source) +
+                     ": expected a phantom named shepp-logan, shepp-logan-modified or "
+                     "marschner-lobb, found '" +
+                     std::string(name) + "'");
+}
+
+}  // namespace
+
+Volume openVolume(std::string_view source) {
+    if (source.starts_with(kPhantomPrefix)) {
+        return openPhantom(source.substr(kPhantomPrefix.size()), source);
+    }
+    return loadRaw(std::filesystem::path(source));
+}
+
+std::string volumeSourceFormat(std::string_view source) {
+    return source.starts_with(kPhantomPrefix) ? "phantom" : "raw";
+}
+
+}  // namespace voxscope::core

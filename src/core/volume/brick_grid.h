@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
+#include "core/volume/volume.h"
+
+namespace voxscope::core {
+
+/// The volume cut into bricks of kBrickSize^3 voxels, each with the smallest and largest raw
+/// value a trilinear sample inside it can read: its own voxels and one more on every side.
+/// Brick b covers voxel coordinates [8b - 0.5, 8b + 7.5) on each axis, which is texture
+/// coordinates [8b / X, (8b + 8) / X). Built once per volume; what it says about emptiness
+/// depends on the transfer function (occupancy()), which is O(1) a brick to recompute.
+class BrickGrid {
+public:
+    static constexpr int kBrickSize = 8;
+
+    explicit BrickGrid(const Volume& volume);
+
+    glm::ivec3 brickCount() const { return m_count; }
+    std::size_t index(glm::ivec3 brick) const {
+        return (std::size_t(brick.z) * m_count.y + brick.y) * m_count.x + brick.x;
+    }
+    ValueRange range(glm::ivec3 brick) const { return m_ranges[index(brick)]; }
+    const std::vector<ValueRange>& ranges() const { return m_ranges; }
+
+    /// 1 for a brick where some value it holds meets an entry with opacity > 0 under a linear
+    /// lookup, 0 for a brick the ray marcher may leap over without changing the picture.
+    std::vector<std::uint8_t> occupancy(const TransferFunction& function, ValueDomain domain) const;
+
+    /// Per brick, from an occupancy: 0 for an occupied brick, otherwise the Chebyshev distance
+    /// d in bricks (capped at kMaxEmptyDistance) to the nearest occupied one, so every brick
+    /// within d - 1 of it on each axis is empty too and a ray inside it may leap to the far
+    /// side of that cube of bricks. Bricks beyond the grid count as empty.
+    std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t>& occupied) const;
+    static constexpr int kMaxEmptyDistance = 255;
+
+private:
+    glm::ivec3 m_count;
+    std::vector<ValueRange> m_ranges;
+};
+
+}  // namespace voxscope::core

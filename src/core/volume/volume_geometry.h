@@ -1,0 +1,20 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "core/volume/volume.h"
+
+namespace voxscope::core {
+
+/// The numbers both ray marchers (GPU and CPU) derive from a volume's grid, in the node's local
+/// space, where the box is [-extent / 2, extent / 2] (contracts section 1).
+struct VolumeGeometry {
+    glm::vec3 extent;                // the normalized extent: longest side 1
+    glm::vec3 dims;                  // voxels per axis
+    glm::vec3 spacingInMinSpacings;  // spacing / smallest spacing: 1 on the finest axis
+    float voxelLocal;                // one voxel of the smallest spacing, in local units
+
+    explicit VolumeGeometry(const Volume& volume);
+};
+
+}  // namespace voxscope::core
