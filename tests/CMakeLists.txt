@@ -10,6 +10,7 @@ add_executable(voxscope_unit_tests
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
     unit/downsample_test.cpp
+    unit/framing_test.cpp
     unit/gl_object_test.cpp
     unit/gradient_volume_test.cpp
     unit/gpu_limits_test.cpp
@@ -24,6 +25,7 @@ add_executable(voxscope_unit_tests
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
     unit/view_camera_test.cpp
+    unit/view_frame_test.cpp
     unit/volume_test.cpp
 )
 target_link_libraries(voxscope_unit_tests PRIVATE

@@ -3,24 +3,29 @@
 #   volume/    the volume, its geometry, histogram, gradients, bricks, downsampling, phantoms
 #   io/        files: raw volumes, transfer functions, scenes, atomic writes
 #   transfer/  the transfer function and the value range it spans
-#   scene/     the scene graph, primitives, meshes, picking, cameras, render settings
-#   cpu/       the CPU reference ray marcher (the oracle) and the primitives' rasteriser
+#   scene/     the scene graph, primitives, meshes, picking, cameras, framing, render settings,
+#              what a view draws (view_frame.h)
+#   cpu/       the CPU reference ray marcher (the oracle), the primitives' rasteriser, and a
+#              view's frame drawn with both
 add_library(voxscope_core
     base/image.cpp
     cpu/cpu_rasterizer.cpp
     cpu/cpu_ray_marcher.cpp
+    cpu/cpu_view_layers.cpp
     io/atomic_file.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
     io/transfer_function_io.cpp
     io/volume_source.cpp
     scene/camera.cpp
+    scene/framing.cpp
     scene/mesh.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
     scene/scene.cpp
     scene/transform.cpp
     scene/view_camera.cpp
+    scene/view_frame.cpp
     transfer/transfer_function.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp

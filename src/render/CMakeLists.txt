@@ -26,7 +26,9 @@ add_library(voxscope_render
     scene_renderer.cpp
     shader_library.cpp
     shader_program.cpp
+    shared_volume.cpp
     volume_renderer.cpp
+    view_renderer.cpp
     volume_textures.cpp
     ${embedded_shaders}
 )

@@ -2,19 +2,23 @@
 set(CMAKE_AUTOMOC ON)
 add_library(voxscope_ui
     application.cpp
-    cpu_frame_drawer.cpp
-    cpu_share.cpp
-    gl_view_canvas.cpp
-    gpu_share.cpp
+    load_workflow.cpp
     main_window.cpp
     opengl_support.cpp
     outliner_panel.cpp
     properties_panel.cpp
     render_settings_panel.cpp
     scene_document.cpp
+    scene_files.cpp
     transfer_function_editor.cpp
     transfer_function_panel.cpp
+    user_messages.cpp
     viewport_widget.cpp
+    views/cpu_frame_drawer.cpp
+    views/cpu_surface.cpp
+    views/gl_surface.cpp
+    views/view_grid.cpp
+    views/view_surface.cpp
     volume_fit.cpp
     volume_loader.cpp
 )

@@ -159,6 +159,18 @@ core::NodeId SceneDocument::volumeNode() const {
     return core::kNoNode;
 }
 
+core::ViewFrame SceneDocument::viewFrame() const {
+    core::ViewFrame frame;
+    frame.scene = m_scene;
+    frame.selected = m_selected;
+    frame.volumeNode = volumeNode();
+    frame.volume = {m_loaded.volume, m_loaded.gradients, m_loaded.bricks, m_volumeVersion};
+    frame.transferFunction = m_transferFunction;
+    frame.transferVersion = m_transferVersion;
+    frame.settings = m_renderSettings;
+    return frame;
+}
+
 void SceneDocument::setVolume(LoadedVolume loaded) {
     const glm::vec3 extent = loaded.volume->normalizedExtent();
     const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();

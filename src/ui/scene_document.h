@@ -9,7 +9,9 @@
 #include "core/io/scene_io.h"
 #include "core/scene/render_settings.h"
 #include "core/scene/scene.h"
+#include "core/scene/view_frame.h"
 #include "core/transfer/transfer_function.h"
+#include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
 #include "core/volume/volume.h"
@@ -23,6 +25,8 @@ struct LoadedVolume {
     /// Made on the loader's thread so that the first shaded frame does not stall the window
     /// (a few hundred ms for 256^3); null for volumes too large for them, or not made.
     std::shared_ptr<const core::GradientVolume> gradients;
+    /// For empty-space skipping on the CPU, made on the loader's thread too; null: no leaps.
+    std::shared_ptr<const core::BrickGrid> bricks;
     QString source;  // the file's path, or phantom:NAME[:N]
     /// A copy the GPU can hold (ui/volume_fit.h) has the box-filter factors it was made with
     /// and the source's dims; a volume as loaded has factors (1, 1, 1).
@@ -89,6 +93,10 @@ public:
     void setRenderSettings(const core::RenderSettings& settings, int mergeKey = 0);
     /// For the undo commands and for loading only.
     void restoreRenderSettings(const core::RenderSettings& settings);
+
+    /// What a view draws of the document as it is now: the scene, the selection, the volume
+    /// with its transfer function and settings (the view adds its camera and size).
+    core::ViewFrame viewFrame() const;
 
     /// File > New: an empty scene, no undo history, no volume data.
     void clear();

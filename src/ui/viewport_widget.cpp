@@ -11,10 +11,8 @@
 #include <glm/matrix.hpp>
 
 #include "core/scene/picking.h"
-#include "ui/cpu_frame_drawer.h"
-#include "ui/cpu_share.h"
-#include "ui/gl_view_canvas.h"
 #include "ui/scene_document.h"
+#include "ui/views/view_surface.h"
 
 namespace voxscope::ui {
 
@@ -62,24 +60,22 @@ int nextMergeKey() {
 
 }  // namespace
 
-ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, CpuShare& cpuShare,
-                               core::ViewKind kind, const QString& cpuReason, QWidget* parent)
+ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, core::ViewKind kind,
+                               QWidget* parent)
     : QWidget(parent),
       m_document(document),
-      m_cpuShare(cpuShare),
       m_camera(core::ViewCamera::standard(kind)),
-      m_cpuReason(cpuReason),
+      m_surface(surface),
       m_label(nullptr) {
-    if (cpuReason.isEmpty()) {
-        m_canvas = new GlViewCanvas(*this, gpuShare);
-    } else {
-        setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted by the frame
-        m_cpuFrames = new CpuFrameDrawer(this);
-        connect(m_cpuFrames, &CpuFrameDrawer::drawn, this, [this](double ms, float scale) {
-            frameDrawn(scale, ms);
-            update();
-        });
-    }
+    m_surface->setParent(this);
+    connect(m_surface, &ViewSurface::frameDrawn, this, &ViewportWidget::frameDrawn);
+    connect(m_surface, &ViewSurface::drawFailed, this, &ViewportWidget::showDrawError);
+    connect(m_surface, &ViewSurface::volumeMessage, this, &ViewportWidget::showVolumeMessage);
+    // Changes coalesce: one frame for everything that changed before the event loop runs on.
+    m_frameWanted.setSingleShot(true);
+    m_frameWanted.setInterval(0);
+    connect(&m_frameWanted, &QTimer::timeout, this, &ViewportWidget::drawFrame);
+    m_frameWanted.start();
     m_label = new QLabel(title(), this);  // over the canvas
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
@@ -114,36 +110,49 @@ void ViewportWidget::setCamera(const core::ViewCamera& camera) {
     redraw();
 }
 
-void ViewportWidget::redraw() {
-    if (m_canvas) {
-        m_canvas->update();
-    } else {
-        m_cpuFrameWanted = true;  // requested at the next paint, so changes coalesce
-        update();
+void ViewportWidget::redraw() { m_frameWanted.start(); }
+
+bool ViewportWidget::framePending() const {
+    return m_frameWanted.isActive() || m_surface->framePending();
+}
+
+void ViewportWidget::drawFrame() {
+    if (!isVisible()) {
+        m_frameWanted.stop();
+        m_hiddenFrameWanted = true;  // drawn when the view shows again (showEvent)
+        return;
+    }
+    m_surface->draw(frame(frameScale()));
+}
+
+void ViewportWidget::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (m_hiddenFrameWanted) {
+        m_hiddenFrameWanted = false;
+        redraw();
     }
 }
 
-QOpenGLWidget* ViewportWidget::openGlCanvas() const { return m_canvas; }
+QImage ViewportWidget::grabFramebuffer() { return m_surface->drawNow(frame(frameScale())); }
 
-bool ViewportWidget::cpuFrameInProgress() const { return m_cpuFrames && m_cpuFrames->isDrawing(); }
-
-QImage ViewportWidget::grabFramebuffer() {
-    if (m_canvas) {
-        return m_canvas->grabFramebuffer();
-    }
-    // Here and now, on this thread, as QOpenGLWidget::grabFramebuffer draws.
-    QElapsedTimer timer;
-    timer.start();
-    const float scale = frameScale();
-    QImage picture = CpuFrameDrawer::toQImage(cpuJob(scale).draw());
-    frameDrawn(scale, double(timer.nsecsElapsed()) / 1e6);
-    return picture;
+core::ViewFrame ViewportWidget::frame(float scale) const {
+    core::ViewFrame frame = m_document.viewFrame();
+    frame.view = m_camera.viewMatrix();
+    frame.projection = m_camera.projectionMatrix(aspect());
+    frame.orthographic = m_camera.kind != core::ViewKind::Perspective;
+    const qreal ratio = devicePixelRatioF();
+    frame.fullSize = {int(width() * ratio), int(height() * ratio)};
+    frame.scale = scale;
+    frame.background = kBackground;
+    return frame;
 }
 
 QString ViewportWidget::title() const {
     const QString name = viewTitle(m_camera.kind);
-    // The reason is in the status bar (MainWindow): four copies of it would hide the pictures.
-    return m_cpuReason.isEmpty() ? name : tr("%1 (drawn on the CPU)").arg(name);
+    // Why a surface draws as it does is in the status bar (MainWindow): four copies of it
+    // would hide the pictures.
+    const QString drawnWith = m_surface->drawnWith();
+    return drawnWith.isEmpty() ? name : tr("%1 (%2)").arg(name, drawnWith);
 }
 
 QString ViewportWidget::labelText() const { return m_label->text(); }
@@ -166,10 +175,8 @@ void ViewportWidget::showVolumeMessage(const QString& message) {
 
 void ViewportWidget::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
-    m_cpuFrameWanted = true;
-    if (m_canvas) {
-        m_canvas->setGeometry(rect());
-    }
+    m_surface->setGeometry(rect());
+    redraw();
     if (!m_drawError.isEmpty()) {
         m_label->setMaximumWidth(std::max(200, width()));
     }
@@ -190,34 +197,6 @@ void ViewportWidget::frameDrawn(float scale, double milliseconds) {
         m_fullFrameMs = milliseconds;
     }
     emit frameTimed(milliseconds);
-}
-
-CpuViewJob ViewportWidget::cpuJob(float scale) const {
-    const qreal ratio = devicePixelRatioF();
-    return m_cpuShare.job(m_document, m_camera.viewMatrix(), m_camera.projectionMatrix(aspect()),
-                          m_camera.kind != core::ViewKind::Perspective,
-                          std::max(1, int(width() * ratio * scale)),
-                          std::max(1, int(height() * ratio * scale)), kBackground);
-}
-
-void ViewportWidget::paintEvent(QPaintEvent*) {
-    if (m_canvas) {
-        return;  // the canvas draws
-    }
-    if (m_cpuFrameWanted) {
-        m_cpuFrameWanted = false;
-        const float scale = frameScale();
-        m_cpuFrames->request(cpuJob(scale), scale);
-    }
-    // Until the new frame arrives, the last one (scaled to the view's size meanwhile).
-    QPainter painter(this);
-    const QImage& picture = m_cpuFrames->latest();
-    if (picture.isNull()) {
-        painter.fillRect(rect(), QColor::fromRgbF(kBackground.r, kBackground.g, kBackground.b));
-        return;
-    }
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, picture.width() < width());
-    painter.drawImage(rect(), picture);
 }
 
 float ViewportWidget::aspect() const { return float(width()) / float(std::max(height(), 1)); }

@@ -9,18 +9,14 @@
 #include "core/scene/camera.h"
 #include "core/scene/scene.h"
 #include "core/scene/view_camera.h"
+#include "core/scene/view_frame.h"
 
 class QLabel;
-class QOpenGLWidget;
 
 namespace voxscope::ui {
 
-class CpuFrameDrawer;
-class CpuShare;
-struct CpuViewJob;
-class GlViewCanvas;
-class GpuShare;
 class SceneDocument;
+class ViewSurface;
 
 /// What a left drag on a node does.
 enum class Tool { Select, Translate, Rotate };
@@ -29,37 +25,29 @@ enum class Tool { Select, Translate, Rotate };
 /// the selected node; right drag orbits (perspective) or pans (orthographic); middle drag or
 /// Shift + right drag pans; the wheel zooms.
 ///
-/// It draws with OpenGL through a GlViewCanvas that fills it, or, where OpenGL 3.3 is missing,
-/// on the CPU (CpuShare: the same scene, volume and settings, the CPU reference's picture),
-/// saying so in its corner.
+/// It draws on a ViewSurface that fills it (OpenGL, or the CPU where OpenGL 3.3 is missing):
+/// for each frame it builds a core::ViewFrame of the document, its camera and its size and
+/// gives it to the surface, which reports back by signals.
 class ViewportWidget : public QWidget {
     Q_OBJECT
 
 public:
-    /// With cpuReason empty the view draws with OpenGL; otherwise on the CPU (why OpenGL
-    /// cannot), and its title says so.
-    ViewportWidget(SceneDocument& document, GpuShare& gpuShare, CpuShare& cpuShare,
-                   core::ViewKind kind, const QString& cpuReason = {}, QWidget* parent = nullptr);
+    /// Takes ownership of the surface.
+    ViewportWidget(SceneDocument& document, ViewSurface* surface, core::ViewKind kind,
+                   QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
     static constexpr glm::vec3 kBackground{0.17f, 0.18f, 0.20f};
 
     const SceneDocument& document() const { return m_document; }
-    /// Draws a frame at full resolution now and returns it.
+    ViewSurface* surface() const { return m_surface; }
+    /// Draws a frame now (at reduced resolution during an interaction) and returns it.
     QImage grabFramebuffer();
     /// Schedules a frame.
     void redraw();
-    /// True where the view draws on the CPU.
-    bool drawsOnCpu() const { return m_canvas == nullptr; }
-    QString cpuReason() const { return m_cpuReason; }
-    /// True while a CPU frame is being drawn on the worker thread.
-    bool cpuFrameInProgress() const;
-    /// True while the picture a CPU view shows is not yet the one its state asks for.
-    bool cpuFramePending() const {
-        return m_cpuFrames && (m_cpuFrameWanted || cpuFrameInProgress());
-    }
-    /// The OpenGL surface, or null where the view draws on the CPU.
-    QOpenGLWidget* openGlCanvas() const;
+    /// True while the picture the view shows is not yet the one its state asks for (a CPU
+    /// surface's worker thread may still hold the document's volume).
+    bool framePending() const;
     /// Width over height.
     float aspect() const;
 
@@ -91,23 +79,14 @@ public:
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
-    /// The fraction of the resolution (per side) to draw the next frame at.
-    float frameScale() const;
-    /// A frame was drawn at `scale` and took this long.
-    void frameDrawn(float scale, double milliseconds);
-    /// Shows why this view cannot draw, in place of its title.
-    void showDrawError(const QString& message);
-    /// Shows why the volume is not drawn (the scene still is), or the title when empty.
-    void showVolumeMessage(const QString& message);
-
 signals:
     /// Milliseconds the last frame took, GPU work included.
     void frameTimed(double milliseconds);
     void cameraChanged();
 
 protected:
-    void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
@@ -124,8 +103,15 @@ private:
         int mergeKey;
     };
     glm::mat4 worldFromClip() const;
-    /// What the next CPU frame draws, at `scale` of the resolution.
-    CpuViewJob cpuJob(float scale) const;
+    /// The fraction of the resolution (per side) to draw the next frame at.
+    float frameScale() const;
+    /// What the surface draws next, at `scale` of the resolution.
+    core::ViewFrame frame(float scale) const;
+    /// Gives the surface the frame the view's state asks for, once per burst of redraw().
+    void drawFrame();
+    void frameDrawn(float scale, double milliseconds);
+    void showDrawError(const QString& message);
+    void showVolumeMessage(const QString& message);
     void beginNodeDrag(core::NodeId id, QPointF position);
     void dragTranslate(QPointF position);
     void dragRotate(QPointF position);
@@ -135,13 +121,11 @@ private:
     QString title() const;
 
     SceneDocument& m_document;
-    CpuShare& m_cpuShare;
     core::ViewCamera m_camera;
     Tool m_tool = Tool::Select;
-    GlViewCanvas* m_canvas = nullptr;       // null where the view draws on the CPU
-    QString m_cpuReason;                    // why it does, or empty
-    CpuFrameDrawer* m_cpuFrames = nullptr;  // where it does: frames off the GUI thread
-    bool m_cpuFrameWanted = true;           // the picture is out of date
+    ViewSurface* m_surface;
+    QTimer m_frameWanted;  // runs while the picture is out of date: drawFrame() on timeout
+    bool m_hiddenFrameWanted = false;  // a frame was wanted while the view was hidden
     QLabel* m_label;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;

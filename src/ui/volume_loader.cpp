@@ -22,14 +22,16 @@ core::Volume readVolume(const std::string& source, const core::LoadProgress& pro
                                           : core::loadRaw(source, progress);
 }
 
-// What is computed once from a volume shown: its histogram and, if not too many voxels, its
-// precomputed gradients (so that the first shaded frame does not wait for them).
+// What is computed once from a volume shown: its histogram, its bricks for the CPU views'
+// empty-space skipping and, if not too many voxels, its precomputed gradients (so that the
+// first shaded frame does not wait for them).
 LoadedVolume withDerivedData(core::Volume volume, const QString& source) {
     LoadedVolume loaded;
     loaded.histogram = core::computeHistogram(volume, core::defaultValueDomain(volume));
     if (volume.voxelCount() <= core::GradientVolume::kMaxVoxels) {
         loaded.gradients = std::make_shared<const core::GradientVolume>(volume);
     }
+    loaded.bricks = std::make_shared<const core::BrickGrid>(volume);
     loaded.volume = std::make_shared<const core::Volume>(std::move(volume));
     loaded.source = source;
     return loaded;

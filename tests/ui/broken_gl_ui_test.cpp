@@ -2,9 +2,6 @@
 // never a crash. VOXSCOPE_SHADER_DIR points the shader library at a copy of shaders/ with one
 // file broken.
 
-// libepoxy before any Qt OpenGL header (see viewport_widget.h).
-#include <epoxy/gl.h>
-
 #include <gtest/gtest.h>
 
 #include <QAction>

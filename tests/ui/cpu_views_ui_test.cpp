@@ -1,5 +1,6 @@
-// Where OpenGL 3.3 is missing the views draw on the CPU (ui/opengl_support.h, ui/cpu_share.h):
-// the same scene, volume and settings, and the same picture as the OpenGL views give.
+// Where OpenGL 3.3 is missing the views draw on the CPU (ui/opengl_support.h,
+// ui/views/cpu_surface.h): the same scene, volume and settings, and the same picture as the OpenGL
+// views give.
 //
 // The OpenGlMissing tests are run by their own CTest entries with the driver made to lack
 // OpenGL 3.3 (MESA_GL_VERSION_OVERRIDE=3.0) or the platform made to lack OpenGL altogether
@@ -22,6 +23,8 @@
 #include "ui/main_window.h"
 #include "ui/opengl_support.h"
 #include "ui/scene_document.h"
+#include "ui/views/cpu_surface.h"
+#include "ui/views/view_surface.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -72,8 +75,8 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
         addCubeIntoTheVolume(*window);
     }
     for (int i = 0; i < MainWindow::kViewCount; ++i) {
-        EXPECT_FALSE(gl->viewport(i)->drawsOnCpu());
-        EXPECT_TRUE(cpu->viewport(i)->drawsOnCpu());
+        EXPECT_EQ(qobject_cast<CpuSurface*>(gl->viewport(i)->surface()), nullptr);
+        EXPECT_NE(qobject_cast<CpuSurface*>(cpu->viewport(i)->surface()), nullptr);
         EXPECT_TRUE(cpu->viewport(i)->labelText().contains("drawn on the CPU"));
     }
     for (MainWindow* window : {gl.get(), cpu.get()}) {
@@ -128,19 +131,22 @@ TEST(CpuViews, PickAndDropToAReducedResolutionWhileInteracting) {
     test::closeWithoutAsking(window);
 }
 
-// A CPU frame is drawn off the GUI thread: painting the view only asks for it, and the picture
-// arrives later, so the window answers meanwhile.
-TEST(CpuViews, PaintingAsksForAFrameThatArrivesLater) {
+// A CPU frame is drawn off the GUI thread: a redraw only asks for it, and the picture arrives
+// later, so the window answers meanwhile.
+TEST(CpuViews, ARedrawAsksForAFrameThatArrivesLater) {
     std::unique_ptr<MainWindow> window =
         test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     ViewportWidget* view = window->viewport(0);
     // The frames that opening asks for first (seconds each under AddressSanitizer).
-    ASSERT_TRUE(QTest::qWaitFor([&] { return !view->cpuFramePending(); }, 120000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !view->framePending(); }, 120000));
     QSignalSpy frames(view, &ViewportWidget::frameTimed);
     view->redraw();
-    view->repaint();  // the paint event, now
-    EXPECT_TRUE(view->cpuFrameInProgress());
+    EXPECT_TRUE(view->framePending());
+    auto* surface = qobject_cast<CpuSurface*>(view->surface());
+    ASSERT_NE(surface, nullptr);
+    // The frame starts on its worker thread once the event loop runs on.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return surface->isDrawing(); }, 5000));
     EXPECT_TRUE(frames.isEmpty());
     ASSERT_TRUE(frames.wait(120000));
     std::printf("a %dx%d CPU frame of a 64^3 volume: %.0f ms\n", view->width(), view->height(),
@@ -164,7 +170,7 @@ TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
     const QImage picture(QString::fromStdString(path.string()));
     for (int i = 0; i < MainWindow::kViewCount; ++i) {
         ViewportWidget* view = window->viewport(i);
-        EXPECT_FALSE(view->cpuFramePending());
+        EXPECT_FALSE(view->framePending());
         const QRect area(view->mapTo(window.get(), QPoint(0, 0)), view->size());
         const qreal ratio = picture.devicePixelRatio();
         const QImage region = picture.copy(QRect(area.topLeft() * ratio, area.size() * ratio));
@@ -228,11 +234,11 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
         test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Automatic);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     addCubeIntoTheVolume(*window);
+    EXPECT_EQ(window->cpuReason(), support.reason);
     QTest::qWait(400);
     for (int i = 0; i < 4; ++i) {
         ViewportWidget* view = window->viewport(i);
-        EXPECT_TRUE(view->drawsOnCpu());
-        EXPECT_EQ(view->cpuReason(), support.reason);
+        EXPECT_NE(qobject_cast<CpuSurface*>(view->surface()), nullptr);
         EXPECT_TRUE(view->labelText().contains("drawn on the CPU"));
         EXPECT_TRUE(view->drawError().isEmpty());
         EXPECT_GT(shareNotBackground(voxscope::test::imageOf(view->grabFramebuffer())), 0.05)

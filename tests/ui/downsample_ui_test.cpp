@@ -4,8 +4,6 @@
 // since llvmpipe's own (2048 a side) takes a volume too large for a test.
 #include <gtest/gtest.h>
 
-#include <epoxy/gl.h>  // before any Qt OpenGL header (see gl_view_canvas.h)
-
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -29,6 +27,7 @@
 #include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
+#include "ui/views/gl_surface.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -367,7 +366,9 @@ TEST(DownsampleHiddenWindowTest, TheLimitsAreAskedWithoutAViewportContextToo) {
     qputenv("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
     {
         MainWindow window;
-        ASSERT_EQ(window.viewport(0)->openGlCanvas()->context(), nullptr);
+        auto* surface = qobject_cast<GlSurface*>(window.viewport(0)->surface());
+        ASSERT_NE(surface, nullptr);
+        ASSERT_EQ(surface->canvas()->context(), nullptr);
         ModalAnswerer answerer(ModalAnswerer::pressNamed("loadDownsampledButton"));
         QSignalSpy finished(window.volumeLoader(), &VolumeLoader::finished);
         window.openVolume("phantom:marschner-lobb:48");

@@ -112,7 +112,7 @@ void loadAndCloseFiftyTimes(const QString& file, MainWindow::ViewDrawing drawing
         ASSERT_FALSE(window.document().loadedVolume().volume) << "round " << round;
         drawEveryView(window);  // the frames that let go of the GPU copy
         // CPU views draw on worker threads too: a frame asked for before New may hold the volume.
-        ASSERT_TRUE(QTest::qWaitFor([&] { return !window.cpuFramesPending(); }, 30000));
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !window.framesPending(); }, 30000));
         QCoreApplication::processEvents();
         // Ours, exactly: nothing (a view, the loader, the undo stack) still holds the volume.
         ASSERT_TRUE(volume.expired()) << "round " << round;
@@ -149,8 +149,8 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
                            {900, 700});
 }
 
-// The CPU views hold the volume in their frame jobs and its bricks in CpuShare: all of it
-// must go with the volume too. A 128^3 volume (2 MiB, so a 20 MiB margin) and a small window
+// The CPU views hold the volume and its bricks in the frames their worker threads draw: all of
+// it must go with the volume too. A 128^3 volume (2 MiB, so a 20 MiB margin) and a small window
 // keep the 400 CPU frames quick (with foot.raw it took 7 minutes here, beside a CI run).
 TEST(Memory, WithCpuViewsLoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
 #if defined(__SANITIZE_ADDRESS__)

@@ -8,9 +8,6 @@
 // of its buttons at random, any other dialog is rejected, so file dialogs return no file. The
 // seed (VOXSCOPE_MONKEY_SEED) is printed first, and the action counts at the end.
 
-// libepoxy before any Qt OpenGL header (see viewport_widget.h).
-#include <epoxy/gl.h>
-
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
@@ -374,7 +371,7 @@ TEST(Monkey, RandomInputForAWhileCrashesNothing) {
         window.resize(1000, 750);
         window.show();
         std::printf("monkey: the views draw %s\n",
-                    window.viewport(0)->drawsOnCpu() ? "on the CPU" : "with OpenGL");
+                    window.cpuReason().isEmpty() ? "with OpenGL" : "on the CPU");
         ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
         window.activateWindow();  // keys go to its focus widget
         EXPECT_TRUE(QTest::qWaitForWindowActive(&window));

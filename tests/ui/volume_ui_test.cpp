@@ -1,9 +1,6 @@
 // The volume node in the application: the transfer-function editor, the render settings, and
 // a viewport's picture against `voxscope render`'s renderer.
 
-// libepoxy before any Qt OpenGL header (see viewport_widget.h).
-#include <epoxy/gl.h>
-
 #include <gtest/gtest.h>
 
 #include <QApplication>

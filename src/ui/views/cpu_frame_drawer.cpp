@@ -1,7 +1,9 @@
-#include "ui/cpu_frame_drawer.h"
+#include "ui/views/cpu_frame_drawer.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>
+
+#include "core/cpu/cpu_view_layers.h"
 
 namespace voxscope::ui {
 
@@ -25,8 +27,8 @@ QImage CpuFrameDrawer::toQImage(const core::Image& image) {
     return picture;
 }
 
-void CpuFrameDrawer::request(CpuViewJob job, float scale) {
-    m_waiting = Request{std::move(job), scale};
+void CpuFrameDrawer::request(core::ViewFrame frame) {
+    m_waiting = std::move(frame);
     if (!m_drawing) {
         startNext();
     }
@@ -40,17 +42,18 @@ void CpuFrameDrawer::startNext() {
         m_worker.join();  // the previous frame has reported already: it only has to end
     }
     m_drawing = true;
-    m_worker = std::thread([this, request = std::move(*m_waiting)]() mutable {
+    m_worker = std::thread([this, frame = std::move(*m_waiting)]() mutable {
         QElapsedTimer timer;
         timer.start();
-        QImage picture = toQImage(request.job.draw());
+        QImage picture = toQImage(core::drawViewOnCpu(frame));
         const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
         // Before the frame is reported, not when the thread ends: once a view has its frame,
         // nothing of a volume closed meanwhile is held here.
-        request.job = CpuViewJob();
+        const float scale = frame.scale;
+        frame = core::ViewFrame();
         QMetaObject::invokeMethod(
             this,
-            [this, picture = std::move(picture), milliseconds, scale = request.scale] {
+            [this, picture = std::move(picture), milliseconds, scale] {
                 m_latest = picture;
                 m_drawing = false;
                 emit drawn(milliseconds, scale);

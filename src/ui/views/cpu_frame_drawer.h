@@ -5,13 +5,15 @@
 #include <optional>
 #include <thread>
 
-#include "ui/cpu_share.h"
+#include "core/base/image.h"
+#include "core/scene/view_frame.h"
 
 namespace voxscope::ui {
 
 /// Draws one view's CPU frames on a worker thread, so that the window keeps answering while a
-/// frame takes its half second: one frame at a time; a request made meanwhile waits, and of
-/// those waiting only the newest is drawn. The picture arrives on the GUI thread.
+/// frame takes its half second (a CpuSurface's frames): one frame at a time; a request made
+/// meanwhile waits, and of those waiting only the newest is drawn. The picture arrives on the GUI
+/// thread.
 class CpuFrameDrawer : public QObject {
     Q_OBJECT
 
@@ -19,9 +21,11 @@ public:
     explicit CpuFrameDrawer(QObject* parent = nullptr) : QObject(parent) {}
     ~CpuFrameDrawer() override;  // waits for the frame being drawn
 
-    /// `scale`: the fraction of the view's resolution the job is drawn at, handed back.
-    void request(CpuViewJob job, float scale);
+    /// Draws the frame (core::drawViewOnCpu); drawn() hands back its frame.scale.
+    void request(core::ViewFrame frame);
     bool isDrawing() const { return m_drawing; }
+    /// A frame is being drawn or waits to be.
+    bool isBusy() const { return m_drawing || m_waiting.has_value(); }
     /// The newest finished picture (null before the first).
     const QImage& latest() const { return m_latest; }
 
@@ -34,11 +38,7 @@ signals:
 private:
     void startNext();
 
-    struct Request {
-        CpuViewJob job;
-        float scale;
-    };
-    std::optional<Request> m_waiting;
+    std::optional<core::ViewFrame> m_waiting;
     bool m_drawing = false;
     QImage m_latest;
     std::thread m_worker;

@@ -1,0 +1,147 @@
+#include "ui/load_workflow.h"
+
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QTimer>
+
+#include "ui/user_messages.h"
+#include "ui/volume_fit.h"
+#include "ui/volume_loader.h"
+
+namespace voxscope::ui {
+
+LoadWorkflow::LoadWorkflow(SceneDocument& document, const UserMessages& messages,
+                           GpuLimitsQuery gpuLimits, QObject* parent)
+    : QObject(parent),
+      m_document(document),
+      m_messages(messages),
+      m_gpuLimits(std::move(gpuLimits)),
+      m_loader(new VolumeLoader(this)) {
+    connect(m_loader, &VolumeLoader::tooLarge, this, &LoadWorkflow::tooLarge);
+    connect(m_loader, &VolumeLoader::loaded, this, &LoadWorkflow::loaded);
+    connect(m_loader, &VolumeLoader::failed, this, &LoadWorkflow::failed);
+    connect(m_loader, &VolumeLoader::finished, this, [this] {
+        m_startupLoad = false;
+        m_scene.clear();
+        closeProgress();
+    });
+}
+
+bool LoadWorkflow::isRunning() const { return m_loader->isRunning(); }
+
+void LoadWorkflow::openVolume(const QString& source, bool askFirst) {
+    if (isRunning()) {
+        return;
+    }
+    if (askFirst && m_document.volumeNode() != core::kNoNode) {
+        const auto answer = QMessageBox::question(
+            m_messages.parent(), tr("Replace the volume?"),
+            tr("The scene holds a volume already, and it shows one at a time. Replace it with %1?")
+                .arg(QFileInfo(source).fileName()));
+        if (answer != QMessageBox::Yes) {
+            return;
+        }
+    }
+    start(source, QString());
+}
+
+void LoadWorkflow::openStartupVolume(const QString& source) {
+    m_startupLoad = true;
+    openVolume(source);
+}
+
+void LoadWorkflow::openSceneVolume(const QString& source, const QString& scene) {
+    if (isRunning()) {
+        return;
+    }
+    m_startupLoad = m_startupLoad || !m_document.isModified();
+    start(source, scene);
+}
+
+void LoadWorkflow::start(const QString& source, const QString& scene) {
+    m_scene = scene;
+    // Asked before the load, so that the loader's thread knows at once whether the volume
+    // fits: one that does not gets no histogram or gradients of its own (a copy replaces it).
+    m_limits = m_gpuLimits();
+    showProgress(tr("Loading %1...").arg(QFileInfo(source).fileName()));
+    m_loader->start(source, m_limits ? std::optional(m_limits->volumeBudget()) : std::nullopt);
+}
+
+void LoadWorkflow::showProgress(const QString& label) {
+    m_progress = new QProgressDialog(label, tr("Cancel"), 0, 1000, m_messages.parent());
+    m_progress->setWindowModality(Qt::WindowModal);
+    m_progress->setMinimumDuration(400);  // small files load before it would show
+    connect(m_progress, &QProgressDialog::canceled, m_loader, &VolumeLoader::cancel);
+    auto* poll = new QTimer(m_progress);
+    connect(poll, &QTimer::timeout, this, [this] {
+        if (m_progress) {
+            m_progress->setValue(int(1000 * m_loader->progress()));
+        }
+    });
+    poll->start(50);
+}
+
+void LoadWorkflow::closeProgress() {
+    if (m_progress) {
+        // Hidden now: the deletion waits for this event loop, and a question may come first.
+        // reset() also stops the dialog's own timer, which setValue(0) starts and which would
+        // show it again after 400 ms, window-modal over that question.
+        m_progress->reset();
+        m_progress->hide();
+        m_progress->deleteLater();
+        m_progress = nullptr;
+    }
+}
+
+// A volume the GPU cannot hold is never cut silently: the user is told and offered a
+// downsampled copy, which the loader makes on its thread, or keeps the current volume.
+void LoadWorkflow::tooLarge(const LoadedVolume& volume, glm::ivec3 factors) {
+    closeProgress();  // the read is over: it must not pop up over the question
+    if (!takeDownsampledCopy(volume, factors)) {
+        m_loader->decline();
+        return;
+    }
+    showProgress(tr("Downsampling %1...").arg(QFileInfo(volume.source).fileName()));
+    m_loader->downsample();
+}
+
+bool LoadWorkflow::takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 factors) {
+    const render::GpuLimits& limits = *m_limits;  // a load without limits has no budget
+    if (!copyFitsGpu(volume, limits, factors)) {
+        m_messages.warn(tr("Volume too large"), noCopyFitsMessage(volume, limits));
+        return false;
+    }
+    if (m_messages.unattended()) {
+        m_messages.warn(tr("Volume too large for the GPU"),
+                        downsampledWithoutAskingNote(volume, limits, factors));
+        return true;
+    }
+    return askToLoadDownsampled(m_messages.parent(), volume, limits, factors);
+}
+
+void LoadWorkflow::failed(const QString& message) {
+    if (m_scene.isEmpty()) {
+        m_messages.warn(
+            m_loader->isDownsampling() ? tr("Cannot downsample") : tr("Cannot open volume"),
+            message);
+        return;
+    }
+    // One arg() call: a scene name holding "%2" must not be replaced by the message.
+    m_messages.warn(tr("Cannot open the scene's volume"),
+                    tr("%1: its volume did not load, so its volume node shows nothing (saving "
+                       "the scene keeps the volume's path). %2")
+                        .arg(QFileInfo(m_scene).fileName(), message));
+}
+
+void LoadWorkflow::loaded(const LoadedVolume& loaded) {
+    const bool firstNode = m_document.scene().empty();
+    m_document.setVolume(loaded);
+    emit volumeShown(firstNode);
+    if (m_startupLoad) {
+        m_startupLoad = false;
+        m_document.undoStack().clear();
+    }
+}
+
+}  // namespace voxscope::ui

@@ -1,0 +1,131 @@
+#include "ui/views/view_grid.h"
+
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QGridLayout>
+#include <QTimer>
+#include <algorithm>
+
+#include "core/scene/framing.h"
+#include "ui/scene_document.h"
+#include "ui/views/cpu_surface.h"
+#include "ui/views/gl_surface.h"
+
+namespace voxscope::ui {
+
+ViewGrid::ViewGrid(SceneDocument& document, const QString& cpuReason, QWidget* parent)
+    : QWidget(parent), m_document(document) {
+    auto* layout = new QGridLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->setSpacing(2);
+    const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
+                                    core::ViewKind::Front, core::ViewKind::Side};
+    for (int i = 0; i < kViewCount; ++i) {
+        ViewSurface* surface = cpuReason.isEmpty()
+                                   ? static_cast<ViewSurface*>(new GlSurface(m_sharedVolume))
+                                   : new CpuSurface;
+        m_viewports[i] = new ViewportWidget(document, surface, kinds[i]);
+        layout->addWidget(m_viewports[i], i / 2, i % 2);
+        connect(m_viewports[i], &ViewportWidget::frameTimed, this, &ViewGrid::frameTimed);
+    }
+    m_viewports[0]->setFocus();
+}
+
+ViewportWidget* ViewGrid::activeViewport() const {
+    for (ViewportWidget* viewport : m_viewports) {
+        if (viewport->hasFocus()) {
+            return viewport;
+        }
+    }
+    return m_viewports[0];
+}
+
+void ViewGrid::setTool(Tool tool) {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setTool(tool);
+    }
+}
+
+void ViewGrid::setSingleView(bool single) {
+    m_singleView = single;
+    ViewportWidget* active = activeViewport();
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setVisible(!single || viewport == active);
+    }
+}
+
+void ViewGrid::frameSelection() {
+    const core::NodeId id = m_document.selected();
+    if (id == core::kNoNode) {
+        frameAll();
+        return;
+    }
+    const core::BoundingSphere bounds = core::nodeBounds(m_document.scene(), id);
+    frame(bounds.centre, bounds.radius);
+}
+
+void ViewGrid::frameAll() {
+    const std::optional<core::BoundingSphere> bounds = core::sceneBounds(m_document.scene());
+    if (!bounds) {
+        resetCameras();
+        return;
+    }
+    frame(bounds->centre, bounds->radius);
+}
+
+void ViewGrid::frame(glm::vec3 centre, float radius) {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->camera().frame(centre, radius);
+        viewport->redraw();
+    }
+}
+
+void ViewGrid::resetCameras() {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setCamera(core::ViewCamera::standard(viewport->camera().kind));
+    }
+}
+
+void ViewGrid::lookFrom(float azimuth, float elevation) {
+    core::ViewCamera camera = m_viewports[0]->camera();
+    camera.orbit.azimuthDeg = azimuth;
+    camera.orbit.elevationDeg = elevation;
+    m_viewports[0]->setCamera(camera);
+}
+
+std::vector<core::ViewCamera> ViewGrid::cameras() const {
+    std::vector<core::ViewCamera> views;
+    for (const ViewportWidget* viewport : m_viewports) {
+        views.push_back(viewport->camera());
+    }
+    return views;
+}
+
+bool ViewGrid::setCameras(const std::vector<core::ViewCamera>& cameras) {
+    if (cameras.size() != m_viewports.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+        m_viewports[i]->setCamera(cameras[i]);
+    }
+    return true;
+}
+
+bool ViewGrid::framesPending() const {
+    return std::any_of(m_viewports.begin(), m_viewports.end(), [](const ViewportWidget* view) {
+        return view->isVisible() && view->framePending();
+    });
+}
+
+void ViewGrid::waitForFrames() {
+    constexpr int kLongestWaitMs = 120000;
+    QElapsedTimer waited;
+    waited.start();
+    while (framesPending() && waited.elapsed() < kLongestWaitMs) {
+        QEventLoop loop;
+        QTimer::singleShot(20, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+}
+
+}  // namespace voxscope::ui
