@@ -14,8 +14,9 @@ namespace voxscope::ui {
 
 namespace {
 
-// Merge keys: one per field of one node (see SceneDocument::setTransform).
-int mergeKeyFor(int field, core::NodeId id) { return 10 + field * 1000000 + int(id); }
+// The merge-key fields (ui/merge_key.h): the transform groups are 0 to 2, the Phong numbers
+// one field after them.
+constexpr int kMaterialField = 3;
 
 QDoubleSpinBox* makeBox(double low, double high, double step, int decimals) {
     auto* box = new QDoubleSpinBox;
@@ -120,7 +121,7 @@ void PropertiesPanel::applyTransform(int group) {
     } else {
         transform.scale = v;
     }
-    m_document.setTransform(id, transform, mergeKeyFor(group, id));
+    m_document.setTransform(id, transform, MergeKey::propertyField(id, group));
 }
 
 void PropertiesPanel::applyMaterial() {
@@ -133,7 +134,7 @@ void PropertiesPanel::applyMaterial() {
     material.diffuse = float(m_phong[1]->value());
     material.specular = float(m_phong[2]->value());
     material.shininess = float(m_phong[3]->value());
-    m_document.setMaterial(id, material, mergeKeyFor(3, id));
+    m_document.setMaterial(id, material, MergeKey::propertyField(id, kMaterialField));
 }
 
 void PropertiesPanel::chooseColour() {

@@ -11,9 +11,6 @@ namespace voxscope::ui {
 
 namespace {
 
-// Merge keys only merge commands of one kind (scene_document.cpp), so any range will do.
-constexpr int kSpinBoxMergeKey = 500;
-
 QDoubleSpinBox* makeBox(double low, double high, double step, int decimals) {
     auto* box = new QDoubleSpinBox;
     box->setRange(low, high);
@@ -49,22 +46,22 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     form->addRow(tr("Gradient step h (voxels)"), m_gradientStep);
     form->addRow(tr("Sample step (voxels)"), m_step);
     form->addRow(m_jitter);
-    const auto changed = [this](int mergeKey) {
+    const auto changed = [this](MergeKey mergeKey) {
         if (!m_refreshing) {
             apply(mergeKey);
         }
     };
     for (QCheckBox* box : {m_mip, m_lighting, m_jitter}) {
-        connect(box, &QCheckBox::toggled, this, [changed] { changed(0); });
+        connect(box, &QCheckBox::toggled, this, [changed] { changed({}); });
     }
-    connect(m_compositing, &QComboBox::currentIndexChanged, this, [changed] { changed(0); });
+    connect(m_compositing, &QComboBox::currentIndexChanged, this, [changed] { changed({}); });
     // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
     // another field starts a new one.
-    int mergeKey = kSpinBoxMergeKey;
+    int field = 0;
     for (QDoubleSpinBox* box :
          {m_ambient, m_diffuse, m_specular, m_shininess, m_gradientStep, m_step}) {
         connect(box, &QDoubleSpinBox::valueChanged, this,
-                [changed, key = ++mergeKey] { changed(key); });
+                [changed, key = MergeKey::renderSetting(field++)] { changed(key); });
     }
     connect(&m_document, &SceneDocument::renderSettingsChanged, this,
             &RenderSettingsPanel::refresh);
@@ -94,7 +91,7 @@ void RenderSettingsPanel::refresh() {
     m_refreshing = false;
 }
 
-void RenderSettingsPanel::apply(int mergeKey) {
+void RenderSettingsPanel::apply(MergeKey mergeKey) {
     core::RenderSettings s = m_document.renderSettings();
     s.mode = m_mip->isChecked() ? core::RenderMode::MaximumIntensityProjection
                                 : core::RenderMode::DirectVolumeRendering;

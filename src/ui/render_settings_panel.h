@@ -2,6 +2,8 @@
 
 #include <QWidget>
 
+#include "ui/merge_key.h"
+
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -23,8 +25,8 @@ public:
 
 private:
     void refresh();
-    /// mergeKey: non-zero for a spin box, whose successive steps are one undo step.
-    void apply(int mergeKey);
+    /// mergeKey: a spin box's, whose successive steps are one undo step; none for the others.
+    void apply(MergeKey mergeKey);
 
     SceneDocument& m_document;
     QCheckBox* m_mip;

@@ -10,16 +10,28 @@ namespace voxscope::ui {
 
 namespace {
 
+// QUndoStack asks two commands to merge only where their ids are equal and not -1: one id per
+// kind of state (one not listed never merges), and mergeWith then compares the keys whole.
+template <class State>
+constexpr int kCommandId = -1;
+template <>
+constexpr int kCommandId<core::Scene> = 1;
+template <>
+constexpr int kCommandId<core::TransferFunction> = 2;
+template <>
+constexpr int kCommandId<core::RenderSettings> = 3;
+
 // Every edit is a snapshot pair: scenes hold a few dozen small nodes and a transfer function is
 // 4 kB, so copying the whole state is cheap, and undo is then exact whatever the edit was (a
-// deleted subtree comes back whole, with its ids). Successive commands with the same non-zero
-// merge key (one drag, one stroke) merge into one step.
+// deleted subtree comes back whole, with its ids). Successive commands with equal merge keys
+// (one drag, one stroke) merge into one step.
 template <class State>
 class SnapshotCommand : public QUndoCommand {
 public:
     using Restore = std::function<void(const State&)>;
 
-    SnapshotCommand(const QString& text, State before, State after, int mergeKey, Restore restore)
+    SnapshotCommand(const QString& text, State before, State after, MergeKey mergeKey,
+                    Restore restore)
         : QUndoCommand(text),
           m_before(std::move(before)),
           m_after(std::move(after)),
@@ -28,11 +40,10 @@ public:
 
     void undo() override { m_restore(m_before); }
     void redo() override { m_restore(m_after); }
-    // Ids tell QUndoStack which commands may merge; the state type keeps the two kinds apart.
-    int id() const override { return m_mergeKey == 0 ? -1 : m_mergeKey; }
+    int id() const override { return m_mergeKey.isNone() ? -1 : kCommandId<State>; }
     bool mergeWith(const QUndoCommand* other) override {
         const auto* same = dynamic_cast<const SnapshotCommand*>(other);
-        if (!same) {
+        if (!same || !m_mergeKey.mergesWith(same->m_mergeKey)) {
             return false;
         }
         m_after = same->m_after;
@@ -41,7 +52,7 @@ public:
 
 private:
     State m_before, m_after;
-    int m_mergeKey;
+    MergeKey m_mergeKey;
     Restore m_restore;
 };
 
@@ -61,7 +72,7 @@ QString SceneDocument::nameOf(core::NodeId id) const {
     return QString::fromStdString(m_scene.node(id).name);
 }
 
-void SceneDocument::apply(const QString& text, core::Scene after, int mergeKey) {
+void SceneDocument::apply(const QString& text, core::Scene after, MergeKey mergeKey) {
     m_undoStack.push(
         new SnapshotCommand<core::Scene>(text, m_scene, std::move(after), mergeKey,
                                          [this](const core::Scene& scene) { restore(scene); }));
@@ -114,7 +125,8 @@ core::NodeId SceneDocument::duplicateNode(core::NodeId id) {
     return copy;
 }
 
-void SceneDocument::setTransform(core::NodeId id, const core::Transform& transform, int mergeKey) {
+void SceneDocument::setTransform(core::NodeId id, const core::Transform& transform,
+                                 MergeKey mergeKey) {
     if (!m_scene.contains(id) || m_scene.node(id).transform == transform) {
         return;
     }
@@ -123,7 +135,8 @@ void SceneDocument::setTransform(core::NodeId id, const core::Transform& transfo
     apply(tr("Move %1").arg(nameOf(id)), std::move(after), mergeKey);
 }
 
-void SceneDocument::setMaterial(core::NodeId id, const core::Material& material, int mergeKey) {
+void SceneDocument::setMaterial(core::NodeId id, const core::Material& material,
+                                MergeKey mergeKey) {
     if (!m_scene.contains(id) || m_scene.node(id).material == material) {
         return;
     }
@@ -183,7 +196,7 @@ void SceneDocument::setVolume(LoadedVolume loaded) {
 }
 
 void SceneDocument::setTransferFunction(const core::TransferFunction& function, const QString& text,
-                                        int mergeKey) {
+                                        MergeKey mergeKey) {
     if (function == m_transferFunction) {
         return;
     }
@@ -198,7 +211,7 @@ void SceneDocument::restoreTransferFunction(const core::TransferFunction& functi
     emit transferFunctionChanged();
 }
 
-void SceneDocument::setRenderSettings(const core::RenderSettings& settings, int mergeKey) {
+void SceneDocument::setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey) {
     if (settings == m_renderSettings) {
         return;
     }

@@ -13,6 +13,7 @@
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
 #include "core/volume/volume.h"
+#include "ui/merge_key.h"
 
 namespace voxscope::ui {
 
@@ -53,9 +54,10 @@ public:
                          const core::Transform& transform = {});
     void removeNode(core::NodeId id);
     core::NodeId duplicateNode(core::NodeId id);
-    /// mergeKey != 0: successive edits with the same key merge into one undo step (a drag).
-    void setTransform(core::NodeId id, const core::Transform& transform, int mergeKey = 0);
-    void setMaterial(core::NodeId id, const core::Material& material, int mergeKey = 0);
+    /// Successive edits with equal keys (ui/merge_key.h) merge into one undo step (a drag);
+    /// the default key never merges.
+    void setTransform(core::NodeId id, const core::Transform& transform, MergeKey mergeKey = {});
+    void setMaterial(core::NodeId id, const core::Material& material, MergeKey mergeKey = {});
     void rename(core::NodeId id, const QString& name);
     bool reparent(core::NodeId id, core::NodeId newParent, int index);
 
@@ -76,17 +78,17 @@ public:
     quint64 volumeVersion() const { return m_volumeVersion; }
 
     const core::TransferFunction& transferFunction() const { return m_transferFunction; }
-    /// Undoable; successive edits with the same mergeKey (one mouse stroke) are one step.
+    /// Undoable; successive edits with equal keys (one mouse stroke) are one step.
     void setTransferFunction(const core::TransferFunction& function, const QString& text,
-                             int mergeKey = 0);
+                             MergeKey mergeKey = {});
     quint64 transferVersion() const { return m_transferVersion; }
     /// For the undo commands only.
     void restoreTransferFunction(const core::TransferFunction& function);
 
     const core::RenderSettings& renderSettings() const { return m_renderSettings; }
     /// Undoable, so the scene counts as modified (and File > Save keeps the change); successive
-    /// edits with the same non-zero mergeKey (the steps of one spin box) are one step.
-    void setRenderSettings(const core::RenderSettings& settings, int mergeKey = 0);
+    /// edits with equal keys (the steps of one spin box) are one step.
+    void setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey = {});
     /// For the undo commands and for loading only.
     void restoreRenderSettings(const core::RenderSettings& settings);
 
@@ -115,7 +117,7 @@ signals:
 private:
     /// Pushes the command from the current scene to `after`. Build `text` before the call (an
     /// argument that reads `after` could see it already moved into the parameter).
-    void apply(const QString& text, core::Scene after, int mergeKey = 0);
+    void apply(const QString& text, core::Scene after, MergeKey mergeKey = {});
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
     void dropVolumeData();

@@ -14,11 +14,6 @@ namespace {
 
 constexpr int kLast = TransferFunctionEditor::kSize - 1;
 
-int nextStrokeKey() {
-    static int key = 500000000;
-    return ++key;
-}
-
 }  // namespace
 
 TransferFunctionEditor::TransferFunctionEditor(SceneDocument& document, QWidget* parent)
@@ -97,7 +92,7 @@ void TransferFunctionEditor::drawTo(QPoint position) {
 
 void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
-        m_strokeKey = nextStrokeKey();
+        m_strokeKey = MergeKey::transferStroke();
         m_lastPosition.reset();
         drawTo(event->position().toPoint());
     }

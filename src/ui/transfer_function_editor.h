@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/transfer/transfer_function.h"
+#include "ui/merge_key.h"
 
 namespace voxscope::ui {
 
@@ -52,7 +53,7 @@ private:
     core::Channels m_channels = core::Channels::all();
     bool m_logarithmic = true;  // CT histograms are dominated by air: see the tissue first
     std::optional<QPoint> m_lastPosition;  // during a stroke
-    int m_strokeKey = 0;
+    MergeKey m_strokeKey;                  // a new one at each press
 };
 
 }  // namespace voxscope::ui

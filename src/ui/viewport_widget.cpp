@@ -55,11 +55,6 @@ glm::vec3 arcballPoint(QPointF position, QPointF centre, float radius) {
     return p;
 }
 
-int nextMergeKey() {
-    static int key = 1000;
-    return ++key;
-}
-
 }  // namespace
 
 ViewportWidget::ViewportWidget(SceneDocument& document, GpuShare& gpuShare, CpuShare& cpuShare,
@@ -265,7 +260,7 @@ void ViewportWidget::beginNodeDrag(core::NodeId id, QPointF position) {
     drag.pivotWorld = glm::vec3(scene.worldMatrix(id) * glm::vec4(0, 0, 0, 1));
     drag.grabWorld = onViewPlane(position, drag.pivotWorld).value_or(drag.pivotWorld);
     drag.pressPosition = position;
-    drag.mergeKey = nextMergeKey();
+    drag.mergeKey = MergeKey::nodeDrag(id);
     m_nodeDrag = drag;
 }
 

@@ -9,6 +9,7 @@
 #include "core/scene/camera.h"
 #include "core/scene/scene.h"
 #include "core/scene/view_camera.h"
+#include "ui/merge_key.h"
 
 class QLabel;
 class QOpenGLWidget;
@@ -121,7 +122,7 @@ private:
         glm::vec3 pivotWorld;   // the node's origin in the world
         glm::vec3 grabWorld;    // where the press ray met the drag plane
         QPointF pressPosition;
-        int mergeKey;
+        MergeKey mergeKey;
     };
     glm::mat4 worldFromClip() const;
     /// What the next CPU frame draws, at `scale` of the resolution.
