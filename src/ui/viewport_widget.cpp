@@ -53,11 +53,6 @@ glm::vec3 arcballPoint(QPointF position, QPointF centre, float radius) {
     return p;
 }
 
-int nextMergeKey() {
-    static int key = 1000;
-    return ++key;
-}
-
 }  // namespace
 
 ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, core::ViewKind kind,
@@ -244,7 +239,7 @@ void ViewportWidget::beginNodeDrag(core::NodeId id, QPointF position) {
     drag.pivotWorld = glm::vec3(scene.worldMatrix(id) * glm::vec4(0, 0, 0, 1));
     drag.grabWorld = onViewPlane(position, drag.pivotWorld).value_or(drag.pivotWorld);
     drag.pressPosition = position;
-    drag.mergeKey = nextMergeKey();
+    drag.mergeKey = MergeKey::nodeDrag(id);
     m_nodeDrag = drag;
 }
 

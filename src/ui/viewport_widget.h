@@ -10,6 +10,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/view_camera.h"
 #include "core/scene/view_frame.h"
+#include "ui/merge_key.h"
 
 class QLabel;
 
@@ -100,7 +101,7 @@ private:
         glm::vec3 pivotWorld;   // the node's origin in the world
         glm::vec3 grabWorld;    // where the press ray met the drag plane
         QPointF pressPosition;
-        int mergeKey;
+        MergeKey mergeKey;
     };
     glm::mat4 worldFromClip() const;
     /// The fraction of the resolution (per side) to draw the next frame at.
