@@ -27,8 +27,8 @@ uniform float gradientScale;         // the volume's value range / the domain's
 // for every pixel whichever way it goes: a uniform `shading` that is off still paid for six
 // gradient fetches per sample (foot.raw, unshaded DVR: 2930 -> 700 CPU ms per frame).
 const bool shading = VOXSCOPE_SHADING != 0;
-const int mode = VOXSCOPE_MODE;                // 0: DVR, 1: MIP
-const int compositing = VOXSCOPE_COMPOSITING;  // 0: front to back, 1: back to front
+const int mode = VOXSCOPE_MODE;                // kModeDvr or kModeMip
+const int compositing = VOXSCOPE_COMPOSITING;  // kCompositingFrontToBack or ...BackToFront
 const bool skipping = VOXSCOPE_SKIPPING != 0;  // leap over bricks that cannot change the picture
 const bool gradientsPrecomputed = VOXSCOPE_PRECOMPUTED_GRADIENTS != 0;
 
@@ -161,7 +161,7 @@ float brickEntry(Ray ray, ivec3 brick) {
 vec4 marchDvrPlain(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     vec4 accumulated = vec4(0.0);
-    if (compositing == 0) {
+    if (compositing == kCompositingFrontToBack) {
         for (int k = 0; k < count && accumulated.a < kTerminationAlpha; ++k) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
             compositeFrontToBack(accumulated, sampleColour(local, ray.direction));
@@ -186,7 +186,7 @@ vec4 marchDvrPlain(Ray ray, vec2 span, float offset) {
 vec4 marchDvrSkipping(Ray ray, vec2 span, float offset) {
     int count = sampleCount(span);
     vec4 accumulated = vec4(0.0);
-    if (compositing == 0) {
+    if (compositing == kCompositingFrontToBack) {
         for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
             ivec3 brick = brickAt(local);
@@ -255,19 +255,8 @@ vec4 marchMip(Ray ray, vec2 span, float offset) {
     return vec4(rgba.rgb * rgba.a, rgba.a);
 }
 
-// The same integer hash as jitterFraction() in the CPU reference.
-float jitterFraction(uint column, uint row) {
-    uint h = column * 1973u + row * 9277u + 26699u;
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return float(h >> 8) / 16777216.0;
-}
-
 vec4 march(Ray ray, vec2 span, float offset) {
-    if (mode == 1) {
+    if (mode == kModeMip) {
         return marchMip(ray, span, offset);
     }
     return skipping ? marchDvrSkipping(ray, span, offset) : marchDvrPlain(ray, span, offset);

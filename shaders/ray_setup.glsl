@@ -1,5 +1,6 @@
 // The ray through one window pixel, shared by the fragment pipeline (volume.frag) and the
-// compute pipeline (volume.comp) so both march exactly the same rays. Needs ray_march.glsl.
+// compute pipeline (volume.comp) so both march exactly the same rays. Needs ray_march.glsl and
+// jitter_fraction.glsl.
 //
 // One ray per pixel, made by unprojecting the pixel centre on the near and far planes (as
 // rayThroughPixel does on the CPU), so perspective, orthographic, any node transform and a

@@ -1,5 +1,6 @@
 #version 430 core
 #include "ray_march_constants.glsl"
+#include "jitter_fraction.glsl"
 #include "ray_march.glsl"
 #include "ray_setup.glsl"
 
@@ -8,7 +9,7 @@
 // (data-centre parts) this reaches all the shader cores.
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba8, binding = 0) uniform image2D target;
+layout(rgba8) uniform image2D target;  // on image unit kTargetImageUnit
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);

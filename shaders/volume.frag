@@ -1,5 +1,6 @@
 #version 330 core
 #include "ray_march_constants.glsl"
+#include "jitter_fraction.glsl"
 #include "ray_march.glsl"
 #include "ray_setup.glsl"
 

@@ -21,6 +21,7 @@ add_executable(voxscope_unit_tests
     unit/real_data_test.cpp
     unit/scene_io_test.cpp
     unit/scene_test.cpp
+    unit/shader_constants_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
     unit/view_camera_test.cpp

@@ -32,8 +32,9 @@ add_library(voxscope_core
     volume/volume_geometry.cpp
 )
 target_include_directories(voxscope_core
-    PUBLIC ${PROJECT_SOURCE_DIR}/src
-    PRIVATE ${PROJECT_SOURCE_DIR}/shaders)  # ray_march_constants.glsl, shared with the GPU
+    # shaders/: the files valid in C++ too (ray_march_constants.glsl through
+    # core/base/shader_constants.h, a public header; jitter_fraction.glsl), shared with the GPU.
+    PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(voxscope_core
     PUBLIC glm::glm Threads::Threads
     PRIVATE nlohmann_json::nlohmann_json PNG::PNG)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/base/input_error.h"
+#include "core/base/shader_constants.h"
 #include "core/scene/primitive_shape.h"
 #include "render/gl_state_scope.h"
 #include "render/shader_program.h"
@@ -14,6 +15,8 @@
 namespace voxscope::render {
 
 namespace {
+
+namespace shader = core::shader;
 
 // The unit cube's 12 triangles over core::kUnitCubeCorners, counter-clockwise seen from
 // outside; clipFromLocal scales the corners to the volume's extent.
@@ -43,6 +46,11 @@ void setUniform(GLuint program, const char* name, glm::vec4 value) {
 }
 void setUniform(GLuint program, const char* name, const glm::mat4& value) {
     glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(value));
+}
+
+void bindTexture(int unit, GLenum target, GLuint texture) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(target, texture);
 }
 
 }  // namespace
@@ -104,9 +112,9 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     setUniform(p, "worldFromClip", glm::inverse(clipFromWorld));
     setUniform(p, "localFromWorld", glm::inverse(view.worldFromLocal));
     setUniform(p, "viewport", glm::vec4(view.viewport));
-    setUniform(p, "volumeTexture", 0);
-    setUniform(p, "transferTexture", 1);
-    setUniform(p, "sceneDepth", 2);
+    setUniform(p, "volumeTexture", shader::kVolumeTextureUnit);
+    setUniform(p, "transferTexture", shader::kTransferTextureUnit);
+    setUniform(p, "sceneDepth", shader::kSceneDepthUnit);
     setUniform(p, "hasSceneDepth", view.sceneDepthTexture != 0 ? 1 : 0);
     const core::VolumeGeometry& geometry = m_textures->geometry();
     const core::ValueDomain domain = m_textures->domain();
@@ -123,9 +131,9 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     const core::PhongMaterial& m = settings.phong;
     setUniform(p, "phong", glm::vec4(m.ambient, m.diffuse, m.specular, m.shininess));
     setUniform(p, "jitter", settings.jitter ? 1 : 0);
-    setUniform(p, "occupancyTexture", 3);
-    setUniform(p, "brickMaxTexture", 4);
-    setUniform(p, "gradientTexture", 5);
+    setUniform(p, "occupancyTexture", shader::kOccupancyTextureUnit);
+    setUniform(p, "brickMaxTexture", shader::kBrickMaxTextureUnit);
+    setUniform(p, "gradientTexture", shader::kGradientTextureUnit);
     setUniform(p, "gradientScale", m_textures->gradientValueRange() / (domain.high - domain.low));
     glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
                  glm::value_ptr(m_textures->brickCount()));
@@ -138,9 +146,10 @@ GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
         return "#define " + std::string(name) + " " + std::to_string(value) + "\n";
     };
     const std::string defines =
-        define("VOXSCOPE_MODE", mip ? 1 : 0) +
-        define("VOXSCOPE_COMPOSITING",
-               settings.compositing == core::Compositing::BackToFront ? 1 : 0) +
+        define("VOXSCOPE_MODE", mip ? shader::kModeMip : shader::kModeDvr) +
+        define("VOXSCOPE_COMPOSITING", settings.compositing == core::Compositing::BackToFront
+                                           ? shader::kCompositingBackToFront
+                                           : shader::kCompositingFrontToBack) +
         define("VOXSCOPE_SHADING", !mip && settings.shading ? 1 : 0) +
         define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
         define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
@@ -170,18 +179,12 @@ void VolumeRenderer::draw(const VolumeView& view, const core::RenderSettings& se
 }
 
 void VolumeRenderer::bindTextures(const VolumeView& view) const {
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, m_textures->volumeTexture());
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_1D, m_textures->transferTexture());
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, view.sceneDepthTexture);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_3D, m_textures->occupancyTexture());
-    glActiveTexture(GL_TEXTURE4);
-    glBindTexture(GL_TEXTURE_3D, m_textures->brickMaxTexture());
-    glActiveTexture(GL_TEXTURE5);
-    glBindTexture(GL_TEXTURE_3D, m_textures->gradientTexture());
+    bindTexture(shader::kVolumeTextureUnit, GL_TEXTURE_3D, m_textures->volumeTexture());
+    bindTexture(shader::kTransferTextureUnit, GL_TEXTURE_1D, m_textures->transferTexture());
+    bindTexture(shader::kSceneDepthUnit, GL_TEXTURE_2D, view.sceneDepthTexture);
+    bindTexture(shader::kOccupancyTextureUnit, GL_TEXTURE_3D, m_textures->occupancyTexture());
+    bindTexture(shader::kBrickMaxTextureUnit, GL_TEXTURE_3D, m_textures->brickMaxTexture());
+    bindTexture(shader::kGradientTextureUnit, GL_TEXTURE_3D, m_textures->gradientTexture());
     glActiveTexture(GL_TEXTURE0);
 }
 
@@ -219,8 +222,10 @@ void VolumeRenderer::drawCompute(const VolumeView& view,
     const GLuint program = this->program(settings);
     glUseProgram(program);
     setUniforms(program, view, settings);
+    setUniform(program, "target", shader::kTargetImageUnit);
     bindTextures(view);
-    glBindImageTexture(0, view.colourTexture, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA8);
+    glBindImageTexture(shader::kTargetImageUnit, view.colourTexture, 0, GL_FALSE, 0, GL_READ_WRITE,
+                       GL_RGBA8);
 
     GLint group[3] = {1, 1, 1};  // volume.comp's local_size
     glGetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, group);
@@ -231,7 +236,7 @@ void VolumeRenderer::drawCompute(const VolumeView& view,
     // image stores.
     glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA8);
+    glBindImageTexture(shader::kTargetImageUnit, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA8);
 }
 
 }  // namespace voxscope::render

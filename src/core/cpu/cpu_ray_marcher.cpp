@@ -11,14 +11,17 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/shader_constants.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/volume_geometry.h"
-#include "ray_march_constants.glsl"
 
 namespace voxscope::core {
 
 namespace {
+
+using shader::kMinGradientLength;
+using shader::kTerminationAlpha;
 
 // Everything about one render that does not change from ray to ray, in the volume's local
 // space (the box [-extent / 2, extent / 2], contracts section 1).
@@ -314,16 +317,9 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
 
 }  // namespace
 
-float jitterFraction(unsigned column, unsigned row) {
-    // A few rounds of an integer mix (as in PCG's output function), 24 bits kept.
-    unsigned h = column * 1973u + row * 9277u + 26699u;
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return float(h >> 8) / 16777216.0f;
-}
+// The hash is written once, in the file the shaders include too; GLSL's uint is unsigned here.
+using uint = unsigned;
+#include "jitter_fraction.glsl"
 
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads) {

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/shader_constants.h"
+
 namespace voxscope::core {
 
 class Volume;
 
-/// The transfer function has this many entries (contracts section 2).
-inline constexpr int kTransferEntryCount = 256;
+/// The transfer function has this many entries (contracts section 2), as its 1D texture has.
+inline constexpr int kTransferEntryCount = shader::kTransferEntryCount;
 
 /// The raw value interval that the transfer function's 256 entries span: entry 0 sits at
 /// `low`, entry 255 at `high`, evenly spaced (entry centres, as texel centres in the 1D texture).

@@ -5,6 +5,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/base/shader_constants.h"
 #include "core/transfer/transfer_function.h"
 #include "core/transfer/value_domain.h"
 #include "core/volume/volume.h"
@@ -18,7 +19,7 @@ namespace voxscope::core {
 /// depends on the transfer function (occupancy()), which is O(1) a brick to recompute.
 class BrickGrid {
 public:
-    static constexpr int kBrickSize = 8;
+    static constexpr int kBrickSize = shader::kBrickSize;  // the shaders' brick walk too
 
     explicit BrickGrid(const Volume& volume);
 
