@@ -16,6 +16,8 @@ packages=(
     libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
     # a display server for the GUI tests on headless machines
     xvfb xauth
+    # the layer check (tests/check_layers.py)
+    python3
 )
 if [[ ${1:-} == bench ]]; then
     packages=(python3-vtk9)

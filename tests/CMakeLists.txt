@@ -59,11 +59,16 @@ target_compile_definitions(voxscope_gl_tests PRIVATE
 voxscope_warnings(voxscope_gl_tests)
 gtest_discover_tests(voxscope_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
-# The layer rule of architecture.md: core and render include no Qt, core includes no GL.
+# The layer rule of architecture.md (check_layers.py says what it checks), and a test that the
+# check fails on a copy of src/ with each kind of violation planted in it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering.includes
-    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
-set_tests_properties(layering.includes PROPERTIES LABELS unit)
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+            ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME layering.planted_violations
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.py
+            ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(layering.includes layering.planted_violations PROPERTIES LABELS unit)
 
 # The real executable, end to end: exit codes and the one-line error contract.
 add_test(NAME cli.executable

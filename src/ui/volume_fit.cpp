@@ -1,6 +1,3 @@
-// libepoxy before any Qt OpenGL header (see viewport_widget.h).
-#include <epoxy/gl.h>
-
 #include "ui/volume_fit.h"
 
 #include <QFileInfo>
