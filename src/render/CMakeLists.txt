@@ -33,3 +33,7 @@ add_library(voxscope_render
 target_include_directories(voxscope_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(voxscope_render PUBLIC voxscope_core PkgConfig::EPOXY PRIVATE ${CMAKE_DL_LIBS})
 voxscope_warnings(voxscope_render)
+# keepGlDriverLoaded works around LeakSanitizer, so only sanitizer builds pin the GL driver.
+if(VOXSCOPE_SANITIZE)
+    target_compile_definitions(voxscope_render PRIVATE VOXSCOPE_SANITIZE)
+endif()

@@ -83,6 +83,7 @@ EGLContext makeCurrentContext(EGLDisplay display) {
 }  // namespace
 
 void keepGlDriverLoaded() {
+#ifdef VOXSCOPE_SANITIZE
     // Every library mapped by now, not only the driver's own: one the driver pulled in with
     // thread-local storage and that eglTerminate then unloaded left a stale entry in the
     // threads' TLS vectors, on which LeakSanitizer's tracer crashed at exit ("DTLS 9 at
@@ -96,6 +97,7 @@ void keepGlDriverLoaded() {
             return 0;
         },
         nullptr);
+#endif
 }
 
 HeadlessContext::HeadlessContext() : m_state(std::make_unique<State>()) {

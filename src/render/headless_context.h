@@ -12,12 +12,15 @@ namespace voxscope::render {
 /// platform (NVIDIA without X), then the default display. It is current on the creating thread
 /// from construction until destruction. Throws core::InputError when none can be made, saying
 /// what each platform answered.
-/// Keeps every library mapped so far (the OpenGL driver's: Mesa's DRI/gallium driver, LLVM, and
-/// what they pulled in) mapped until the process ends. eglTerminate and QApplication's destructor
-/// unload the driver (dlclose): the blocks its globals pointed to would then look leaked to
-/// LeakSanitizer, and a library with thread-local storage would leave a stale entry that crashes
-/// LeakSanitizer's tracer at exit; kept loaded, neither happens. Harmless otherwise: the
-/// mappings go when the process does. HeadlessContext calls it when made and when destroyed.
+/// A LeakSanitizer workaround and nothing else: in a build with -DVOXSCOPE_SANITIZE=ON (make
+/// sanitize) it keeps every library mapped so far (the OpenGL driver's: Mesa's DRI/gallium
+/// driver, LLVM, and what they pulled in) mapped until the process ends; in any other build it
+/// does nothing. eglTerminate and QApplication's destructor unload the driver (dlclose): the
+/// blocks its globals pointed to would then look leaked to LeakSanitizer, and a library with
+/// thread-local storage would leave a stale entry that crashes LeakSanitizer's tracer at exit;
+/// kept loaded, neither happens. Without LeakSanitizer neither matters, so the product lets
+/// the driver unload as it always would. HeadlessContext calls it when made and when
+/// destroyed, the application and the widget tests at the end of their run.
 void keepGlDriverLoaded();
 
 /// What HeadlessContext throws when no platform gives a 3.3 core context (an InputError, so

@@ -111,8 +111,9 @@ int runApplication(int argc, char** argv) {
         }
     }
     const int status = app.exec();
-    // QApplication's destructor unloads the OpenGL driver, whose blocks would then look leaked
-    // to LeakSanitizer (render/headless_context.h); kept mapped, they stay reachable.
+    // Only under make sanitize (a no-op in other builds): QApplication's destructor unloads the
+    // OpenGL driver, whose blocks would then look leaked to LeakSanitizer
+    // (render/headless_context.h); kept mapped, they stay reachable.
     render::keepGlDriverLoaded();
     return status != 0 ? status : (ok ? 0 : 1);
 }

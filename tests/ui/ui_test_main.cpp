@@ -24,6 +24,6 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("VoxscopeTests");
     QApplication::setApplicationName("VoxscopeTests");
     const int status = RUN_ALL_TESTS();
-    voxscope::render::keepGlDriverLoaded();
+    voxscope::render::keepGlDriverLoaded();  // for LeakSanitizer, under make sanitize only
     return status;
 }
