@@ -56,7 +56,8 @@ Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4
                 const OpaqueLayer* under = nullptr);
 
 /// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
-/// fixed integer hash, so jittered images are reproducible and the GPU can use the same one.
+/// fixed integer hash, so jittered images are reproducible. Defined by the shaders' own code
+/// (shaders/jitter_fraction.glsl), so the GPU jitters each pixel by exactly the same fraction.
 float jitterFraction(unsigned column, unsigned row);
 
 }  // namespace voxscope::core
