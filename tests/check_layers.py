@@ -13,7 +13,11 @@ says, what was found) otherwise, 2 on bad usage. What it checks:
   cli no Qt at all (it links none), ui no GL header of its own;
 - ui draws only through render: no OpenGL call in any spelling (glFoo(, f->glFoo(, .glFoo(),
   and no render (or core) header whose project includes reach a GL header, so that epoxy does
-  not leak into ui through render's public headers.
+  not leak into ui through render's public headers;
+- no include cycle between modules of a layer (a module is foo.h with foo.cpp; across layers
+  the dependency rule forbids one already): a.cpp including b.h
+  while b.cpp includes a.h is two classes calling each other back, the knot that the view
+  surfaces untied (gl_view_canvas <-> viewport_widget).
 
 Comments and string literals are ignored.
 """
@@ -56,15 +60,6 @@ FORBIDDEN_SYSTEM_HEADERS = {
 
 # An OpenGL call in any spelling: glClear(, f->glClear(, ctx.glClear(, QOpenGLFunctions::glClear(.
 GL_CALL = re.compile(r"(?<![A-Za-z0-9_])gl[A-Z][A-Za-z0-9_]*\s*\(")
-
-# ui files that break the epoxy rule today, to be removed when the view surfaces land (the
-# ui/views rewrite takes OpenGL out of ui's own headers). Only the GL-header rules are waived
-# for them, and an entry that no longer breaks them fails the check until it is taken off.
-KNOWN_GL_HEADERS_IN_UI = {
-    "ui/gl_view_canvas.h",  # <epoxy/gl.h>
-    "ui/gl_view_canvas.cpp",  # render/{scene_frame,scene_renderer,volume_renderer}.h -> epoxy
-    "ui/gpu_share.h",  # render/volume_textures.h -> render/gl_object.h -> <epoxy/gl.h>
-}
 
 INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*([<"])([^>"]+)[>"]', re.MULTILINE)
 
@@ -130,23 +125,18 @@ class Source:
 
 
 class Checker:
-    def __init__(self, root, known_gl_headers_in_ui=KNOWN_GL_HEADERS_IN_UI):
+    def __init__(self, root):
         self.root = Path(root)
-        self.known = set(known_gl_headers_in_ui)
         self.sources = {}
         for layer in LAYERS:
             for path in sorted((self.root / layer).rglob("*")):
                 if path.suffix in (".h", ".cpp") and path.is_file():
                     source = Source(self.root, path)
                     self.sources[source.relative] = source
-        self.violations, self.waived = [], []
+        self.violations = []
 
-    def report(self, source, line, message, waivable=False):
-        entry = f"{self.root.name}/{source.relative}:{line}: {message}"
-        if waivable and source.relative in self.known:
-            self.waived.append(entry)
-        else:
-            self.violations.append(entry)
+    def report(self, source, line, message):
+        self.violations.append(f"{self.root.name}/{source.relative}:{line}: {message}")
 
     def gl_chain(self, relative):
         """The shortest chain of project includes from `relative` to a GL system header, e.g.
@@ -182,8 +172,7 @@ class Checker:
                         source, line,
                         f'ui must not see OpenGL headers, found "{path}", which brings in '
                         f"{chain[-1]} ({' -> '.join(chain)}); draw through a render header "
-                        "that keeps GL in its .cpp",
-                        waivable=True)
+                        "that keeps GL in its .cpp")
         elif path in SHARED_SHADER_FILES:
             if source.layer not in SHARED_SHADER_LAYERS:
                 self.report(
@@ -202,8 +191,7 @@ class Checker:
                 continue
             for pattern, rule in FORBIDDEN_SYSTEM_HEADERS[source.layer]:
                 if pattern.match(path):
-                    self.report(source, line, f"{rule}, found <{path}>",
-                                waivable=source.layer == "ui" and pattern is GL)
+                    self.report(source, line, f"{rule}, found <{path}>")
 
     def check_gl_calls(self, source):
         for match in GL_CALL.finditer(source.code):
@@ -214,20 +202,41 @@ class Checker:
             self.report(source, line,
                         f"ui draws only through render, found an OpenGL call: {text}")
 
-    def check_known_entries(self):
-        for relative in sorted(self.known):
-            if not any(entry.split(":", 1)[0] == f"{self.root.name}/{relative}"
-                       for entry in self.waived):
-                self.violations.append(
-                    f"{self.root.name}/{relative}: listed in KNOWN_GL_HEADERS_IN_UI "
-                    f"(tests/check_layers.py) but no longer sees OpenGL headers: take it off")
+    def check_module_cycles(self):
+        """Reports each cycle of modules once, at the include that closes it."""
+        modules = {}
+        for relative, source in self.sources.items():
+            module = relative.rsplit(".", 1)[0]
+            for line, kind, path in source.includes:
+                target = path.rsplit(".", 1)[0]
+                # Within a layer: a cycle across layers breaks the dependency rule already.
+                same_layer = path.split("/", 1)[0] == source.layer
+                if kind == '"' and target != module and path in self.sources and same_layer:
+                    modules.setdefault(module, []).append((target, source, line))
+        done, on_path = set(), []
+
+        def visit(module):
+            on_path.append(module)
+            for target, source, line in modules.get(module, ()):
+                if target in on_path:
+                    cycle = on_path[on_path.index(target):] + [target]
+                    self.report(source, line, "include cycle between modules: " +
+                                " -> ".join(cycle))
+                elif target not in done:
+                    visit(target)
+            on_path.pop()
+            done.add(module)
+
+        for module in sorted(modules):
+            if module not in done:
+                visit(module)
 
     def run(self):
         for source in self.sources.values():
             self.check_includes(source)
             if source.layer == "ui":
                 self.check_gl_calls(source)
-        self.check_known_entries()
+        self.check_module_cycles()
         return self.violations
 
 
@@ -237,8 +246,6 @@ def main(argv):
         return 2
     checker = Checker(argv[1])
     violations = checker.run()
-    for entry in checker.waived:
-        print(f"known, waived until the view surfaces land: {entry}")
     if violations:
         print("layer rule broken (shared/design/architecture.md, tests/check_layers.py):")
         for entry in violations:
@@ -246,7 +253,7 @@ def main(argv):
         return 1
     print(f"layer rule holds in {len(checker.sources)} files: each layer includes only the "
           "layers it may use; no Qt in core, render or cli; no GL headers in core; ui neither "
-          "calls GL nor sees its headers")
+          "calls GL nor sees its headers; no include cycle between modules")
     return 0
 
 

@@ -121,16 +121,20 @@ class PlantedViolations(unittest.TestCase):
         line = self.plant("ui/planted.cpp", '#include "render/gl_object.h"\n')
         self.assert_caught("ui/planted.cpp", line, "ui must not see OpenGL headers")
 
-    def test_waiver_for_a_fixed_file_fails(self):
-        # A KNOWN_GL_HEADERS_IN_UI entry whose file no longer breaks the rule must be taken off.
-        sys.path.insert(0, str(CHECK.parent))
-        import check_layers
-
-        known = check_layers.KNOWN_GL_HEADERS_IN_UI | {"ui/outliner_panel.h"}
-        checker = check_layers.Checker(self.src, known_gl_headers_in_ui=known)
-        violations = checker.run()
-        self.assertEqual(len(violations), 1, violations)
-        self.assertIn("src/ui/outliner_panel.h: listed in KNOWN_GL_HEADERS_IN_UI", violations[0])
+    def test_an_include_cycle_between_two_modules(self):
+        # The knot the view surfaces untied: each file including the other's header.
+        self.plant("ui/planted_view.h", "#pragma once\nclass PlantedView {};\n")
+        self.plant("ui/planted_canvas.h", "#pragma once\nclass PlantedCanvas {};\n")
+        self.plant("ui/planted_view.cpp", '#include "ui/planted_view.h"\n')
+        self.plant("ui/planted_view.cpp", '#include "ui/planted_canvas.h"\n')
+        self.plant("ui/planted_canvas.cpp", '#include "ui/planted_view.h"\n')
+        status, output = self.check()
+        self.assertEqual(status, 1, output)
+        self.assertIn("include cycle between modules", output)
+        self.assertTrue("ui/planted_view -> ui/planted_canvas -> ui/planted_view" in output or
+                        "ui/planted_canvas -> ui/planted_view -> ui/planted_canvas" in output,
+                        output)
+        self.assertEqual(output.count("include cycle"), 1, output)
 
     def test_look_alikes_pass(self):
         # Comments, strings and names that merely contain gl... are no GL calls or includes.
