@@ -9,6 +9,7 @@
 #              view's frame drawn with both
 add_library(voxscope_core
     base/image.cpp
+    base/input_error.cpp
     cpu/cpu_rasterizer.cpp
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp

@@ -23,26 +23,21 @@ LoadWorkflow::LoadWorkflow(SceneDocument& document, const UserMessages& messages
     connect(m_loader, &VolumeLoader::failed, this, &LoadWorkflow::failed);
     connect(m_loader, &VolumeLoader::finished, this, [this] {
         m_startupLoad = false;
+        m_askToReplace = false;
         m_scene.clear();
         closeProgress();
     });
 }
 
-bool LoadWorkflow::isRunning() const { return m_loader->isRunning(); }
+bool LoadWorkflow::isRunning() const { return m_loader->isRunning() || m_asking; }
 
 void LoadWorkflow::openVolume(const QString& source, bool askFirst) {
     if (isRunning()) {
         return;
     }
-    if (askFirst && m_document.volumeNode() != core::kNoNode) {
-        const auto answer = QMessageBox::question(
-            m_messages.parent(), tr("Replace the volume?"),
-            tr("The scene holds a volume already, and it shows one at a time. Replace it with %1?")
-                .arg(QFileInfo(source).fileName()));
-        if (answer != QMessageBox::Yes) {
-            return;
-        }
-    }
+    // Asked once the file has been read: a file that is no volume gets its error alone, not a
+    // question about replacing first.
+    m_askToReplace = askFirst;
     start(source, QString());
 }
 
@@ -121,6 +116,7 @@ bool LoadWorkflow::takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 fa
 }
 
 void LoadWorkflow::failed(const QString& message) {
+    closeProgress();  // before the message: it must not stay over it, nor pop up after 400 ms
     if (m_scene.isEmpty()) {
         m_messages.warn(
             m_loader->isDownsampling() ? tr("Cannot downsample") : tr("Cannot open volume"),
@@ -134,10 +130,30 @@ void LoadWorkflow::failed(const QString& message) {
                         .arg(QFileInfo(m_scene).fileName(), message));
 }
 
+bool LoadWorkflow::replaceConfirmed(const LoadedVolume& loaded) {
+    if (!m_askToReplace || m_document.volumeNode() == core::kNoNode) {
+        return true;
+    }
+    // The loader has finished its part: until the answer, no other load may start (its flags
+    // would be this one's).
+    m_asking = true;
+    const auto answer = QMessageBox::question(
+        m_messages.parent(), tr("Replace the volume?"),
+        tr("The scene holds a volume already, and it shows one at a time. Replace it with %1?")
+            .arg(QFileInfo(loaded.source).fileName()));
+    m_asking = false;
+    return answer == QMessageBox::Yes;
+}
+
 void LoadWorkflow::loaded(const LoadedVolume& loaded) {
-    const bool firstNode = m_document.scene().empty();
-    m_document.setVolume(loaded);
-    emit volumeShown(firstNode);
+    closeProgress();  // the read is over: it must not pop up over the question
+    if (!replaceConfirmed(loaded)) {
+        return;
+    }
+    const bool fresh = m_scene.isEmpty();  // not a scene's own volume
+    m_document.setVolume(loaded, fresh ? SceneDocument::VolumeArrival::Fresh
+                                       : SceneDocument::VolumeArrival::AsSaved);
+    emit volumeShown(fresh);
     if (m_startupLoad) {
         m_startupLoad = false;
         m_document.undoStack().clear();

@@ -32,10 +32,12 @@ public:
                  QObject* parent = nullptr);
 
     VolumeLoader* loader() const { return m_loader; }
+    /// From the start of a load to its end, the questions it asks included.
     bool isRunning() const;
 
     /// A volume alone (a raw file or phantom:NAME[:N]). askFirst: confirm replacing the scene's
-    /// volume. Ignored while a load runs.
+    /// volume, once the file has been read (a file that is no volume gets its error alone).
+    /// Ignored while a load runs.
     void openVolume(const QString& source, bool askFirst = false);
     /// The volume the application starts with: once loaded it is the document's unedited
     /// state (no undo step, nothing to save).
@@ -46,14 +48,17 @@ public:
     void openSceneVolume(const QString& source, const QString& scene);
 
 signals:
-    /// The volume is in the document; firstNode: the scene was empty before.
-    void volumeShown(bool firstNode);
+    /// The volume is in the document; fresh: opened alone (not a scene's own volume), so it
+    /// sits centred with the default transfer function, selected, and wants framing.
+    void volumeShown(bool fresh);
 
 private:
     void start(const QString& source, const QString& scene);
     void tooLarge(const LoadedVolume& volume, glm::ivec3 factors);
     bool takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 factors);
     void loaded(const LoadedVolume& loaded);
+    /// Asks, where the load should and the scene holds a volume, whether to replace it.
+    bool replaceConfirmed(const LoadedVolume& loaded);
     void failed(const QString& message);
     void showProgress(const QString& label);
     void closeProgress();
@@ -63,7 +68,9 @@ private:
     GpuLimitsQuery m_gpuLimits;
     VolumeLoader* m_loader;
     QProgressDialog* m_progress = nullptr;
-    bool m_startupLoad = false;  // the load running leaves no undo step
+    bool m_startupLoad = false;   // the load running leaves no undo step
+    bool m_askToReplace = false;  // the load running asks before it replaces a volume
+    bool m_asking = false;        // that question is up
     // Of the load running: the limits its budget came from (the question about a volume too
     // large quotes them), and the scene it is for (empty for a volume opened alone).
     std::optional<render::GpuLimits> m_limits;

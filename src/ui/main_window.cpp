@@ -16,6 +16,8 @@
 #include <QToolBar>
 
 #include "core/base/input_error.h"
+#include "core/volume/downsample.h"
+#include "core/volume/volume.h"
 #include "ui/load_workflow.h"
 #include "ui/opengl_support.h"
 #include "ui/outliner_panel.h"
@@ -46,6 +48,20 @@ constexpr PrimitiveEntry kPrimitives[] = {
     {core::NodeKind::Plane, QT_TRANSLATE_NOOP("MainWindow", "Plane")},
 };
 
+// "256x256x256 voxels, spacing 1 x 1 x 1, values 0 to 255 (8-bit)": what the status bar says
+// of the volume shown.
+QString volumeSummary(const core::Volume& volume) {
+    const glm::vec3 spacing = volume.spacing();
+    return QObject::tr("%1 voxels, spacing %2 x %3 x %4, values %5 to %6 (%7-bit)")
+        .arg(QString::fromStdString(core::formatDims(volume.dims())))
+        .arg(spacing.x, 0, 'g', 4)
+        .arg(spacing.y, 0, 'g', 4)
+        .arg(spacing.z, 0, 'g', 4)
+        .arg(volume.valueRange().min)
+        .arg(volume.valueRange().max)
+        .arg(core::bitsPerVoxel(volume.type()));
+}
+
 const QString kMouseHint = QObject::tr(
     "Left: select, drag to move or turn (W / E) | Right: orbit (pan in 2D views) | "
     "Middle or Shift+Right: pan | Wheel: zoom | F: frame selection");
@@ -67,9 +83,9 @@ MainWindow::MainWindow(ViewDrawing drawing)
           *m_document, m_messages, [this] { return m_views->cameras(); }, this)) {
     setAcceptDrops(true);
     setCentralWidget(m_views);
-    connect(m_load, &LoadWorkflow::volumeShown, this, [this](bool firstNode) {
-        if (firstNode) {
-            m_views->frameAll();
+    connect(m_load, &LoadWorkflow::volumeShown, this, [this](bool fresh) {
+        if (fresh) {
+            m_views->frameSelection();  // the new volume, selected
         }
     });
     connect(m_files, &SceneFiles::recentChosen, this, &MainWindow::openScene);
@@ -104,6 +120,9 @@ void MainWindow::buildStatusBar() {
         note->setStyleSheet("color: #b35c00;");
         statusBar()->addPermanentWidget(note);
     }
+    m_volumeInfo = new QLabel;
+    m_volumeInfo->setObjectName("volumeInfoLabel");
+    statusBar()->addPermanentWidget(m_volumeInfo);
     statusBar()->addPermanentWidget(m_frameTime);
     // Says, for as long as it shows, that the volume is a downsampled copy (volume_fit.h).
     m_downsampled = new QLabel;
@@ -118,28 +137,23 @@ ViewportWidget* MainWindow::viewport(int index) const { return m_views->viewport
 
 void MainWindow::buildDocks() {
     m_outliner = new OutlinerPanel(*m_document);
-    auto* outlinerDock = new QDockWidget(tr("Scene"), this);
-    outlinerDock->setObjectName("sceneDock");
-    outlinerDock->setWidget(m_outliner);
-    addDockWidget(Qt::LeftDockWidgetArea, outlinerDock);
-
+    addDock(tr("Scene"), "sceneDock", m_outliner, Qt::LeftDockWidgetArea);
     m_properties = new PropertiesPanel(*m_document);
-    auto* propertiesDock = new QDockWidget(tr("Properties"), this);
-    propertiesDock->setObjectName("propertiesDock");
-    propertiesDock->setWidget(m_properties);
-    addDockWidget(Qt::RightDockWidgetArea, propertiesDock);
-
+    addDock(tr("Properties"), "propertiesDock", m_properties, Qt::RightDockWidgetArea);
     m_transferFunction = new TransferFunctionPanel(*m_document);
-    auto* transferDock = new QDockWidget(tr("Transfer function"), this);
-    transferDock->setObjectName("transferFunctionDock");
-    transferDock->setWidget(m_transferFunction);
-    addDockWidget(Qt::RightDockWidgetArea, transferDock);
-
+    addDock(tr("Transfer function"), "transferFunctionDock", m_transferFunction,
+            Qt::RightDockWidgetArea);
     m_renderSettings = new RenderSettingsPanel(*m_document);
-    auto* settingsDock = new QDockWidget(tr("Render settings"), this);
-    settingsDock->setObjectName("renderSettingsDock");
-    settingsDock->setWidget(m_renderSettings);
-    addDockWidget(Qt::LeftDockWidgetArea, settingsDock);
+    addDock(tr("Render settings"), "renderSettingsDock", m_renderSettings, Qt::LeftDockWidgetArea);
+}
+
+void MainWindow::addDock(const QString& title, const char* objectName, QWidget* panel,
+                         Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);  // the key restoreState keeps its place under
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    m_docks.push_back(dock);
 }
 
 void MainWindow::buildMenus() {
@@ -151,6 +165,9 @@ void MainWindow::buildMenus() {
         }
     });
     file->addAction(tr("&Open scene..."), QKeySequence::Open, this, &MainWindow::chooseAndOpen);
+    QAction* openVolumeAction =
+        file->addAction(tr("Open &volume..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
+                        &MainWindow::chooseVolume);
     m_files->setRecentMenu(file->addMenu(tr("Open &recent")));
     file->addAction(tr("&Save"), QKeySequence::Save, m_files, &SceneFiles::save);
     file->addAction(tr("Save &as..."), QKeySequence::SaveAs, m_files, &SceneFiles::saveAs);
@@ -175,8 +192,7 @@ void MainWindow::buildMenus() {
     QToolBar* toolbar = addToolBar(tr("Tools"));
     toolbar->setObjectName("toolsToolbar");
     QMenu* add = menuBar()->addMenu(tr("&Add"));
-    add->addAction(tr("&Volume..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
-                   &MainWindow::chooseVolume);
+    add->addAction(openVolumeAction);  // the same action as File > Open volume...
     add->addSeparator();
     for (const PrimitiveEntry& entry : kPrimitives) {
         QAction* action = add->addAction(tr(entry.label), this,
@@ -206,8 +222,7 @@ void MainWindow::buildMenus() {
     single->setCheckable(true);
     single->setShortcut(Qt::Key_F4);
     connect(single, &QAction::toggled, this, &MainWindow::setSingleView);
-    view->addAction(tr("&Reset cameras"), QKeySequence(Qt::Key_Home), m_views,
-                    &ViewGrid::resetCameras);
+    view->addAction(tr("&Reset cameras"), QKeySequence(Qt::Key_Home), m_views, &ViewGrid::home);
     view->addAction(tr("&Frame selection"), QKeySequence(Qt::Key_F), m_views,
                     &ViewGrid::frameSelection);
     view->addSeparator();
@@ -217,6 +232,12 @@ void MainWindow::buildMenus() {
                     [this] { m_views->lookFrom(90, 0); });
     view->addAction(tr("Look from the &top"), QKeySequence(Qt::Key_7), this,
                     [this] { m_views->lookFrom(0, 89); });
+    // A closed panel comes back from here (as from the toolbar's context menu).
+    view->addSeparator();
+    QMenu* panels = view->addMenu(tr("&Panels"));
+    for (QDockWidget* dock : m_docks) {
+        panels->addAction(dock->toggleViewAction());
+    }
 }
 
 void MainWindow::setTool(Tool tool) {
@@ -353,6 +374,9 @@ void MainWindow::updateTitle() {
     setWindowTitle(note.isEmpty() ? QString("%1[*] - Voxscope").arg(name)
                                   : QString("%1 (%2)[*] - Voxscope").arg(name, note));
     setWindowModified(m_document->isModified());
+    const std::shared_ptr<const core::Volume>& volume = m_document->loadedVolume().volume;
+    m_volumeInfo->setText(
+        volume && m_document->volumeNode() != core::kNoNode ? volumeSummary(*volume) : QString());
     m_downsampled->setText(note.isEmpty() ? QString() : tr("Volume %1").arg(note));
     m_downsampled->setVisible(!note.isEmpty());
 }

@@ -11,6 +11,7 @@
 #include "ui/views/view_grid.h"
 
 class QActionGroup;
+class QDockWidget;
 class QLabel;
 
 namespace voxscope::ui {
@@ -79,6 +80,8 @@ protected:
 private:
     void buildStatusBar();
     void buildDocks();
+    void addDock(const QString& title, const char* objectName, QWidget* panel,
+                 Qt::DockWidgetArea area);
     void buildMenus();
     void addPrimitive(core::NodeKind kind);
     void chooseAndOpen();
@@ -96,7 +99,9 @@ private:
     PropertiesPanel* m_properties = nullptr;
     TransferFunctionPanel* m_transferFunction = nullptr;
     RenderSettingsPanel* m_renderSettings = nullptr;
+    std::vector<QDockWidget*> m_docks;  // in the View > Panels menu
     QActionGroup* m_tools = nullptr;
+    QLabel* m_volumeInfo = nullptr;  // the volume's size, spacing and value range
     QLabel* m_frameTime = nullptr;
     QLabel* m_downsampled = nullptr;  // in the status bar while a downsampled copy shows
 };

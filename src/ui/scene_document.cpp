@@ -184,7 +184,7 @@ core::ViewFrame SceneDocument::viewFrame() const {
     return frame;
 }
 
-void SceneDocument::setVolume(LoadedVolume loaded) {
+void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     const glm::vec3 extent = loaded.volume->normalizedExtent();
     const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();
     m_volumeSource = loaded.source;
@@ -192,7 +192,8 @@ void SceneDocument::setVolume(LoadedVolume loaded) {
     ++m_volumeVersion;
     emit volumeChanged();
     const core::NodeId existing = volumeNode();
-    if (existing != core::kNoNode && m_scene.node(existing).boxExtent == extent) {
+    const bool fresh = arrival == VolumeArrival::Fresh;
+    if (!fresh && existing != core::kNoNode && m_scene.node(existing).boxExtent == extent) {
         return;  // the same box: reopening a scene's volume changes nothing in the scene
     }
     core::Scene after = m_scene;
@@ -203,7 +204,19 @@ void SceneDocument::setVolume(LoadedVolume loaded) {
         after.node(id).name = name;
     }
     after.node(id).boxExtent = extent;
-    apply(tr("Open volume %1").arg(QString::fromStdString(name)), std::move(after));
+    const QString text = tr("Open volume %1").arg(QString::fromStdString(name));
+    if (!fresh) {
+        apply(text, std::move(after));
+        select(id);
+        return;
+    }
+    // Another volume, not the scene's: nothing of the last one's placement or function fits
+    // it. One undo step brings both back.
+    after.node(id).transform = {};
+    m_undoStack.beginMacro(text);
+    apply(text, std::move(after));
+    setTransferFunction(core::TransferFunction(), text);
+    m_undoStack.endMacro();
     select(id);
 }
 
@@ -244,6 +257,13 @@ void SceneDocument::clear() {
     // with it, at the next frame, the GPU copy).
     dropVolumeData();
     m_volumeSource.clear();
+    // A new scene starts as the application does: the ramp and the default settings.
+    if (m_transferFunction != core::TransferFunction()) {
+        restoreTransferFunction(core::TransferFunction());
+    }
+    if (m_renderSettings != core::RenderSettings()) {
+        restoreRenderSettings(core::RenderSettings());
+    }
     setFilePath({});
 }
 

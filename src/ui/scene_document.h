@@ -75,9 +75,15 @@ public:
     const QString& volumeSource() const { return m_volumeSource; }
     /// The scene's volume node, or kNoNode.
     core::NodeId volumeNode() const;
+    /// How a loaded volume enters the document.
+    enum class VolumeArrival {
+        Fresh,    // opened alone: centred (identity transform) with the default ramp
+        AsSaved,  // a scene's own volume: its node, transfer function and settings stay
+    };
     /// Takes a newly loaded volume: the existing volume node gets its extent (and name), or a
-    /// node is added. The node change is undoable; the data itself stays loaded.
-    void setVolume(LoadedVolume loaded);
+    /// node is added. The node change is undoable (one step with the reset of a fresh
+    /// volume's transform and transfer function); the data itself stays loaded.
+    void setVolume(LoadedVolume loaded, VolumeArrival arrival = VolumeArrival::AsSaved);
     /// Bumped whenever the data changes, so GPU copies know when to upload again.
     quint64 volumeVersion() const { return m_volumeVersion; }
 
@@ -100,7 +106,8 @@ public:
     /// with its transfer function and settings (the view adds its camera and size).
     core::ViewFrame viewFrame() const;
 
-    /// File > New: an empty scene, no undo history, no volume data.
+    /// File > New: an empty scene, no undo history, no volume data, the default transfer
+    /// function and render settings.
     void clear();
     /// Throws core::InputError; the current scene is kept on failure. The volume's source (a
     /// relative path made absolute against the scene file's folder), transfer function and

@@ -31,17 +31,37 @@ void TransferFunctionEditor::setLogarithmic(bool logarithmic) {
     update();
 }
 
-int TransferFunctionEditor::barHeight(int bin) const {
+double TransferFunctionEditor::histogramScale() const {
     const auto& counts = m_document.loadedVolume().histogram.counts;
-    const double largest = double(*std::max_element(counts.begin(), counts.end()));
-    if (largest == 0.0) {
+    if (counts.empty()) {
+        return 0.0;
+    }
+    std::vector<std::uint64_t> sorted(counts.begin(), counts.end());
+    std::sort(sorted.begin(), sorted.end());
+    if (m_logarithmic) {
+        return double(sorted.back());
+    }
+    // Linear: one background bin (air, the lobster's 0) would flatten every other bar, so the
+    // scale is the largest count once the largest 2% of the bins are set aside; those are
+    // drawn to the top and marked as cut.
+    const std::size_t robust = sorted.size() - 1 - sorted.size() * kClippedShare / 100;
+    return double(std::max<std::uint64_t>(sorted[robust], 1));
+}
+
+int TransferFunctionEditor::barHeight(int bin) const {
+    const double scale = histogramScale();
+    if (scale == 0.0) {
         return 0;
     }
-    const double count = double(counts[bin]);
+    const double count = double(m_document.loadedVolume().histogram.counts[bin]);
     // Real CT histograms are dominated by air; log(1 + n) lets the tissue bins show.
-    const double fraction =
-        m_logarithmic ? std::log1p(count) / std::log1p(largest) : count / largest;
-    return int(std::lround(fraction * kSize));
+    const double fraction = m_logarithmic ? std::log1p(count) / std::log1p(scale) : count / scale;
+    return int(std::lround(std::min(fraction, 1.0) * kSize));
+}
+
+bool TransferFunctionEditor::barIsCut(int bin) const {
+    const double scale = histogramScale();
+    return scale > 0.0 && double(m_document.loadedVolume().histogram.counts[bin]) > scale;
 }
 
 QPoint TransferFunctionEditor::toWidget(int entry, float value) {
@@ -57,28 +77,51 @@ float TransferFunctionEditor::valueAt(QPoint position) {
 void TransferFunctionEditor::paintEvent(QPaintEvent*) {
     QPainter painter(this);
     painter.fillRect(rect(), Qt::white);
-    // The histogram: one bar per entry, from the bottom up.
-    painter.setPen(QColor(200, 200, 205));
+    // The histogram: one bar per entry, from the bottom up; a bar cut at the top (linear
+    // scale) ends in a red mark.
     for (int bin = 0; bin < kSize; ++bin) {
         const int height = barHeight(bin);
         if (height > 0) {
+            painter.setPen(QColor(200, 200, 205));
             painter.drawLine(bin, kSize - height, bin, kLast);
         }
+        if (barIsCut(bin)) {
+            painter.setPen(QColor(220, 40, 40));
+            painter.drawLine(bin, 0, bin, kCutMarkHeight);
+        }
     }
-    // The curves, alpha last so that it stays visible on top.
+    // The curves, each in its colour. Where several lie on one line (the ramp has all four on
+    // the diagonal) that line is drawn in stripes of their colours in turn, so none hides the
+    // others.
     const core::TransferFunction& function = m_document.transferFunction();
     const QColor colours[4] = {Qt::red, QColor(0, 160, 0), Qt::blue, Qt::black};
     painter.setRenderHint(QPainter::Antialiasing);
-    for (int channel = 0; channel < 4; ++channel) {
-        QPainterPath path;
-        for (int entry = 0; entry < kSize; ++entry) {
-            const QPointF point =
-                toWidget(entry, function.entry(entry)[channel]) + QPointF(0.5, 0.5);
-            entry == 0 ? path.moveTo(point) : path.lineTo(point);
+    for (int entry = 0; entry + 1 < kSize; ++entry) {
+        for (int channel = 0; channel < 4; ++channel) {
+            if (segmentOwner(function, entry, channel) != channel) {
+                continue;
+            }
+            painter.setPen(QPen(colours[channel], 1.5));
+            painter.drawLine(
+                toWidget(entry, function.entry(entry)[channel]) + QPointF(0.5, 0.5),
+                toWidget(entry + 1, function.entry(entry + 1)[channel]) + QPointF(0.5, 0.5));
         }
-        painter.setPen(QPen(colours[channel], 1.5));
-        painter.drawPath(path);
     }
+}
+
+int TransferFunctionEditor::segmentOwner(const core::TransferFunction& function, int entry,
+                                         int channel) {
+    // The channels whose segment from `entry` to entry + 1 lands on the same pixels.
+    const auto pixelRow = [&](int at, int c) { return toWidget(at, function.entry(at)[c]).y(); };
+    int sharing[4];
+    int count = 0;
+    for (int other = 0; other < 4; ++other) {
+        if (pixelRow(entry, other) == pixelRow(entry, channel) &&
+            pixelRow(entry + 1, other) == pixelRow(entry + 1, channel)) {
+            sharing[count++] = other;
+        }
+    }
+    return sharing[(entry / kStripeEntries) % count];
 }
 
 void TransferFunctionEditor::drawTo(QPoint position) {

@@ -30,8 +30,15 @@ public:
     void setLogarithmic(bool logarithmic);
     bool logarithmic() const { return m_logarithmic; }
 
-    /// The height in pixels of histogram bin i's bar (0 to kSize).
+    /// The height in pixels of histogram bin i's bar (0 to kSize): over the largest count
+    /// with a log scale, else over a robust maximum (histogramScale).
     int barHeight(int bin) const;
+    /// Bin i's bar is cut at the top (linear scale: one of the largest 2%), and marked so.
+    bool barIsCut(int bin) const;
+    /// Of the channels whose curves share the segment from `entry` to entry + 1, the one that
+    /// draws it (they take turns every kStripeEntries entries).
+    static int segmentOwner(const core::TransferFunction& function, int entry, int channel);
+    static constexpr int kStripeEntries = 6;
     /// The widget position of entry i at value v, and back.
     static QPoint toWidget(int entry, float value);
     static int entryAt(QPoint position);
@@ -51,6 +58,10 @@ private:
 
     SceneDocument& m_document;
     core::Channels m_channels = core::Channels::all();
+    /// The count a full-height bar stands for.
+    double histogramScale() const;
+    static constexpr int kClippedShare = 2;   // percent of the bins cut on the linear scale
+    static constexpr int kCutMarkHeight = 4;  // pixels of red at the top of a cut bar
     bool m_logarithmic = true;  // CT histograms are dominated by air: see the tissue first
     std::optional<QPoint> m_lastPosition;  // during a stroke
     MergeKey m_strokeKey;                  // a new one at each press

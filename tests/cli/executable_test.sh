@@ -64,5 +64,19 @@ else
     failures=$((failures + 1))
 fi
 
-echo "$((10 - failures)) passed, $failures failed"
+# The application says in one line why it cannot start, instead of Qt aborting (SIGABRT).
+expect_error "a mistyped command" rendr phantom:shepp-logan:16
+expect_error "a missing file for the application" "$scratch/missing.raw"
+printf 'not a volume' >"$scratch/present.raw"
+env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$voxscope" "$scratch/present.raw" \
+    >"$scratch/out" 2>"$scratch/err"
+if [[ $? -eq 1 && $(wc -l <"$scratch/err") -eq 1 ]] && grep -q "no display" "$scratch/err"; then
+    echo "ok   the application without a display: $(cat "$scratch/err")"
+else
+    echo "FAIL the application without a display"
+    cat "$scratch/err"
+    failures=$((failures + 1))
+fi
+
+echo "$((13 - failures)) passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -49,6 +49,9 @@ public:
 
 private:
     void answer() {
+        if (m_answering) {
+            return;  // `choose` may run an event loop of its own (QTest::qWait)
+        }
         QWidget* modal = QApplication::activeModalWidget();
         // A progress dialog asks nothing and goes by itself; rejecting it would cancel a load.
         if (!modal || !modal->isVisible() || qobject_cast<QProgressDialog*>(modal)) {
@@ -57,7 +60,9 @@ private:
         auto* box = qobject_cast<QMessageBox*>(modal);
         m_seen.push_back({modal->objectName(), modal->windowTitle(), box ? box->text() : QString(),
                           modal->grab().toImage()});
+        m_answering = true;
         QAbstractButton* button = box ? m_choose(*box) : nullptr;
+        m_answering = false;
         if (button) {
             button->click();
         } else if (auto* dialog = qobject_cast<QDialog*>(modal)) {
@@ -68,6 +73,7 @@ private:
     }
 
     Choose m_choose;
+    bool m_answering = false;
     QTimer m_timer;
     std::vector<SeenDialog> m_seen;
 };

@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDir>
+#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -186,11 +187,42 @@ TEST_F(UnsavedChangesTest, ReplacingTheVolumeAsksFirst) {
     ASSERT_TRUE(finished.wait(30000));
     const auto before = document().loadedVolume().volume;
     ModalAnswerer answerer(ModalAnswerer::press(QMessageBox::No));
+    // Asked once the new volume has been read (a file that is no volume gets its error alone).
     m_window->openVolume("phantom:marschner-lobb:20", true);
+    ASSERT_TRUE(finished.wait(30000));
     ASSERT_EQ(answerer.seen().size(), 1u);
     EXPECT_EQ(answerer.seen().front().title, "Replace the volume?");
     EXPECT_FALSE(m_window->volumeLoader()->isRunning());
     EXPECT_EQ(document().loadedVolume().volume, before);
+}
+
+// A file that is not a volume (text renamed .raw) gets its error alone: no question about
+// replacing the volume first, and no progress dialog over the message, even once the dialog's
+// 400 ms have passed.
+TEST_F(UnsavedChangesTest, AFileThatIsNoVolumeGetsItsErrorAloneWithoutAProgressDialog) {
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    m_window->openVolume("phantom:marschner-lobb:16");
+    ASSERT_TRUE(finished.wait(30000));
+    const QTemporaryDir scratch;
+    const QString notAVolume = scratch.filePath("notes.raw");
+    QFile file(notAVolume);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("These are my notes, not a volume.\nSecond line.\n");
+    file.close();
+    bool progressOverTheMessage = false;
+    ModalAnswerer answerer([&](QMessageBox& box) {
+        QTest::qWait(700);  // longer than the progress dialog's minimum duration
+        for (QWidget* widget : QApplication::allWidgets()) {
+            progressOverTheMessage |= qobject_cast<QProgressDialog*>(widget) && widget->isVisible();
+        }
+        return box.button(QMessageBox::Ok);
+    });
+    m_window->openVolume(notAVolume, true);
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(answerer.seen().front().title, "Cannot open volume");
+    EXPECT_TRUE(answerer.seen().front().text.contains("notes.raw"));
+    EXPECT_FALSE(progressOverTheMessage);
 }
 
 }  // namespace

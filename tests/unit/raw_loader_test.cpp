@@ -158,6 +158,20 @@ TEST_F(RawLoaderErrors, HugeHeaderWithTinyPayloadFailsBeforeAllocating) {
     EXPECT_THAT(refuse("1048576 1048576 1048576\n1 1 1\nxyz"), HasSubstr("found 3 bytes"));
 }
 
+// A PNG renamed .raw: its bytes are quoted escaped, never raw (mojibake in a message box).
+TEST_F(RawLoaderErrors, ABinaryFilesBytesAreQuotedEscaped) {
+    const std::string message = refuse(std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\n", 17));
+    EXPECT_THAT(message, HasSubstr("found '\\x89PNG\\x0d'"));
+    for (const char c : message) {
+        EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "byte " << int(static_cast<unsigned char>(c));
+    }
+}
+
+TEST(InputError, QuotedTextIsCutAfter48Bytes) {
+    EXPECT_EQ(core::quoteFound(std::string(50, 'a')), "'" + std::string(48, 'a') + "...'");
+    EXPECT_EQ(core::quoteFound("tab\there"), "'tab\\x09here'");
+}
+
 TEST(RawLoader, RefusesADirectory) {
     ScratchDir dir;
     const auto path = dir.file("folder.raw");

@@ -14,6 +14,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// Text from an input quoted for a message: in single quotes, cut after 48 bytes (ending
+/// "..."), and every byte that is not printable ASCII written as \xNN, so that a binary file's
+/// bytes ('\x89PNG\x0d\x0a...') never reach a terminal or a message box as mojibake.
+std::string quoteFound(std::string_view text);
+
 /// Throws the InputErrors of one input, all in the form "SOURCE: WHERE: expected X, found Y"
 /// (WHERE may be empty), so every loader reports which file, what was expected, what was found.
 class InputErrorSource {

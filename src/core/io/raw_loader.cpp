@@ -28,18 +28,8 @@ struct Header {
     std::uint64_t byteCount;  // bytes before the payload, both newlines included
 };
 
-// The text quoted in a message, with control bytes shown as '?', and cut to a readable length.
-std::string quoted(std::string_view text) {
-    constexpr std::size_t kShown = 48;
-    std::string shown;
-    for (const char c : text.substr(0, kShown)) {
-        shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-    }
-    if (text.size() > kShown) {
-        shown += "...";
-    }
-    return "'" + shown + "'";
-}
+// The header text quoted in a message (core::quoteFound).
+std::string quoted(std::string_view text) { return quoteFound(text); }
 
 std::vector<std::string_view> splitFields(std::string_view line) {
     std::vector<std::string_view> fields;

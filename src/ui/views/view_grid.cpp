@@ -86,6 +86,11 @@ void ViewGrid::resetCameras() {
     }
 }
 
+void ViewGrid::home() {
+    resetCameras();
+    frameAll();
+}
+
 void ViewGrid::lookFrom(float azimuth, float elevation) {
     core::ViewCamera camera = m_viewports[0]->camera();
     camera.orbit.azimuthDeg = azimuth;

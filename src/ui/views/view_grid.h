@@ -38,6 +38,8 @@ public:
     /// Every view framed on the whole scene (its standard camera when empty).
     void frameAll();
     void resetCameras();
+    /// The standard cameras, each framed on the whole scene (Home).
+    void home();
     /// The perspective view from this direction (contracts section 1).
     void lookFrom(float azimuth, float elevation);
     std::vector<core::ViewCamera> cameras() const;
