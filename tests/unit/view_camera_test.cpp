@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -65,6 +66,21 @@ TEST(ViewCamera, FrameFitsASphere) {
     ViewCamera side = ViewCamera::standard(ViewKind::Side);
     side.frame({0, 0, 0}, 2.0f);
     EXPECT_GT(side.orbit.orthoHeight, 4.0f);
+}
+
+// In a view half as wide as tall the sphere must fit across: its silhouette's half-angle
+// asin(r / d) stays inside the horizontal half-angle atan(aspect tan(fov / 2)), and an
+// orthographic view's width (height x aspect) holds the diameter.
+TEST(ViewCamera, FrameFitsASphereAcrossATallView) {
+    const float aspect = 0.5f;
+    ViewCamera perspective = ViewCamera::standard(ViewKind::Perspective);
+    perspective.frame({0, 0, 0}, 1.0f, aspect);
+    const float halfAcross = std::atan(aspect * std::tan(glm::radians(15.0f)));
+    EXPECT_LT(std::asin(1.0f / perspective.orbit.distance), halfAcross);
+    EXPECT_GT(std::asin(1.0f / perspective.orbit.distance), 0.9f * halfAcross);  // and fills it
+    ViewCamera front = ViewCamera::standard(ViewKind::Front);
+    front.frame({0, 0, 0}, 1.0f, aspect);
+    EXPECT_GE(front.orbit.orthoHeight * aspect, 2.0f);
 }
 
 }  // namespace

@@ -103,15 +103,19 @@ void ViewCamera::zoomBy(float factor) {
     }
 }
 
-void ViewCamera::frame(glm::vec3 centre, float radius) {
+void ViewCamera::frame(glm::vec3 centre, float radius, float aspect) {
     orbit.target = centre;
     const float r = std::max(radius, 0.01f);
+    // A view taller than wide shows less across than up and down.
+    const float narrower = std::min(1.0f, std::max(aspect, 0.01f));
     if (kind == ViewKind::Perspective) {
-        // The sphere just fits the vertical field of view, with 5% to spare.
-        orbit.distance = 1.05f * r / std::sin(glm::radians(orbit.fovDeg) / 2.0f);
+        // The sphere just fits the narrower field of view, with 5% to spare.
+        const float halfVertical = glm::radians(orbit.fovDeg) / 2.0f;
+        const float halfNarrower = std::atan(narrower * std::tan(halfVertical));
+        orbit.distance = 1.05f * r / std::sin(halfNarrower);
     } else {
         orbit.distance = std::max(orbit.distance, 2.0f * r + 1.0f);
-        orbit.orthoHeight = 2.1f * r;
+        orbit.orthoHeight = 2.1f * r / narrower;
     }
 }
 

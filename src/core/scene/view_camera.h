@@ -34,8 +34,9 @@ struct ViewCamera {
     void panByPixels(glm::vec2 pixels, float heightPixels);
     /// factor > 1 zooms in (closer, or a smaller ortho height).
     void zoomBy(float factor);
-    /// Centres on a sphere of this radius so that it fills most of the view.
-    void frame(glm::vec3 centre, float radius);
+    /// Centres on a sphere of this radius so that it fills most of a view of this aspect
+    /// (width over height): it fits the narrower of the two fields of view.
+    void frame(glm::vec3 centre, float radius, float aspect = 1.0f);
     /// The world height the view shows at the target's depth.
     float visibleHeight() const;
 };

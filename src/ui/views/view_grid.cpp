@@ -75,7 +75,7 @@ void ViewGrid::frameAll() {
 
 void ViewGrid::frame(glm::vec3 centre, float radius) {
     for (ViewportWidget* viewport : m_viewports) {
-        viewport->camera().frame(centre, radius);
+        viewport->camera().frame(centre, radius, viewport->aspect());
         viewport->redraw();
     }
 }
