@@ -4,8 +4,10 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QVBoxLayout>
 #include <glm/gtc/quaternion.hpp>
 
 #include "ui/scene_document.h"
@@ -33,7 +35,18 @@ QColor toQColor(glm::vec3 c) { return QColor::fromRgbF(c.r, c.g, c.b); }
 
 PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
     : QWidget(parent), m_document(document), m_name(new QLineEdit), m_colour(new QPushButton) {
-    auto* form = new QFormLayout(this);
+    // With nothing selected the panel says how to select instead of showing empty fields.
+    m_hint = new QLabel(tr("Nothing selected: click a node in a view or in the Scene panel."));
+    m_hint->setObjectName("propertiesHint");
+    m_hint->setWordWrap(true);
+    m_hint->setStyleSheet("color: palette(mid); padding: 8px;");
+    m_fields = new QWidget;
+    auto* panel = new QVBoxLayout(this);
+    panel->addWidget(m_hint);
+    panel->addWidget(m_fields);
+    panel->addStretch();
+    auto* form = new QFormLayout(m_fields);
+    form->setContentsMargins(0, 0, 0, 0);
     m_form = form;
     form->addRow(tr("Name"), m_name);
     const char* groupNames[] = {QT_TR_NOOP("Translation"), QT_TR_NOOP("Rotation (deg)"),
@@ -76,7 +89,8 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
 
 void PropertiesPanel::refresh() {
     const core::NodeId id = m_document.selected();
-    setEnabled(id != core::kNoNode);
+    m_hint->setVisible(id == core::kNoNode);
+    m_fields->setVisible(id != core::kNoNode);
     if (id == core::kNoNode) {
         return;
     }

@@ -7,6 +7,7 @@
 
 class QDoubleSpinBox;
 class QFormLayout;
+class QLabel;
 class QLineEdit;
 class QPushButton;
 
@@ -34,6 +35,8 @@ private:
     void chooseColour();
 
     SceneDocument& m_document;
+    QLabel* m_hint;     // shown while nothing is selected
+    QWidget* m_fields;  // shown while a node is
     QFormLayout* m_form;
     QLineEdit* m_name;
     std::array<std::array<QDoubleSpinBox*, 3>, 3> m_transform;

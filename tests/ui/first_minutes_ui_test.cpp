@@ -4,6 +4,7 @@
 
 #include <QDockWidget>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSignalSpy>
@@ -14,6 +15,7 @@
 #include "modal_answerer.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
+#include "ui/properties_panel.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/transfer_function_panel.h"
@@ -137,6 +139,21 @@ TEST(TransferFunctionEditorCurves, CurvesOnOneLineTakeTurnsInStripes) {
     for (int channel = 0; channel < 4; ++channel) {
         EXPECT_EQ(TransferFunctionEditor::segmentOwner(apart, 10, channel), channel);
     }
+}
+
+// With nothing selected the Properties panel says how to select, instead of greyed-out
+// placeholder numbers (scale 0.001, shininess 1).
+TEST_F(FirstMinutesTest, ThePropertiesPanelGivesAHintWhileNothingIsSelected) {
+    auto* hint = m_window->properties()->findChild<QLabel*>("propertiesHint");
+    ASSERT_NE(hint, nullptr);
+    openVolume("phantom:marschner-lobb:16", false);
+    auto* fields = m_window->properties()->findChild<QLineEdit*>();
+    ASSERT_NE(fields, nullptr);
+    EXPECT_FALSE(hint->isVisible());  // the new volume is selected
+    EXPECT_TRUE(fields->isVisible());
+    document().select(core::kNoNode);
+    EXPECT_TRUE(hint->isVisible());
+    EXPECT_FALSE(fields->isVisible());
 }
 
 TEST_F(FirstMinutesTest, AClosedPanelComesBackFromTheViewMenu) {
