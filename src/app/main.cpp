@@ -29,8 +29,9 @@ std::string whyNoApplication(int argc, char** argv) {
     const bool fileArgument = !first.empty() && first[0] != '-';
     std::error_code error;
     if (fileArgument && first.rfind("phantom:", 0) != 0 && !std::filesystem::exists(first, error)) {
-        return "'" + first +
-               "': no such file or command (commands: info, render, bench; voxscope --help)";
+        return first +
+               ": expected a file or a command (info, render, bench; voxscope --help), found "
+               "no such file";
     }
     // QT_QPA_PLATFORM names a platform that needs no display server (offscreen, vnc, ...).
     if (!isSet("DISPLAY") && !isSet("WAYLAND_DISPLAY") && !isSet("QT_QPA_PLATFORM")) {

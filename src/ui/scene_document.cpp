@@ -6,6 +6,8 @@
 #include <QFileInfo>
 #include <QUndoCommand>
 
+#include "core/cpu/cpu_ray_marcher.h"
+
 namespace voxscope::ui {
 
 namespace {
@@ -170,6 +172,21 @@ core::NodeId SceneDocument::volumeNode() const {
         }
     }
     return core::kNoNode;
+}
+
+std::optional<core::PickHit> SceneDocument::pick(const core::Ray& worldRay) const {
+    const core::NodeId node = volumeNode();
+    if (!m_loaded.volume || node == core::kNoNode) {
+        return core::pick(m_scene, worldRay);  // a volume node without data: its box
+    }
+    const core::Volume& volume = *m_loaded.volume;
+    const core::VolumeScene volumeScene{
+        volume, m_transferFunction, core::defaultValueDomain(volume), m_scene.worldMatrix(node)};
+    const core::VisibleVolume visible{node, [&](const core::Ray& ray) {
+                                          return core::visibleDistance(
+                                              volumeScene, m_renderSettings, ray, kPickOpacity);
+                                      }};
+    return core::pick(m_scene, worldRay, &visible);
 }
 
 core::ViewFrame SceneDocument::viewFrame() const {

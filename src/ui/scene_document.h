@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/io/scene_io.h"
+#include "core/scene/picking.h"
 #include "core/scene/render_settings.h"
 #include "core/scene/scene.h"
 #include "core/scene/view_frame.h"
@@ -101,6 +102,12 @@ public:
     void setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey = {});
     /// For the undo commands and for loading only.
     void restoreRenderSettings(const core::RenderSettings& settings);
+
+    /// What a click along this world ray selects: the nearest primitive, or the volume where
+    /// it is visible (its opacity along the ray reaches kPickOpacity), as the picture shows it.
+    std::optional<core::PickHit> pick(const core::Ray& worldRay) const;
+    /// Opacity at which a ray counts as having met the volume: a clear part of the picture.
+    static constexpr float kPickOpacity = 0.25f;
 
     /// What a view draws of the document as it is now: the scene, the selection, the volume
     /// with its transfer function and settings (the view adds its camera and size).

@@ -95,7 +95,12 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
         });
     }
     connect(&m_document, &SceneDocument::volumeChanged, this, &ViewportWidget::redraw);
-    connect(&m_document, &SceneDocument::selectionChanged, this, &ViewportWidget::redraw);
+    // A click's new outline shows at once at reduced resolution where full frames are slow
+    // (pancreas16 on llvmpipe: the selection came 1.5-2 s after the click).
+    connect(&m_document, &SceneDocument::selectionChanged, this, [this] {
+        noteInteraction();
+        redraw();
+    });
 }
 
 ViewportWidget::~ViewportWidget() = default;
@@ -278,7 +283,7 @@ void ViewportWidget::dragRotate(QPointF position) {
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
-        const auto hit = core::pick(m_document.scene(), rayAt(event->position()));
+        const auto hit = m_document.pick(rayAt(event->position()));
         m_document.select(hit ? hit->node : core::kNoNode);
         if (hit && m_tool != Tool::Select) {
             beginNodeDrag(hit->node, event->position());

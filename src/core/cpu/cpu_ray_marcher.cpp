@@ -359,4 +359,46 @@ Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4
     return image;
 }
 
+std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSettings& settings,
+                                     const Ray& worldRay, float opacity) {
+    VolumeScene plain = scene;
+    plain.bricks = nullptr;  // one ray: the occupancy table would cost more than it saves
+    const MarchContext context = makeContext(plain, settings);
+    const glm::vec3 directionLocal = glm::mat3(context.localFromWorld) * worldRay.direction;
+    const float localPerWorld = glm::length(directionLocal);
+    const Ray ray{glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f)),
+                  directionLocal / localPerWorld};
+    glm::vec2 span = intersectBox(ray, context.geometry.extent);
+    span.x = std::max(span.x, 0.0f);
+    const int count = span.x < span.y ? sampleCount(span, context.stepLocal) : 0;
+    const auto tOf = [&](int k) { return span.x + (float(k) + 0.5f) * context.stepLocal; };
+    if (settings.mode == RenderMode::MaximumIntensityProjection) {
+        // The pixel shows the transfer function of the ray's largest value: visible where
+        // that is opaque enough, at the depth of that value.
+        float maximum = -1.0f;
+        int at = -1;
+        for (int k = 0; k < count; ++k) {
+            const float value = sampleVolume(context, ray.origin + tOf(k) * ray.direction);
+            if (value > maximum) {
+                maximum = value;
+                at = k;
+            }
+        }
+        if (at < 0 || classify(context, maximum).a < opacity) {
+            return std::nullopt;
+        }
+        return tOf(at) / localPerWorld;
+    }
+    float accumulated = 0.0f;
+    for (int k = 0; k < count; ++k) {
+        const float value = sampleVolume(context, ray.origin + tOf(k) * ray.direction);
+        const float alpha = correctOpacity(classify(context, value).a, settings.stepVoxels);
+        accumulated += (1.0f - accumulated) * alpha;
+        if (accumulated >= opacity) {
+            return tOf(k) / localPerWorld;
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace voxscope::core

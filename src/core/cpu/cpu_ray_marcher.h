@@ -1,6 +1,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/base/image.h"
@@ -59,5 +60,13 @@ Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4
 /// fixed integer hash, so jittered images are reproducible. Defined by the shaders' own code
 /// (shaders/jitter_fraction.glsl), so the GPU jitters each pixel by exactly the same fraction.
 float jitterFraction(unsigned column, unsigned row);
+
+/// Where a world ray first sees the volume as the picture shows it: the world distance along
+/// the ray (unit direction) of the first sample at which the opacity composited front to back
+/// reaches `opacity` (DVR), or of the ray's largest value where its transfer-function opacity
+/// reaches `opacity` (MIP); nullopt where the ray stays more transparent than that. Samples at
+/// the segment centres, as renderCpu without jitter. For picking.
+std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSettings& settings,
+                                     const Ray& worldRay, float opacity);
 
 }  // namespace voxscope::core

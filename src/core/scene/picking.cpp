@@ -7,11 +7,18 @@
 
 namespace voxscope::core {
 
-std::optional<PickHit> pick(const Scene& scene, const Ray& worldRay) {
+std::optional<PickHit> pick(const Scene& scene, const Ray& worldRay, const VisibleVolume* volume) {
     std::optional<PickHit> nearest;
     for (const NodeId id : scene.depthFirst()) {
         const SceneNode& node = scene.node(id);
         if (node.kind == NodeKind::Group) {
+            continue;
+        }
+        if (volume && id == volume->node) {
+            const std::optional<float> t = volume->visibleDistance(worldRay);
+            if (t && (!nearest || *t < nearest->distance)) {
+                nearest = PickHit{id, *t};
+            }
             continue;
         }
         const glm::mat4 localFromWorld = glm::inverse(scene.worldMatrix(id));
