@@ -67,20 +67,18 @@ SceneRenderer::SceneRenderer() : m_program(buildProgram("mesh.vert", "mesh.frag"
 void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& worldFromLocal,
                              const glm::mat4& view, const glm::mat4& projection,
                              bool outline) const {
-    // A volume is drawn by the ray marcher; selected, its box is outlined as a cube's edges.
+    // A volume is drawn by the ray marcher; selected, every node is outlined by its box's edges.
     const bool volumeBox = node.kind == core::NodeKind::Volume;
     if (volumeBox && !outline) {
         return;
     }
-    // Boxes are outlined by their edges; curved shapes by their triangles' edges.
-    const bool boxEdges = outline && (volumeBox || node.kind == core::NodeKind::Cube);
-    const GpuMesh& mesh = boxEdges ? m_boxEdges : m_meshes[std::size_t(node.kind)];
-    if (mesh.indexCount == 0) {
+    const GpuMesh& mesh = outline ? m_boxEdges : m_meshes[std::size_t(node.kind)];
+    if (node.kind == core::NodeKind::Group || mesh.indexCount == 0) {
         return;  // groups
     }
     const GLuint p = m_program.id();
-    const glm::mat4 boxScale =
-        glm::scale(glm::mat4(1.0f), volumeBox ? node.boxExtent : glm::vec3(1.0f));
+    const glm::mat4 boxScale = glm::scale(
+        glm::mat4(1.0f), outline ? core::outlineBox(node.kind, node.boxExtent) : glm::vec3(1.0f));
     const glm::mat4 viewFromLocal = view * worldFromLocal * boxScale;
     const glm::mat3 normalViewFromLocal = glm::transpose(glm::inverse(glm::mat3(viewFromLocal)));
     glUniformMatrix4fv(location(p, "clipFromLocal"), 1, GL_FALSE,
@@ -94,7 +92,7 @@ void SceneRenderer::drawNode(const core::SceneNode& node, const glm::mat4& world
     glUniform4f(location(p, "phong"), m.ambient, m.diffuse, m.specular, m.shininess);
     glUniform1i(location(p, "flatColour"), outline ? 1 : 0);
     glBindVertexArray(mesh.array.id());
-    glDrawElements(boxEdges ? GL_LINES : GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(outline ? GL_LINES : GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
 }
 
 void SceneRenderer::draw(const core::Scene& scene, const glm::mat4& view,

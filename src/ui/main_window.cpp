@@ -16,6 +16,7 @@
 #include <QToolBar>
 
 #include "core/base/input_error.h"
+#include "core/scene/framing.h"
 #include "core/volume/downsample.h"
 #include "core/volume/volume.h"
 #include "ui/load_workflow.h"
@@ -257,7 +258,9 @@ void MainWindow::addPrimitive(core::NodeKind kind) {
             for (const core::NodeId id : m_document->scene().depthFirst()) {
                 count += m_document->scene().node(id).kind == kind;
             }
-            m_document->addNode(kind, QString("%1 %2").arg(tr(entry.label)).arg(count));
+            m_document->addNode(kind, QString("%1 %2").arg(tr(entry.label)).arg(count),
+                                core::placeNewPrimitive(m_document->scene()));
+            m_views->frameAll();  // beside the scene, so every view takes it in
         }
     }
 }

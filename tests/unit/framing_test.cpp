@@ -71,5 +71,19 @@ TEST(Framing, EveryNodesBoxLiesInsideTheScenesSphere) {
     }
 }
 
+TEST(Framing, ANewPrimitiveIsAFifthOfTheSceneAndBesideIt) {
+    EXPECT_EQ(placeNewPrimitive(Scene()), Transform());  // the unit shape at the origin
+    Scene scene;
+    scene.add(NodeKind::Volume, "volume");  // the box of longest side 1: radius 0.87
+    const Transform placed = placeNewPrimitive(scene);
+    const BoundingSphere before = *sceneBounds(scene);
+    EXPECT_FLOAT_EQ(placed.scale.x, 0.4f * before.radius);
+    const NodeId added = scene.add(NodeKind::Sphere, "sphere", kNoNode, placed);
+    const BoundingSphere own = nodeBounds(scene, added);
+    EXPECT_GT(glm::length(own.centre - before.centre), before.radius + own.radius)
+        << "the new primitive overlaps the scene";
+    EXPECT_LT(glm::length(own.centre - before.centre), 1.2f * (before.radius + own.radius));
+}
+
 }  // namespace
 }  // namespace voxscope::core

@@ -228,26 +228,15 @@ void drawFaces(Rasterizer& rasterizer, const SceneNode& node, const VertexStage&
 
 void drawOutline(Rasterizer& rasterizer, const SceneNode& node, const glm::mat4& view,
                  const glm::mat4& projection, const glm::mat4& worldFromLocal) {
-    const bool volumeBox = node.kind == NodeKind::Volume;
-    if (volumeBox || node.kind == NodeKind::Cube) {
-        const glm::mat4 boxScale =
-            glm::scale(glm::mat4(1.0f), volumeBox ? node.boxExtent : glm::vec3(1.0f));
-        const VertexStage stage(view, projection, worldFromLocal * boxScale);
-        for (std::size_t i = 0; i < kCubeEdges.size(); i += 2) {
-            rasterizer.line(stage(kUnitCubeCorners[std::size_t(kCubeEdges[i])], {}),
-                            stage(kUnitCubeCorners[std::size_t(kCubeEdges[i + 1])], {}),
-                            kSelectionColour);
-        }
+    if (node.kind == NodeKind::Group) {
         return;
     }
-    const VertexStage stage(view, projection, worldFromLocal);
-    const Mesh& mesh = meshOf(node.kind);
-    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        for (std::size_t k = 0; k < 3; ++k) {
-            const std::uint32_t from = mesh.indices[i + k], to = mesh.indices[i + (k + 1) % 3];
-            rasterizer.line(stage(mesh.positions[from], {}), stage(mesh.positions[to], {}),
-                            kSelectionColour);
-        }
+    const glm::mat4 boxScale = glm::scale(glm::mat4(1.0f), outlineBox(node.kind, node.boxExtent));
+    const VertexStage stage(view, projection, worldFromLocal * boxScale);
+    for (std::size_t i = 0; i < kCubeEdges.size(); i += 2) {
+        rasterizer.line(stage(kUnitCubeCorners[std::size_t(kCubeEdges[i])], {}),
+                        stage(kUnitCubeCorners[std::size_t(kCubeEdges[i + 1])], {}),
+                        kSelectionColour);
     }
 }
 

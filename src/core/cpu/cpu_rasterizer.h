@@ -18,8 +18,8 @@ struct RasterFrame {
 /// The scene's primitives drawn on the CPU as render::SceneRenderer draws them on the GPU
 /// (shaders/mesh.frag): the same meshes (makeMesh), a z-buffer, per-pixel two-sided Phong with
 /// a white headlight, no culling, triangles clipped at the near plane, and the selected node
-/// outlined in kSelectionColour (a cube's or a volume box's 12 edges, other shapes' triangle
-/// edges) drawn over its own faces. Volumes are left to the ray marcher. It is the picture of
+/// outlined in kSelectionColour (the 12 edges of its outlineBox, primitive_shape.h)
+/// drawn over its own faces. Volumes are left to the ray marcher. It is the picture of
 /// the application's views where OpenGL 3.3 is missing, and the reference the GPU's is
 /// checked against. Rows from the top, pixel centres at .5, as rayThroughPixel counts them.
 RasterFrame rasterizeScene(const Scene& scene, const glm::mat4& view, const glm::mat4& projection,

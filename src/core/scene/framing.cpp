@@ -37,4 +37,18 @@ std::optional<BoundingSphere> sceneBounds(const Scene& scene) {
     return bounds;
 }
 
+Transform placeNewPrimitive(const Scene& scene) {
+    Transform placed;
+    const std::optional<BoundingSphere> bounds = sceneBounds(scene);
+    if (!bounds) {
+        return placed;
+    }
+    const float scale = 0.4f * bounds->radius;
+    // Its own sphere (kUnitShapeRadius * scale) just clear of the scene's, with a tenth to spare.
+    const float offset = bounds->radius + 1.1f * kUnitShapeRadius * scale;
+    placed.translation = bounds->centre + glm::vec3(offset, 0.0f, 0.0f);
+    placed.scale = glm::vec3(scale);
+    return placed;
+}
+
 }  // namespace voxscope::core

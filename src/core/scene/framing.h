@@ -22,4 +22,9 @@ BoundingSphere nodeBounds(const Scene& scene, NodeId id);
 /// the farthest node's sphere. nullopt for an empty scene.
 std::optional<BoundingSphere> sceneBounds(const Scene& scene);
 
+/// Where a new primitive goes: about a fifth of the scene's size (0.4 x its bounding radius),
+/// beside the scene's sphere on +X so that it is neither hidden inside a volume nor hides it;
+/// the unit shape at the origin in an empty scene.
+Transform placeNewPrimitive(const Scene& scene);
+
 }  // namespace voxscope::core

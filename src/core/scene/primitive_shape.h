@@ -29,6 +29,23 @@ inline constexpr std::array<glm::vec3, 8> kUnitCubeCorners{{{-0.5f, -0.5f, -0.5f
 inline constexpr float kTorusMajorRadius = 0.35f;
 inline constexpr float kTorusMinorRadius = 0.15f;
 
+/// The box a selected node is outlined by, in its local frame about its origin: the shape's
+/// own bounds (a volume's box, the torus's flat slab, the plane's square), so that a small
+/// curved shape gets 12 clear edges rather than a blob of triangle edges. The plane's box has
+/// a hair of thickness, so that its matrix stays invertible.
+inline glm::vec3 outlineBox(NodeKind kind, glm::vec3 boxExtent) {
+    switch (kind) {
+        case NodeKind::Volume:
+            return boxExtent;
+        case NodeKind::Torus:
+            return {1.0f, 2.0f * kTorusMinorRadius, 1.0f};
+        case NodeKind::Plane:
+            return {1.0f, 1e-4f, 1.0f};
+        default:
+            return glm::vec3(1.0f);
+    }
+}
+
 /// The ray parameter t of the first hit with t > 0 along origin + t * direction, where the ray
 /// is given in the shape's local space with any direction length (so t stays the world ray's t
 /// under the node's affine transform). None for a miss and for Group.
