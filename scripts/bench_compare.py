@@ -44,8 +44,11 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATASETS = ["foot", "bonsai", "cthead16", "pancreas16"]
 # Mode name -> (voxscope --mode, voxscope --shading).
 MODES = {"mip": ("mip", "off"), "dvr": ("dvr", "off"), "dvr-shaded": ("dvr", "on")}
-RENDERERS = ["voxscope", "vtk-gpu", "vtk-cpu"]
-LABELS = {"voxscope": "voxscope", "vtk-gpu": "VTK GPU ray cast", "vtk-cpu": "VTK FixedPoint CPU"}
+RENDERERS = ["voxscope", "voxscope-cpu", "vtk-gpu", "vtk-cpu"]
+LABELS = {"voxscope": "voxscope", "voxscope-cpu": "voxscope fast CPU",
+          "vtk-gpu": "VTK GPU ray cast", "vtk-cpu": "VTK FixedPoint CPU"}
+# voxscope's renderers: name -> extra voxscope flags.
+VOXSCOPE_RENDERERS = {"voxscope": [], "voxscope-cpu": ["--renderer", "cpu"]}
 # -noreset: an X server resets when its last client leaves, and refuses connections meanwhile.
 XVFB_ARGS = "-screen 0 1024x768x24 -noreset"
 
@@ -193,8 +196,8 @@ def voxscope_options(args, mode, file):
              "--background", "0,0,0"] + args.voxscope_args.split())
 
 
-def run_voxscope(args, mode, file, png):
-    options = voxscope_options(args, mode, file)
+def run_voxscope(args, mode, file, png, renderer="voxscope"):
+    options = voxscope_options(args, mode, file) + VOXSCOPE_RENDERERS[renderer]
     subprocess.run([args.voxscope, "render"] + options + ["-o", png], check=True)
     out = subprocess.run([args.voxscope, "bench"] + options + ["--frames", str(args.frames)],
                          check=True, capture_output=True, text=True).stdout
@@ -498,8 +501,8 @@ def main():
                 png = os.path.join(frames_dir, f"{dataset}_{mode}_{renderer}.png")
                 print(f"bench_compare: {dataset} {mode} {renderer} ...", file=sys.stderr,
                       flush=True)
-                if renderer == "voxscope":
-                    row[renderer] = run_voxscope(args, mode, file, png)
+                if renderer in VOXSCOPE_RENDERERS:
+                    row[renderer] = run_voxscope(args, mode, file, png, renderer)
                 else:
                     if volume is None:
                         volume = load_volume(vtk, file)
@@ -511,7 +514,7 @@ def main():
                 print(f"bench_compare:   median {row[renderer]['ms']['median']:.1f} ms",
                       file=sys.stderr, flush=True)
             for r in pngs:
-                if "voxscope" in pngs and r != "voxscope":
+                if "voxscope" in pngs and r not in VOXSCOPE_RENDERERS:
                     row[r]["picture"] = compare_pictures(vtk, pngs["voxscope"], pngs[r])
                     print(f"bench_compare:   {r} picture: " + ", ".join(
                         f"{k} {v:.2f}" for k, v in row[r]["picture"].items()), file=sys.stderr)
@@ -534,19 +537,27 @@ def main():
                                 pngs.get(r)) for r in RENDERERS],
                          args.width, args.height,
                          os.path.join(args.out, f"{dataset}_{mode}.png"))
+            row["ratio_voxscope_cpu_over_vtk_cpu"] = (
+                medians["voxscope-cpu"] / medians["vtk-cpu"]
+                if "voxscope-cpu" in medians and "vtk-cpu" in medians else None)
             rows.append(row)
         volume = None  # free the volume before the next one is read
 
     def median_of(row, renderer):
         return row[renderer]["ms"]["median"] if renderer in row else None
 
-    lines = ["| dataset | mode | voxscope ms | VTK GPU ms | VTK CPU ms | ratio voxscope/best VTK |",
-             "|---|---|---|---|---|---|"]
+    def ratio_text(ratio):
+        return "-" if ratio is None else f"{ratio:.2f}"
+
+    lines = ["| dataset | mode | voxscope ms | voxscope fast CPU ms | VTK GPU ms | VTK CPU ms | "
+             "ratio voxscope/best VTK | ratio fast CPU/VTK CPU |",
+             "|---|---|---|---|---|---|---|---|"]
     for row in rows:
-        ratio = row["ratio_voxscope_over_best_vtk"]
         lines.append(f"| {row['dataset']} | {row['mode']} | {fmt(median_of(row, 'voxscope'))} | "
+                     f"{fmt(median_of(row, 'voxscope-cpu'))} | "
                      f"{fmt(median_of(row, 'vtk-gpu'))} | {fmt(median_of(row, 'vtk-cpu'))} | "
-                     f"{'-' if ratio is None else f'{ratio:.2f}'} |")
+                     f"{ratio_text(row['ratio_voxscope_over_best_vtk'])} | "
+                     f"{ratio_text(row['ratio_voxscope_cpu_over_vtk_cpu'])} |")
     table = "\n".join(lines)
     print(table)
     noisy = [f"{row['dataset']} {row['mode']} ({100 * row['other_programs_cpu_share']:.0f}%)"

@@ -11,6 +11,7 @@
 #include "cli/render_command.h"
 #include "core/base/input_error.h"
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/fast_ray_caster.h"
 #include "core/io/volume_source.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -59,7 +60,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     std::function<void(const core::OrbitCamera&)> renderFrame;
     std::optional<core::BrickGrid> bricks;
     std::optional<core::GradientVolume> gradients;
-    if (job.cpuRenderer) {
+    if (job.renderer != Renderer::Gpu) {
         if (job.settings.emptySpaceSkipping) {
             bricks.emplace(volume);
         }
@@ -70,7 +71,11 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         scene.bricks = bricks ? &*bricks : nullptr;
         scene.gradients = gradients ? &*gradients : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
-            core::renderCpu(scene, camera, job.settings, job.width, job.height);
+            if (job.renderer == Renderer::Cpu) {
+                core::renderFast(scene, camera, job.settings, job.width, job.height);
+            } else {
+                core::renderCpu(scene, camera, job.settings, job.width, job.height);
+            }
         };
     } else {
         gpu.emplace(job.width, job.height);
@@ -99,8 +104,8 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     const bool dvr = job.settings.mode == core::RenderMode::DirectVolumeRendering;
     const nlohmann::json result = {
         {"file", options.source},
-        {"renderer", job.cpuRenderer ? "cpu" : "gpu"},
-        {"pipeline", job.cpuRenderer                                    ? "none"
+        {"renderer", rendererName(job.renderer)},
+        {"pipeline", job.renderer != Renderer::Gpu                      ? "none"
                      : job.settings.pipeline == core::Pipeline::Compute ? "compute"
                                                                         : "fragment"},
         {"gl_renderer", gpu ? gpu->glRenderer() : "none"},

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/fast_ray_caster.h"
 #include "core/io/transfer_function_io.h"
 #include "core/io/volume_source.h"
 #include "core/volume/brick_grid.h"
@@ -17,12 +18,14 @@ core::TransferFunction loadTransferFunction(const std::string& file) {
 
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction) {
-    if (job.cpuRenderer) {
+    if (job.renderer != Renderer::Gpu) {
         core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
         const std::optional<core::BrickGrid> bricks =
             job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
-        return core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
+        return job.renderer == Renderer::Cpu
+                   ? core::renderFast(scene, job.camera, job.settings, job.width, job.height)
+                   : core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
     gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
@@ -39,10 +42,11 @@ void runRender(const RenderOptions& options, const std::string& outputPng, std::
     try {
         image = renderImage(job, volume, transferFunction);
     } catch (const render::NoOpenGlContext& e) {
-        // The same picture within 40 dB (the GL tests' bound), rather than none.
-        notes << "voxscope: " << e.what() << "; rendered with the CPU reference instead\n";
+        // The same picture within 40 dB (the GL tests' bound), rather than none; the fast one,
+        // since a machine without OpenGL 3.3 is where speed matters.
+        notes << "voxscope: " << e.what() << "; rendered with the fast CPU renderer instead\n";
         RenderJob onCpu = job;
-        onCpu.cpuRenderer = true;
+        onCpu.renderer = Renderer::Cpu;
         image = renderImage(onCpu, volume, transferFunction);
     }
     for (glm::vec4& pixel : image.pixels) {

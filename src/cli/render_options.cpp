@@ -90,7 +90,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--ortho-height", options.orthoHeight,
                        "Visible height in longest sides (orthographic)");
     command.add_option("--background", options.background, "Background R,G,B in [0, 1]");
-    command.add_option("--renderer", options.renderer, "gpu or cpu");
+    command.add_option("--renderer", options.renderer,
+                       "gpu, cpu (the fast CPU ray caster) or reference (the CPU reference)");
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
     command.add_option("--skipping", options.skipping,
                        "on or off: empty-space skipping (the picture is the same)");
@@ -100,6 +101,18 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--pipeline", options.pipeline,
                        "fragment or compute (OpenGL 4.3): the GPU stage that marches the rays "
                        "(the picture is the same)");
+}
+
+const char* rendererName(Renderer renderer) {
+    switch (renderer) {
+        case Renderer::Gpu:
+            return "gpu";
+        case Renderer::Cpu:
+            return "cpu";
+        case Renderer::Reference:
+            return "reference";
+    }
+    return "gpu";
 }
 
 RenderJob makeRenderJob(const RenderOptions& options) {
@@ -136,7 +149,7 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     camera.distance = options.distance;
     camera.fovDeg = options.fov;
     camera.orthoHeight = options.orthoHeight;
-    job.cpuRenderer = choice("renderer", options.renderer, {"gpu", "cpu"}) == 1;
+    job.renderer = Renderer(choice("renderer", options.renderer, {"gpu", "cpu", "reference"}));
     s.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
     s.gradients = choice("gradients", options.gradients, {"precomputed", "on-the-fly"}) == 0
                       ? core::Gradients::Precomputed

@@ -32,13 +32,19 @@ struct RenderOptions {
     std::string gradients = "precomputed";
 };
 
+/// OpenGL, the fast CPU ray caster, or the CPU reference (the oracle); in --renderer's order.
+enum class Renderer { Gpu, Cpu, Reference };
+
+/// The --renderer name of a renderer, as bench reports it.
+const char* rendererName(Renderer renderer);
+
 /// What the options mean, after checking.
 struct RenderJob {
     core::RenderSettings settings;
     core::OrbitCamera camera;
     int width = 512;
     int height = 512;
-    bool cpuRenderer = false;
+    Renderer renderer = Renderer::Gpu;
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);

@@ -5,13 +5,16 @@
 #   transfer/  the transfer function and the value range it spans
 #   scene/     the scene graph, primitives, meshes, picking, cameras, framing, render settings,
 #              what a view draws (view_frame.h)
-#   cpu/       the CPU reference ray marcher (the oracle), the primitives' rasteriser, and a
-#              view's frame drawn with both
+#   cpu/       the CPU reference ray marcher (the oracle), the fast CPU ray caster (tested
+#              against it), the primitives' rasteriser, and a view's frame drawn with them
 add_library(voxscope_core
     base/image.cpp
     cpu/cpu_rasterizer.cpp
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
+    cpu/fast_march.cpp
+    cpu/fast_ray_caster.cpp
+    cpu/fast_tables.cpp
     io/atomic_file.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
@@ -41,5 +44,5 @@ target_include_directories(voxscope_core
     PRIVATE ${PROJECT_SOURCE_DIR}/shaders)  # ray_march_constants.glsl, shared with the GPU
 target_link_libraries(voxscope_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+    PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb)
 voxscope_warnings(voxscope_core)

@@ -49,13 +49,13 @@ expect_error "bad phantom size" info phantom:shepp-logan:1
 expect_error "no file for info" info
 expect_error "unknown option" info --frobnicate phantom:shepp-logan
 
-# Without OpenGL 3.3 (Mesa made to offer 3.0), render takes the CPU reference and says so in
-# one line: the same PNG as --renderer cpu, byte for byte.
+# Without OpenGL 3.3 (Mesa made to offer 3.0), render takes the fast CPU renderer and says so
+# in one line: the same PNG as --renderer cpu, byte for byte.
 if MESA_GL_VERSION_OVERRIDE=3.0 "$voxscope" render phantom:shepp-logan:16 --size 40x30 \
     -o "$scratch/fallback.png" 2>"$scratch/err" &&
     "$voxscope" render phantom:shepp-logan:16 --size 40x30 --renderer cpu \
         -o "$scratch/cpu.png" 2>/dev/null &&
-    [[ $(wc -l <"$scratch/err") -eq 1 ]] && grep -q "rendered with the CPU reference" "$scratch/err" &&
+    [[ $(wc -l <"$scratch/err") -eq 1 ]] && grep -q "rendered with the fast CPU renderer" "$scratch/err" &&
     cmp -s "$scratch/fallback.png" "$scratch/cpu.png"; then
     echo "ok   render without OpenGL 3.3: $(cat "$scratch/err")"
 else

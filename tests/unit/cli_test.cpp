@@ -6,6 +6,7 @@
 
 #include "cli/cli_main.h"
 #include "core/base/image.h"
+#include "image_compare.h"
 #include "test_files.h"
 
 namespace voxscope::cli {
@@ -103,6 +104,30 @@ TEST(CliRender, CpuRendererWritesThePngAtTheRequestedSize) {
     EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
+TEST(CliRender, FastCpuAndReferenceRenderersAgreeWithin40Db) {
+    voxscope::test::ScratchDir dir;
+    std::vector<core::Image> images;
+    for (const std::string renderer : {"cpu", "reference"}) {
+        const auto png = dir.file(renderer + ".png");
+        const CliRun result = run({"render", "phantom:shepp-logan-modified:32", "-o", png.string(),
+                                   "--renderer", renderer, "--size", "40x30"});
+        ASSERT_EQ(result.status, 0) << result.err;
+        images.push_back(core::readPng(png));
+    }
+    EXPECT_GE(voxscope::test::psnr(images[0], images[1]), 40.0);
+}
+
+TEST(CliBench, NamesTheCpuRendererItTimed) {
+    for (const std::string renderer : {"cpu", "reference"}) {
+        const CliRun result = run({"bench", "phantom:marschner-lobb:16", "--renderer", renderer,
+                                   "--size", "16x16", "--frames", "1"});
+        ASSERT_EQ(result.status, 0) << result.err;
+        const auto bench = nlohmann::json::parse(result.out);
+        EXPECT_EQ(bench["renderer"], renderer);
+        EXPECT_EQ(bench["pipeline"], "none");
+    }
+}
+
 TEST(CliRender, BadOptionsAreOneLineNamingTheOption) {
     for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
              {"--mode", "xray"},
@@ -112,6 +137,7 @@ TEST(CliRender, BadOptionsAreOneLineNamingTheOption) {
              {"--step", "0"},
              {"--shading", "maybe"},
              {"--projection", "fisheye"},
+             {"--renderer", "vulkan"},
          }) {
         const CliRun result = run({"render", "phantom:marschner-lobb:8", "-o", "/tmp/unused.png",
                                    "--renderer", "cpu", option, value});

@@ -2,6 +2,7 @@
 
 #include "core/cpu/cpu_rasterizer.h"
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/fast_ray_caster.h"
 
 namespace voxscope::core {
 
@@ -25,13 +26,13 @@ public:
         RenderSettings used = frame.settings;
         if (!frame.volume.gradients) {
             // Without precomputed gradients (too large a volume for them), central differences
-            // on the fly, as on the GPU: renderCpu would otherwise make them for every frame.
+            // on the fly, as on the GPU: renderFast would otherwise make them for every frame.
             used.gradients = Gradients::OnTheFly;
         }
         const glm::ivec2 size = frame.drawSize();
         const OpaqueLayer under{m_raster.colour, m_raster.depth};
         m_withVolume =
-            renderCpu(volumeScene, frame.view, frame.projection, used, size.x, size.y, 0, &under);
+            renderFast(volumeScene, frame.view, frame.projection, used, size.x, size.y, 0, &under);
     }
 
     /// The last layer drawn.

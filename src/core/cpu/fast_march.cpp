@@ -1,0 +1,242 @@
+#include "core/cpu/fast_march.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "core/cpu/fast_sampler.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
+#include "ray_march_constants.glsl"
+
+namespace voxscope::core {
+
+namespace {
+
+// The precomputed gradient texels, filtered and decoded as the reference's gradientAt does.
+class PrecomputedGradient {
+public:
+    PrecomputedGradient(const GradientVolume& gradients, ValueDomain domain)
+        : m_sampler(gradients.texels().data(), gradients.dims()),
+          m_texels(gradients.texels().data()),
+          m_scale(gradients.valueRange() / (domain.high - domain.low)) {}
+
+    glm::vec3 operator()(glm::vec3 voxel) const {
+        const glm::vec4 texel =
+            m_sampler.interpolate<glm::vec4>(
+                voxel, [this](std::ptrdiff_t index) { return glm::vec4(m_texels[index]); }) *
+            (1.0f / 255.0f);
+        return decodeGradient(texel) * m_scale;
+    }
+
+private:
+    TrilinearSampler<glm::u8vec4> m_sampler;
+    const glm::u8vec4* m_texels;
+    float m_scale;  // fractions of the volume's value range to fractions of the domain
+};
+
+// Central differences of h voxels per axis on the fly, as the reference's gradientAt.
+template <class T>
+class OnTheFlyGradient {
+public:
+    OnTheFlyGradient(const TrilinearSampler<T>& sampler, const RenderSettings& settings,
+                     const VolumeGeometry& geometry, ValueDomain domain)
+        : m_sampler(sampler), m_h(settings.gradientStepVoxels) {
+        for (int axis = 0; axis < 3; ++axis) {
+            m_scale[axis] = 1.0f / (2.0f * m_h * geometry.spacingInMinSpacings[axis] *
+                                    (domain.high - domain.low));
+        }
+    }
+
+    glm::vec3 operator()(glm::vec3 voxel) const {
+        glm::vec3 gradient;
+        for (int axis = 0; axis < 3; ++axis) {
+            glm::vec3 offset(0.0f);
+            offset[axis] = m_h;
+            gradient[axis] = (m_sampler.sample(voxel + offset) - m_sampler.sample(voxel - offset)) *
+                             m_scale[axis];
+        }
+        return gradient;
+    }
+
+private:
+    const TrilinearSampler<T>& m_sampler;
+    float m_h;
+    glm::vec3 m_scale;
+};
+
+// The reference's shade: two-sided Phong with a headlight along -direction.
+glm::vec3 shade(const PhongMaterial& phong, const SpecularPower& power, glm::vec3 colour,
+                glm::vec3 gradient, glm::vec3 toLight) {
+    const float length = glm::length(gradient);
+    if (length < kMinGradientLength) {
+        return colour;  // no surface direction here: unshaded
+    }
+    const float cosine = std::abs(glm::dot(gradient, toLight)) / length;
+    const float highlight = power(std::max(2.0f * cosine * cosine - 1.0f, 0.0f));
+    const glm::vec3 lit =
+        colour * (phong.ambient + phong.diffuse * cosine) + glm::vec3(phong.specular * highlight);
+    return glm::min(lit, glm::vec3(1.0f));
+}
+
+void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
+    const float weight = (1.0f - accumulated.a) * sample.a;
+    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
+}
+
+void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
+    accumulated =
+        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+}
+
+}  // namespace
+
+FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
+    : m_volume(scene.volume),
+      m_function(scene.transferFunction),
+      m_domain(scene.domain),
+      m_settings(settings),
+      m_geometry(scene.volume),
+      m_table(scene.transferFunction, scene.domain, settings.stepVoxels),
+      m_specular(settings.phong.shininess),
+      m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr) {
+    if (scene.bricks) {
+        m_bricks.emplace(*scene.bricks);
+        m_occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
+    }
+}
+
+template <class T>
+const T* FastMarch::voxels() const {
+    if constexpr (sizeof(T) == 1) {
+        return m_volume.voxels8().data();
+    } else {
+        return m_volume.voxels16().data();
+    }
+}
+
+glm::vec4 FastMarch::march(const VoxelRay& ray, glm::vec3 direction) const {
+    const bool mip = m_settings.mode == RenderMode::MaximumIntensityProjection;
+    if (m_volume.type() == VoxelType::UInt8) {
+        return mip ? marchMip<std::uint8_t>(ray)
+                   : marchDvrWithGradients<std::uint8_t>(ray, direction);
+    }
+    return mip ? marchMip<std::uint16_t>(ray)
+               : marchDvrWithGradients<std::uint16_t>(ray, direction);
+}
+
+template <class T>
+glm::vec4 FastMarch::marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direction) const {
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    if (m_gradients) {
+        return marchDvr<T>(ray, direction, PrecomputedGradient(*m_gradients, m_domain));
+    }
+    return marchDvr<T>(ray, direction,
+                       OnTheFlyGradient<T>(sampler, m_settings, m_geometry, m_domain));
+}
+
+// The reference's marchDvr, with the brick test made once per brick: on entering a brick the
+// ray either leaps past it (empty) or learns how many samples it may take before testing again.
+template <class T, class Gradient>
+glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
+                              const Gradient& gradient) const {
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    const glm::vec3 toLight = -direction;
+    const auto sampleColour = [&](glm::vec3 voxel) {
+        glm::vec4 rgba = m_table.classify(sampler.sample(voxel));
+        if (rgba.a <= 0.0f) {
+            return glm::vec4(0.0f);
+        }
+        if (m_settings.shading) {
+            const glm::vec3 lit =
+                shade(m_settings.phong, m_specular, glm::vec3(rgba), gradient(voxel), toLight);
+            rgba = glm::vec4(lit, rgba.a);
+        }
+        return rgba;
+    };
+    glm::vec4 accumulated(0.0f);
+    if (m_settings.compositing == Compositing::FrontToBack) {
+        int brickEnd = m_bricks ? 0 : ray.count;  // samples before it need no brick test
+        for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
+            const glm::vec3 voxel = ray.start + float(k) * ray.step;
+            if (k >= brickEnd) {
+                const glm::ivec3 brick = m_bricks->brickAt(voxel);
+                const int next = m_bricks->nextSampleAfter(ray, brick, k);
+                if (m_occupied[m_bricks->index(brick)] == 0) {
+                    k = next;
+                    continue;
+                }
+                brickEnd = next;
+            }
+            compositeFrontToBack(accumulated, sampleColour(voxel));
+            ++k;
+        }
+    } else {
+        int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
+        for (int k = ray.count - 1; k >= 0;) {
+            const glm::vec3 voxel = ray.start + float(k) * ray.step;
+            if (k <= brickBegin) {
+                const glm::ivec3 brick = m_bricks->brickAt(voxel);
+                const int previous = m_bricks->previousSampleBefore(ray, brick, k);
+                if (m_occupied[m_bricks->index(brick)] == 0) {
+                    k = previous;
+                    continue;
+                }
+                brickBegin = previous;
+            }
+            compositeBackToFront(accumulated, sampleColour(voxel));
+            --k;
+        }
+    }
+    return accumulated;
+}
+
+// A lower bound of the ray's maximum without sampling: every brick that holds one of its
+// samples holds no value below its smallest (BrickGrid's ranges cover what a sample reads).
+float FastMarch::mipLowerBound(const VoxelRay& ray) const {
+    float bound = -1.0f;
+    for (int k = 0; k < ray.count;) {
+        const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
+        bound = std::max(bound, float(m_bricks->grid().range(brick).min));
+        k = m_bricks->nextSampleAfter(ray, brick, k);
+    }
+    return bound;
+}
+
+// The reference's marchMip, with its leaps made wider: a brick whose largest value beats
+// neither the maximum so far nor the ray's lower bound is leapt over, and so is the rest of a
+// brick once the maximum reaches the brick's largest value. The skipped samples are no larger
+// than the bound, and the bound no larger than some sample, so max(maximum, bound) is exactly
+// the largest sample, as the reference finds it.
+template <class T>
+glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
+    if (ray.count == 0) {
+        return glm::vec4(0.0f);
+    }
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    const float bound = m_bricks ? mipLowerBound(ray) : -1.0f;
+    float maximum = -1.0f;
+    float brickMax = std::numeric_limits<float>::infinity();
+    int brickEnd = m_bricks ? 0 : ray.count;
+    for (int k = 0; k < ray.count;) {
+        const glm::vec3 voxel = ray.start + float(k) * ray.step;
+        if (k >= brickEnd || maximum >= brickMax) {
+            const glm::ivec3 brick = m_bricks->brickAt(voxel);
+            const int next = m_bricks->nextSampleAfter(ray, brick, k);
+            brickMax = float(m_bricks->grid().range(brick).max);
+            if (brickMax <= std::max(maximum, bound)) {
+                k = next;
+                continue;
+            }
+            brickEnd = next;
+        }
+        maximum = std::max(maximum, sampler.sample(voxel));
+        ++k;
+    }
+    maximum = std::max(maximum, bound);
+    const glm::vec4 rgba = m_function.classify(maximum, m_domain);
+    return {glm::vec3(rgba) * rgba.a, rgba.a};
+}
+
+}  // namespace voxscope::core

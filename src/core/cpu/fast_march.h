@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <optional>
+#include <vector>
+
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/fast_bricks.h"
+#include "core/cpu/fast_tables.h"
+#include "core/volume/volume_geometry.h"
+
+namespace voxscope::core {
+
+/// Everything the fast caster's rays share for one frame: the tables, the brick walk and the
+/// gradient source. Built once per frame, read by every thread.
+class FastMarch {
+public:
+    /// `scene.gradients` must be set when the settings read precomputed gradients.
+    FastMarch(const VolumeScene& scene, const RenderSettings& settings);
+
+    /// The volume's premultiplied colour and opacity along the ray (the reference's marchDvr or
+    /// marchMip). `direction` is the ray's unit direction in local space, for the headlight.
+    glm::vec4 march(const VoxelRay& ray, glm::vec3 direction) const;
+
+    const VolumeGeometry& geometry() const { return m_geometry; }
+
+private:
+    template <class T>
+    glm::vec4 marchMip(const VoxelRay& ray) const;
+    float mipLowerBound(const VoxelRay& ray) const;
+    template <class T, class Gradient>
+    glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
+    template <class T>
+    glm::vec4 marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direction) const;
+    template <class T>
+    const T* voxels() const;
+
+    const Volume& m_volume;
+    const TransferFunction& m_function;
+    ValueDomain m_domain;
+    RenderSettings m_settings;
+    VolumeGeometry m_geometry;
+    StepTransferTable m_table;
+    SpecularPower m_specular;
+    const GradientVolume* m_gradients;  // null: central differences on the fly
+    std::optional<BrickWalk> m_bricks;  // empty: no leaps
+    std::vector<std::uint8_t> m_occupied;
+};
+
+}  // namespace voxscope::core

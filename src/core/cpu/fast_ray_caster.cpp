@@ -1,0 +1,142 @@
+#include "core/cpu/fast_ray_caster.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <optional>
+
+#include "core/cpu/fast_march.h"
+#include "core/volume/gradient_volume.h"
+
+namespace voxscope::core {
+
+namespace {
+
+// Rays per tile side: 16 x 16 rays share bricks and cache lines, and a 512 x 512 frame makes
+// 1024 tiles, plenty for TBB to balance cores whose tiles differ in cost.
+constexpr int kTileSize = 16;
+
+// What every pixel's ray setup shares: the matrices, in the reference's spaces.
+struct FrameSetup {
+    glm::mat4 worldFromClip;
+    glm::mat4 localFromWorld;
+    glm::vec3 voxelPerLocal;  // local to voxel coordinates: voxel = local * this + offset
+    glm::vec3 voxelAtOrigin;
+    float stepLocal;
+    int width;
+    int height;
+    const OpaqueLayer* under;
+};
+
+FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, const glm::mat4& view,
+                          const glm::mat4& projection, const RenderSettings& settings, int width,
+                          int height, const OpaqueLayer* under) {
+    const VolumeGeometry& geometry = march.geometry();
+    const glm::vec3 voxelPerLocal = geometry.dims / geometry.extent;
+    return {glm::inverse(projection * view),
+            glm::inverse(scene.worldFromLocal),
+            voxelPerLocal,
+            0.5f * geometry.dims - 0.5f,
+            settings.stepVoxels * geometry.voxelLocal,
+            width,
+            height,
+            under};
+}
+
+// As the reference's sceneDepthLimit: the ray parameter of the opaque surface under the pixel.
+float sceneDepthLimit(const FrameSetup& frame, const Ray& ray, int column, int row) {
+    const std::size_t pixel = std::size_t(row) * std::size_t(frame.width) + std::size_t(column);
+    const float depth = frame.under->depth[pixel];
+    const glm::vec2 ndc{2.0f * (float(column) + 0.5f) / float(frame.width) - 1.0f,
+                        1.0f - 2.0f * (float(row) + 0.5f) / float(frame.height)};
+    const glm::vec4 world = frame.worldFromClip * glm::vec4(ndc, 2.0f * depth - 1.0f, 1.0f);
+    const glm::vec3 surfaceLocal =
+        glm::vec3(frame.localFromWorld * glm::vec4(glm::vec3(world) / world.w, 1.0f));
+    return glm::dot(surfaceLocal - ray.origin, ray.direction);
+}
+
+// The reference's sample count and positions (sampleCount, tOf), as a ray in voxel coordinates.
+VoxelRay voxelRay(const FrameSetup& frame, const Ray& ray, glm::vec2 span, float offset) {
+    const int count = std::max(0, int(std::floor((span.y - span.x) / frame.stepLocal + 0.5f)));
+    const glm::vec3 firstLocal = ray.origin + (span.x + offset * frame.stepLocal) * ray.direction;
+    return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin,
+            ray.direction * frame.stepLocal * frame.voxelPerLocal, count};
+}
+
+glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
+                      const RenderSettings& settings, int column, int row) {
+    const Ray worldRay =
+        rayThroughPixel(frame.worldFromClip, column, row, frame.width, frame.height);
+    const glm::vec3 origin = glm::vec3(frame.localFromWorld * glm::vec4(worldRay.origin, 1.0f));
+    const glm::vec3 direction =
+        glm::normalize(glm::mat3(frame.localFromWorld) * worldRay.direction);
+    const Ray ray{origin, direction};
+    const glm::vec3 halfExtent = 0.5f * march.geometry().extent;
+    glm::vec2 span = intersectSlabs(ray, -halfExtent, halfExtent);
+    span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
+    if (frame.under) {
+        span.y = std::min(span.y, sceneDepthLimit(frame, ray, column, row));
+    }
+    glm::vec4 volume(0.0f);
+    if (span.x < span.y) {
+        const float offset = settings.jitter ? jitterFraction(column, row) : 0.5f;
+        volume = march.march(voxelRay(frame, ray, span, offset), direction);
+    }
+    const glm::vec3 behind =
+        frame.under ? glm::vec3(frame.under->colour.at(column, row)) : settings.background;
+    return {glm::vec3(volume) + (1.0f - volume.a) * behind, volume.a};
+}
+
+void renderTiles(const FastMarch& march, const FrameSetup& frame, const RenderSettings& settings,
+                 Image& image) {
+    using Tiles = tbb::blocked_range2d<int>;
+    // Each task writes only its own tile's pixels.
+    tbb::parallel_for(
+        Tiles(0, frame.height, kTileSize, 0, frame.width, kTileSize), [&](const Tiles& tile) {
+            for (int row = tile.rows().begin(); row < tile.rows().end(); ++row) {
+                for (int column = tile.cols().begin(); column < tile.cols().end(); ++column) {
+                    image.at(column, row) = renderPixel(march, frame, settings, column, row);
+                }
+            }
+        });
+}
+
+}  // namespace
+
+Image renderFast(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
+                 const RenderSettings& settings, int width, int height, int threads,
+                 const OpaqueLayer* under) {
+    // As the reference: gradients made for this call where the caller has none to lend.
+    std::optional<GradientVolume> ownGradients;
+    if (readsPrecomputedGradients(settings) && !scene.gradients) {
+        ownGradients.emplace(scene.volume);
+    }
+    VolumeScene withGradients = scene;
+    withGradients.gradients = ownGradients ? &*ownGradients : scene.gradients;
+    const FastMarch march(withGradients, settings);
+    const FrameSetup frame =
+        makeFrameSetup(scene, march, view, projection, settings, width, height, under);
+    Image image(width, height);
+    if (threads > 0) {
+        tbb::task_arena arena(threads);
+        arena.execute([&] { renderTiles(march, frame, settings, image); });
+    } else {
+        renderTiles(march, frame, settings, image);
+    }
+    return image;
+}
+
+Image renderFast(const VolumeScene& scene, const OrbitCamera& camera,
+                 const RenderSettings& settings, int width, int height, int threads) {
+    const float aspect = float(width) / float(height);
+    return renderFast(scene, camera.viewMatrix(), camera.projectionMatrix(aspect), settings, width,
+                      height, threads);
+}
+
+}  // namespace voxscope::core

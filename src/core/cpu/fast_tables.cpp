@@ -1,0 +1,25 @@
+#include "core/cpu/fast_tables.h"
+
+#include <cmath>
+
+namespace voxscope::core {
+
+StepTransferTable::StepTransferTable(const TransferFunction& function, ValueDomain domain,
+                                     float stepVoxels)
+    : m_nodes(std::size_t(kNodeCount) + 1), m_domain(domain) {
+    for (int node = 0; node < kNodeCount; ++node) {
+        glm::vec4 rgba = function.lookup(float(node) / float(kSubEntries));
+        // As the reference's correctOpacity, so whole entries match it exactly.
+        rgba.a = 1.0f - std::pow(1.0f - rgba.a, stepVoxels);
+        m_nodes[std::size_t(node)] = rgba;
+    }
+    m_nodes.back() = m_nodes[std::size_t(kNodeCount) - 1];
+}
+
+SpecularPower::SpecularPower(float shininess)
+    : m_shininess(shininess),
+      m_whole(shininess >= 0.0f && shininess <= 64.0f && std::floor(shininess) == shininess
+                  ? int(shininess)
+                  : -1) {}
+
+}  // namespace voxscope::core

@@ -1,0 +1,270 @@
+// The fast CPU ray caster against its oracle, the CPU reference: the same pixels where both do
+// the same arithmetic, >= 40 dB where the fast one's tables and voxel-space stepping round
+// differently, and the same pixels whatever the thread count.
+#include "core/cpu/fast_ray_caster.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+#include "core/cpu/cpu_ray_marcher.h"
+#include "core/io/raw_loader.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
+#include "core/volume/phantom.h"
+#include "image_compare.h"
+#include "test_files.h"
+#include "test_volumes.h"
+
+namespace voxscope::core {
+namespace {
+
+using voxscope::test::ballVolume;
+using voxscope::test::constantFunction;
+using voxscope::test::constantVolume;
+using voxscope::test::faintRamp;
+using voxscope::test::gaussianBlob;
+using voxscope::test::headOn;
+using voxscope::test::insideCamera;
+using voxscope::test::maxByteDifference;
+using voxscope::test::psnr;
+using voxscope::test::realDataFile;
+using voxscope::test::unshaded;
+
+// The picture bar the GL tests set for the GPU against the reference, and the issue's.
+constexpr double kMinPsnr = 40.0;
+
+// Both renderers on one scene, with the scene's bricks when skipping is on (as the CLI does).
+struct Pair {
+    Image fast;
+    Image reference;
+};
+
+Pair renderBoth(const Volume& volume, const TransferFunction& function, const OrbitCamera& camera,
+                const RenderSettings& settings, int size,
+                const glm::mat4& worldFromLocal = glm::mat4(1.0f)) {
+    VolumeScene scene{volume, function, defaultValueDomain(volume), worldFromLocal};
+    std::optional<BrickGrid> bricks;
+    if (settings.emptySpaceSkipping) {
+        bricks.emplace(volume);
+        scene.bricks = &*bricks;
+    }
+    return {renderFast(scene, camera, settings, size, size),
+            renderCpu(scene, camera, settings, size, size)};
+}
+
+void expectSamePixels(const Pair& pair) {
+    ASSERT_EQ(pair.fast.pixels.size(), pair.reference.pixels.size());
+    EXPECT_EQ(pair.fast.pixels, pair.reference.pixels)
+        << "max byte difference " << maxByteDifference(pair.fast, pair.reference);
+}
+
+void expectClose(const Pair& pair, const std::string& name) {
+    const double db = psnr(pair.fast, pair.reference);
+    EXPECT_GE(db, kMinPsnr) << name << ": " << db << " dB, max byte difference "
+                            << maxByteDifference(pair.fast, pair.reference);
+}
+
+TEST(FastRayCaster, TransparentVolumeLeavesTheBackgroundExactly) {
+    RenderSettings settings;
+    settings.background = {0.2f, 0.4f, 0.6f};
+    expectSamePixels(renderBoth(constantVolume({8, 8, 8}, 100),
+                                constantFunction({1.0f, 1.0f, 1.0f, 0.0f}), OrbitCamera(), settings,
+                                16));
+}
+
+TEST(FastRayCaster, ConstantVolumeHeadOnMatchesTheReferenceAtEveryStep) {
+    const Volume volume = constantVolume({16, 16, 8}, 50);
+    const TransferFunction function = constantFunction({0.8f, 0.5f, 0.25f, 0.1f});
+    for (const float step : {0.25f, 0.5f, 1.0f, 2.0f}) {
+        RenderSettings settings = unshaded();
+        settings.stepVoxels = step;
+        SCOPED_TRACE("step " + std::to_string(step));
+        expectSamePixels(renderBoth(volume, function, headOn(), settings, 9));
+    }
+}
+
+TEST(FastRayCaster, SingleNonZeroEntryMatchesFor8And16BitData) {
+    TransferFunction function = constantFunction({0.0f, 0.0f, 0.0f, 0.0f});
+    function.setEntry(255, {0.9f, 0.1f, 0.3f, 1.0f});
+    expectSamePixels(renderBoth(constantVolume({8, 8, 8}, 255), function, headOn(), unshaded(), 9));
+    Volume volume({8, 8, 8}, glm::vec3(1.0f), VoxelType::UInt16);
+    for (std::uint16_t& voxel : volume.voxels16()) {
+        voxel = 4000;
+    }
+    volume.updateValueRange();
+    expectSamePixels(renderBoth(volume, function, headOn(), unshaded(), 9));
+}
+
+TEST(FastRayCaster, MipOfABrightBallMatchesTheReference) {
+    RenderSettings settings;
+    settings.mode = RenderMode::MaximumIntensityProjection;
+    for (const bool skipping : {true, false}) {
+        settings.emptySpaceSkipping = skipping;
+        expectSamePixels(
+            renderBoth(ballVolume(200, 10), TransferFunction(), headOn(), settings, 15));
+    }
+}
+
+TEST(FastRayCaster, AnisotropicSpacingAndAnInsideCameraMatchTheReference) {
+    const TransferFunction opaque = constantFunction({1.0f, 1.0f, 1.0f, 1.0f});
+    expectSamePixels(renderBoth(constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f}), opaque,
+                                headOn(), unshaded(), 90));
+    const TransferFunction faint = constantFunction({0.8f, 0.5f, 0.25f, 0.1f});
+    expectSamePixels(
+        renderBoth(constantVolume({16, 16, 16}, 50), faint, insideCamera(), unshaded(), 9));
+}
+
+// Every mode of the reference on phantoms with structure, where sample positions and tables
+// round differently: close, not equal.
+TEST(FastRayCaster, EveryModeIsWithin40DbOfTheReferenceOnPhantoms) {
+    const Volume shepp = makeSheppLogan(48, SheppLoganContrast::Modified);
+    const Volume lobb = makeMarschnerLobb(40);
+    const TransferFunction ramp;
+    OrbitCamera camera;
+    camera.azimuthDeg = 37.0f;
+    camera.elevationDeg = 24.0f;
+    struct Case {
+        std::string name;
+        RenderSettings settings;
+    };
+    std::vector<Case> cases;
+    RenderSettings s;
+    cases.push_back({"shaded, precomputed gradients", s});
+    s.gradients = Gradients::OnTheFly;
+    cases.push_back({"shaded, gradients on the fly", s});
+    s.gradientStepVoxels = 1.5f;
+    cases.push_back({"shaded, on the fly, h 1.5", s});
+    s = unshaded();
+    cases.push_back({"unshaded", s});
+    s.compositing = Compositing::BackToFront;
+    cases.push_back({"unshaded back to front", s});
+    s.shading = true;
+    cases.push_back({"shaded back to front", s});
+    s = RenderSettings();
+    s.jitter = true;
+    cases.push_back({"jitter", s});
+    s.emptySpaceSkipping = false;
+    cases.push_back({"jitter, no skipping", s});
+    s = RenderSettings();
+    s.mode = RenderMode::MaximumIntensityProjection;
+    cases.push_back({"mip", s});
+    s.jitter = true;
+    cases.push_back({"mip, jitter", s});
+    s = RenderSettings();
+    s.phong.shininess = 7.5f;  // not a whole number: std::pow
+    s.stepVoxels = 0.8f;
+    s.background = {0.1f, 0.2f, 0.3f};
+    cases.push_back({"shininess 7.5, step 0.8, background", s});
+    for (const Case& c : cases) {
+        expectClose(renderBoth(shepp, ramp, camera, c.settings, 48), "shepp-logan " + c.name);
+        expectClose(renderBoth(lobb, ramp, camera, c.settings, 48), "marschner-lobb " + c.name);
+    }
+}
+
+TEST(FastRayCaster, SixteenBitAndAFaintFunctionAreWithin40Db) {
+    const Volume shepp16 = makeSheppLogan(40, SheppLoganContrast::Original);
+    expectClose(renderBoth(shepp16, TransferFunction(), OrbitCamera(), RenderSettings(), 40),
+                "16-bit shepp-logan");
+    expectClose(renderBoth(gaussianBlob(), faintRamp(), OrbitCamera(), unshaded(), 40),
+                "faint ramp");
+}
+
+TEST(FastRayCaster, ANodeTransformIsFollowed) {
+    const Volume volume = makeSheppLogan(32, SheppLoganContrast::Modified);
+    const glm::mat4 worldFromLocal{{0.0f, 0.8f, 0.0f, 0.0f},
+                                   {-0.8f, 0.0f, 0.0f, 0.0f},
+                                   {0.0f, 0.0f, 0.8f, 0.0f},
+                                   {0.1f, 0.0f, -0.2f, 1.0f}};
+    expectClose(
+        renderBoth(volume, TransferFunction(), OrbitCamera(), RenderSettings(), 40, worldFromLocal),
+        "rotated, scaled, moved");
+}
+
+TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {
+    const Volume volume = makeSheppLogan(32, SheppLoganContrast::Modified);
+    const TransferFunction ramp;
+    const BrickGrid bricks(volume);
+    VolumeScene scene{volume, ramp, defaultValueDomain(volume)};
+    scene.bricks = &bricks;
+    for (const RenderMode mode :
+         {RenderMode::DirectVolumeRendering, RenderMode::MaximumIntensityProjection}) {
+        RenderSettings settings;
+        settings.mode = mode;
+        settings.jitter = true;
+        const Image one = renderFast(scene, OrbitCamera(), settings, 67, 41, 1);
+        const Image two = renderFast(scene, OrbitCamera(), settings, 67, 41, 2);
+        const Image five = renderFast(scene, OrbitCamera(), settings, 67, 41, 5);
+        const Image all = renderFast(scene, OrbitCamera(), settings, 67, 41);
+        EXPECT_EQ(one.pixels, two.pixels);
+        EXPECT_EQ(one.pixels, five.pixels);
+        EXPECT_EQ(one.pixels, all.pixels);
+    }
+}
+
+// An opaque scene: a wall of one colour at a world depth, in front of the volume's far half.
+TEST(FastRayCaster, AnOpaqueLayerCutsTheRaysAsInTheReference) {
+    const Volume volume = makeSheppLogan(32, SheppLoganContrast::Modified);
+    const TransferFunction ramp;
+    const OrbitCamera camera;
+    const int size = 33;
+    const glm::mat4 view = camera.viewMatrix();
+    const glm::mat4 projection = camera.projectionMatrix(1.0f);
+    const Image colour(size, size, glm::vec4(0.1f, 0.6f, 0.3f, 1.0f));
+    std::vector<float> depth(std::size_t(size) * std::size_t(size), 1.0f);
+    const glm::vec4 clip = projection * view * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    for (std::size_t i = 0; i < depth.size(); i += 2) {
+        depth[i] = clip.z / clip.w * 0.5f + 0.5f;  // every other pixel: a wall through the centre
+    }
+    const OpaqueLayer under{colour, depth};
+    const VolumeScene scene{volume, ramp, defaultValueDomain(volume)};
+    for (const bool shading : {true, false}) {
+        RenderSettings settings;
+        settings.shading = shading;
+        const Pair pair{renderFast(scene, view, projection, settings, size, size, 0, &under),
+                        renderCpu(scene, view, projection, settings, size, size, 0, &under)};
+        expectClose(pair, shading ? "over a scene, shaded" : "over a scene");
+    }
+}
+
+// The real volumes of ../shared/data at a small size (CI has 2 cores), in MIP, DVR and shaded
+// DVR, from an oblique camera.
+class FastRayCasterOnRealData : public testing::TestWithParam<const char*> {};
+
+TEST_P(FastRayCasterOnRealData, IsWithin40DbOfTheReference) {
+    const auto path = realDataFile(GetParam());
+    VOXSCOPE_REQUIRE_DATA(path);
+    const Volume volume = loadRaw(path);
+    const GradientVolume gradients(volume);
+    const BrickGrid bricks(volume);
+    const TransferFunction ramp;
+    VolumeScene scene{volume, ramp, defaultValueDomain(volume)};
+    scene.bricks = &bricks;
+    scene.gradients = &gradients;
+    OrbitCamera camera;
+    camera.azimuthDeg = 40.0f;
+    RenderSettings mip;
+    mip.mode = RenderMode::MaximumIntensityProjection;
+    const RenderSettings flat = unshaded();
+    const RenderSettings shaded;
+    for (const auto& [name, settings] :
+         {std::pair{"mip", mip}, std::pair{"dvr", flat}, std::pair{"shaded dvr", shaded}}) {
+        const Pair pair{renderFast(scene, camera, settings, 64, 64),
+                        renderCpu(scene, camera, settings, 64, 64)};
+        expectClose(pair, std::string(GetParam()) + " " + name);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryVolume, FastRayCasterOnRealData,
+                         testing::Values("lobster.raw", "neghip.raw", "head.raw", "tooth.raw",
+                                         "walnut16.raw", "engine.raw", "stent16.raw", "foot.raw",
+                                         "bonsai.raw", "aneurism.raw", "cthead16.raw",
+                                         "pancreas16.raw"),
+                         [](const testing::TestParamInfo<const char*>& param) {
+                             std::string name = param.param;
+                             return name.substr(0, name.find('.'));
+                         });
+
+}  // namespace
+}  // namespace voxscope::core
