@@ -103,7 +103,8 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
       m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
-        m_occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
+        m_emptyDistance = scene.bricks->emptyDistance(
+            scene.bricks->occupancy(scene.transferFunction, scene.domain));
     }
 }
 
@@ -137,7 +138,8 @@ glm::vec4 FastMarch::marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direct
 }
 
 // The reference's marchDvr, with the brick test made once per brick: on entering a brick the
-// ray either leaps past it (empty) or learns how many samples it may take before testing again.
+// ray either leaps past it and every empty brick around it (BrickGrid::emptyDistance), or
+// learns how many samples it may take before testing again.
 template <class T, class Gradient>
 glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
                               const Gradient& gradient) const {
@@ -157,20 +159,32 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
     };
     glm::vec4 accumulated(0.0f);
     if (m_settings.compositing == Compositing::FrontToBack) {
-        int brickEnd = m_bricks ? 0 : ray.count;  // samples before it need no brick test
-        for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
-            const glm::vec3 voxel = ray.start + float(k) * ray.step;
-            if (k >= brickEnd) {
-                const glm::ivec3 brick = m_bricks->brickAt(voxel);
-                const int next = m_bricks->nextSampleAfter(ray, brick, k);
-                if (m_occupied[m_bricks->index(brick)] == 0) {
-                    k = next;
-                    continue;
-                }
-                brickEnd = next;
+        if (!m_bricks) {
+            for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha; ++k) {
+                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
             }
-            compositeFrontToBack(accumulated, sampleColour(voxel));
-            ++k;
+            return accumulated;
+        }
+        BrickCursor cursor(*m_bricks, ray, 0);
+        for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
+            const int end = cursor.end(ray.count);
+            if (end <= k) {
+                cursor.advance();
+                continue;
+            }
+            const glm::ivec3 brick = cursor.brick();
+            const int empty = m_emptyDistance[m_bricks->index(brick)];
+            if (empty > 1) {
+                // Past the whole cube of empty bricks around this one, then walk on from there.
+                k = m_bricks->nextSampleAfter(ray, brick, k, empty - 1);
+                cursor = BrickCursor(*m_bricks, ray, k);
+                continue;
+            }
+            for (; empty == 0 && k < end && accumulated.a < kTerminationAlpha; ++k) {
+                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
+            }
+            k = std::max(k, end);
+            cursor.advance();
         }
     } else {
         int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
@@ -178,12 +192,12 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
             const glm::vec3 voxel = ray.start + float(k) * ray.step;
             if (k <= brickBegin) {
                 const glm::ivec3 brick = m_bricks->brickAt(voxel);
-                const int previous = m_bricks->previousSampleBefore(ray, brick, k);
-                if (m_occupied[m_bricks->index(brick)] == 0) {
-                    k = previous;
+                const int empty = m_emptyDistance[m_bricks->index(brick)];
+                if (empty > 0) {
+                    k = m_bricks->previousSampleBefore(ray, brick, k, empty - 1);
                     continue;
                 }
-                brickBegin = previous;
+                brickBegin = m_bricks->previousSampleBefore(ray, brick, k);
             }
             compositeBackToFront(accumulated, sampleColour(voxel));
             --k;
@@ -192,14 +206,32 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
     return accumulated;
 }
 
-// A lower bound of the ray's maximum without sampling: every brick that holds one of its
-// samples holds no value below its smallest (BrickGrid's ranges cover what a sample reads).
-float FastMarch::mipLowerBound(const VoxelRay& ray) const {
+// A lower bound of the ray's maximum: every brick that holds one of its samples holds no value
+// below its smallest (BrickGrid's ranges cover what a sample reads), and the samples of the
+// brick with the largest value on the ray, taken first, are a likely maximum.
+template <class T>
+float FastMarch::mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const {
     float bound = -1.0f;
-    for (int k = 0; k < ray.count;) {
-        const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
-        bound = std::max(bound, float(m_bricks->grid().range(brick).min));
-        k = m_bricks->nextSampleAfter(ray, brick, k);
+    int bestBegin = 0;
+    int bestEnd = 0;
+    float bestMax = -1.0f;
+    BrickCursor cursor(*m_bricks, ray, 0);
+    for (int k = 0; k < ray.count; cursor.advance()) {
+        const int end = cursor.end(ray.count);
+        if (end <= k) {
+            continue;
+        }
+        const ValueRange range = m_bricks->grid().range(cursor.brick());
+        bound = std::max(bound, float(range.min));
+        if (float(range.max) > bestMax) {
+            bestMax = float(range.max);
+            bestBegin = k;
+            bestEnd = end;
+        }
+        k = end;
+    }
+    for (int k = bestBegin; k < bestEnd && bound < bestMax; ++k) {
+        bound = std::max(bound, sampler.sample(ray.start + float(k) * ray.step));
     }
     return bound;
 }
@@ -207,34 +239,38 @@ float FastMarch::mipLowerBound(const VoxelRay& ray) const {
 // The reference's marchMip, with its leaps made wider: a brick whose largest value beats
 // neither the maximum so far nor the ray's lower bound is leapt over, and so is the rest of a
 // brick once the maximum reaches the brick's largest value. The skipped samples are no larger
-// than the bound, and the bound no larger than some sample, so max(maximum, bound) is exactly
-// the largest sample, as the reference finds it.
+// than the bound, and the bound is a brick minimum or a sample, no larger than the largest
+// sample, so max(maximum, bound) is exactly the largest sample, as the reference finds it.
 template <class T>
 glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
     if (ray.count == 0) {
         return glm::vec4(0.0f);
     }
     const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
-    const float bound = m_bricks ? mipLowerBound(ray) : -1.0f;
+    const auto sample = [&](int k) { return sampler.sample(ray.start + float(k) * ray.step); };
     float maximum = -1.0f;
-    float brickMax = std::numeric_limits<float>::infinity();
-    int brickEnd = m_bricks ? 0 : ray.count;
-    for (int k = 0; k < ray.count;) {
-        const glm::vec3 voxel = ray.start + float(k) * ray.step;
-        if (k >= brickEnd || maximum >= brickMax) {
-            const glm::ivec3 brick = m_bricks->brickAt(voxel);
-            const int next = m_bricks->nextSampleAfter(ray, brick, k);
-            brickMax = float(m_bricks->grid().range(brick).max);
-            if (brickMax <= std::max(maximum, bound)) {
-                k = next;
+    if (!m_bricks) {
+        for (int k = 0; k < ray.count; ++k) {
+            maximum = std::max(maximum, sample(k));
+        }
+    } else {
+        const float bound = mipLowerBound(ray, sampler);
+        BrickCursor cursor(*m_bricks, ray, 0);
+        for (int k = 0; k < ray.count; cursor.advance()) {
+            const int end = cursor.end(ray.count);
+            if (end <= k) {
                 continue;
             }
-            brickEnd = next;
+            const float brickMax = float(m_bricks->grid().range(cursor.brick()).max);
+            if (brickMax > std::max(maximum, bound)) {
+                for (int j = k; j < end && maximum < brickMax; ++j) {
+                    maximum = std::max(maximum, sample(j));
+                }
+            }
+            k = end;
         }
-        maximum = std::max(maximum, sampler.sample(voxel));
-        ++k;
+        maximum = std::max(maximum, bound);
     }
-    maximum = std::max(maximum, bound);
     const glm::vec4 rgba = m_function.classify(maximum, m_domain);
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }

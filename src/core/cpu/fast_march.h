@@ -8,6 +8,7 @@
 
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast_bricks.h"
+#include "core/cpu/fast_sampler.h"
 #include "core/cpu/fast_tables.h"
 #include "core/volume/volume_geometry.h"
 
@@ -29,7 +30,8 @@ public:
 private:
     template <class T>
     glm::vec4 marchMip(const VoxelRay& ray) const;
-    float mipLowerBound(const VoxelRay& ray) const;
+    template <class T>
+    float mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T, class Gradient>
     glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
     template <class T>
@@ -44,9 +46,9 @@ private:
     VolumeGeometry m_geometry;
     StepTransferTable m_table;
     SpecularPower m_specular;
-    const GradientVolume* m_gradients;  // null: central differences on the fly
-    std::optional<BrickWalk> m_bricks;  // empty: no leaps
-    std::vector<std::uint8_t> m_occupied;
+    const GradientVolume* m_gradients;          // null: central differences on the fly
+    std::optional<BrickWalk> m_bricks;          // empty: no leaps
+    std::vector<std::uint8_t> m_emptyDistance;  // per brick, 0 where occupied
 };
 
 }  // namespace voxscope::core

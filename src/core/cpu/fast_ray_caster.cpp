@@ -65,8 +65,8 @@ float sceneDepthLimit(const FrameSetup& frame, const Ray& ray, int column, int r
 VoxelRay voxelRay(const FrameSetup& frame, const Ray& ray, glm::vec2 span, float offset) {
     const int count = std::max(0, int(std::floor((span.y - span.x) / frame.stepLocal + 0.5f)));
     const glm::vec3 firstLocal = ray.origin + (span.x + offset * frame.stepLocal) * ray.direction;
-    return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin,
-            ray.direction * frame.stepLocal * frame.voxelPerLocal, count};
+    const glm::vec3 step = ray.direction * frame.stepLocal * frame.voxelPerLocal;
+    return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin, step, 1.0f / step, count};
 }
 
 glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,

@@ -25,9 +25,10 @@ public:
     /// and the gradient reads. Returns the interpolated value of fetch's type.
     template <class Value, class Fetch>
     Value interpolate(glm::vec3 voxel, Fetch fetch) const {
-        const glm::vec3 base = glm::floor(voxel);
-        const glm::vec3 f = voxel - base;
-        const glm::ivec3 i(base);
+        // Truncation is floor for voxel > -1, and cheaper than floor without SSE4.1; reads
+        // further out are clamped to the border anyway.
+        const glm::ivec3 i = glm::ivec3(voxel + 1.0f) - 1;
+        const glm::vec3 f = voxel - glm::vec3(i);
         std::ptrdiff_t dx = 1;
         std::ptrdiff_t dy = m_strideY;
         std::ptrdiff_t dz = m_strideZ;

@@ -6,7 +6,9 @@ namespace voxscope::core {
 
 StepTransferTable::StepTransferTable(const TransferFunction& function, ValueDomain domain,
                                      float stepVoxels)
-    : m_nodes(std::size_t(kNodeCount) + 1), m_domain(domain) {
+    : m_nodes(std::size_t(kNodeCount) + 1),
+      m_domain(domain),
+      m_nodesPerValue(float(kLastNode) / (domain.high - domain.low)) {
     for (int node = 0; node < kNodeCount; ++node) {
         glm::vec4 rgba = function.lookup(float(node) / float(kSubEntries));
         // As the reference's correctOpacity, so whole entries match it exactly.

@@ -24,7 +24,7 @@ public:
 
     /// The step-corrected RGBA (not premultiplied) of a raw value.
     glm::vec4 classify(float value) const {
-        const float position = m_domain.entryPosition(value) * float(kSubEntries);
+        const float position = (value - m_domain.low) * m_nodesPerValue;
         const float clamped = std::clamp(position, 0.0f, kLastNode);
         const int node = int(clamped);  // the padding node makes node + 1 safe at the end
         const float f = clamped - float(node);
@@ -38,6 +38,7 @@ private:
     static constexpr float kLastNode = float(kNodeCount - 1);
     std::vector<glm::vec4> m_nodes;  // kNodeCount nodes and a copy of the last
     ValueDomain m_domain;
+    float m_nodesPerValue;  // one division per frame instead of one per sample
 };
 
 /// x^shininess for x in [0, 1]: repeated squaring where the exponent is a small whole number
