@@ -72,9 +72,9 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         scene.gradients = gradients ? &*gradients : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
             if (job.renderer == Renderer::Cpu) {
-                core::renderFast(scene, camera, job.settings, job.width, job.height);
+                core::renderFast(scene, camera, job.settings, job.width, job.height, job.threads);
             } else {
-                core::renderCpu(scene, camera, job.settings, job.width, job.height);
+                core::renderCpu(scene, camera, job.settings, job.width, job.height, job.threads);
             }
         };
     } else {
@@ -115,6 +115,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"step", job.settings.stepVoxels},
         {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},
         {"frames", frames},
+        {"threads", job.renderer == Renderer::Gpu ? 0 : job.threads},
         {"first_frame_ms", firstFrameMs},
         {"ms_per_frame", summary(times)},
         {"load_ms", loadMs},

@@ -23,9 +23,10 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
         const std::optional<core::BrickGrid> bricks =
             job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
-        return job.renderer == Renderer::Cpu
-                   ? core::renderFast(scene, job.camera, job.settings, job.width, job.height)
-                   : core::renderCpu(scene, job.camera, job.settings, job.width, job.height);
+        return job.renderer == Renderer::Cpu ? core::renderFast(scene, job.camera, job.settings,
+                                                                job.width, job.height, job.threads)
+                                             : core::renderCpu(scene, job.camera, job.settings,
+                                                               job.width, job.height, job.threads);
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
     gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));

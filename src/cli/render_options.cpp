@@ -93,6 +93,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--renderer", options.renderer,
                        "gpu, cpu (the fast CPU ray caster) or reference (the CPU reference)");
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
+    command.add_option("--threads", options.threads,
+                       "CPU renderers: threads to use, 0 for all cores (the picture is the same)");
     command.add_option("--skipping", options.skipping,
                        "on or off: empty-space skipping (the picture is the same)");
     command.add_option("--gradients", options.gradients,
@@ -127,6 +129,8 @@ RenderJob makeRenderJob(const RenderOptions& options) {
             : core::Compositing::BackToFront;
     s.shading = choice("shading", options.shading, {"on", "off"}) == 0;
     s.jitter = choice("jitter", options.jitter, {"on", "off"}) == 0;
+    requireRange("threads", float(options.threads), 0.0f, 1024.0f);
+    job.threads = options.threads;
     requireRange("step", options.step, 0.01f, 16.0f);
     requireRange("gradient-step", options.gradientStep, 0.01f, 16.0f);
     s.stepVoxels = options.step;

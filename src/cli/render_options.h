@@ -27,6 +27,7 @@ struct RenderOptions {
     std::string background = "0,0,0";
     std::string renderer = "gpu";
     std::string jitter = "off";
+    int threads = 0;
     std::string skipping = "on";
     std::string pipeline = "fragment";
     std::string gradients = "precomputed";
@@ -45,6 +46,7 @@ struct RenderJob {
     int width = 512;
     int height = 512;
     Renderer renderer = Renderer::Gpu;
+    int threads = 0;  // CPU renderers: 0 for every core
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);
