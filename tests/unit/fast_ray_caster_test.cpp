@@ -107,6 +107,24 @@ TEST(FastRayCaster, MipOfABrightBallMatchesTheReference) {
     }
 }
 
+// MIP leaps over bricks no brighter than the values the function makes transparent.
+TEST(FastRayCaster, MipUnderAFunctionTransparentBelowAValueMatchesTheReference) {
+    TransferFunction function;
+    for (int entry = 0; entry < 100; ++entry) {
+        function.setEntry(entry, {0.3f, 0.6f, 0.9f, 0.0f});
+    }
+    RenderSettings settings;
+    settings.mode = RenderMode::MaximumIntensityProjection;
+    expectSamePixels(renderBoth(ballVolume(200, 10), function, headOn(), settings, 15));
+    expectSamePixels(renderBoth(ballVolume(99, 10), function, headOn(), settings, 15));
+    expectClose(renderBoth(makeSheppLogan(40, SheppLoganContrast::Modified), function,
+                           OrbitCamera(), settings, 40),
+                "shepp-logan, transparent below entry 100");
+    Volume volume16 = makeSheppLogan(40, SheppLoganContrast::Original);
+    expectClose(renderBoth(volume16, function, OrbitCamera(), settings, 40),
+                "16-bit shepp-logan, transparent below entry 100");
+}
+
 TEST(FastRayCaster, AnisotropicSpacingAndAnInsideCameraMatchTheReference) {
     const TransferFunction opaque = constantFunction({1.0f, 1.0f, 1.0f, 1.0f});
     expectSamePixels(renderBoth(constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f}), opaque,

@@ -90,6 +90,28 @@ void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
         accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
 }
 
+// The largest raw value v, if any, that a MIP may treat as "nothing": every value up to it
+// classifies to opacity 0, so a ray whose maximum is at most v shows (0, 0, 0, 0), as the
+// reference's premultiplied classify(maximum) does. Found with the reference's own
+// entryPosition, which rounds monotonically, so no sample at most v lands past the last
+// transparent entry.
+float transparentUpTo(const TransferFunction& function, ValueDomain domain) {
+    int last = -1;
+    while (last + 1 < kTransferEntryCount && function.entry(last + 1).a == 0.0f) {
+        ++last;
+    }
+    if (last < 0) {
+        return -1.0f;
+    }
+    const float guess = std::floor(domain.low + float(last) * (domain.high - domain.low) /
+                                                    float(kTransferEntryCount - 1));
+    float value = guess + 2.0f;
+    while (value >= guess - 2.0f && domain.entryPosition(value) > float(last)) {
+        value -= 1.0f;
+    }
+    return domain.entryPosition(value) <= float(last) ? value : -1.0f;
+}
+
 }  // namespace
 
 FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
@@ -100,7 +122,8 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
       m_geometry(scene.volume),
       m_table(scene.transferFunction, scene.domain, settings.stepVoxels),
       m_specular(settings.phong.shininess),
-      m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr) {
+      m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr),
+      m_mipTransparentUpTo(transparentUpTo(scene.transferFunction, scene.domain)) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
         m_emptyDistance = scene.bricks->emptyDistance(
@@ -230,7 +253,7 @@ float FastMarch::mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& s
         }
         k = end;
     }
-    for (int k = bestBegin; k < bestEnd && bound < bestMax; ++k) {
+    for (int k = bestBegin; k < bestEnd && std::max(bound, m_mipTransparentUpTo) < bestMax; ++k) {
         bound = std::max(bound, sampler.sample(ray.start + float(k) * ray.step));
     }
     return bound;
@@ -255,6 +278,8 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
         }
     } else {
         const float bound = mipLowerBound(ray, sampler);
+        // Bricks no brighter than the transparent values cannot change the picture either.
+        const float leapUpTo = std::max(bound, m_mipTransparentUpTo);
         BrickCursor cursor(*m_bricks, ray, 0);
         for (int k = 0; k < ray.count; cursor.advance()) {
             const int end = cursor.end(ray.count);
@@ -262,7 +287,7 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
                 continue;
             }
             const float brickMax = float(m_bricks->grid().range(cursor.brick()).max);
-            if (brickMax > std::max(maximum, bound)) {
+            if (brickMax > std::max(maximum, leapUpTo)) {
                 for (int j = k; j < end && maximum < brickMax; ++j) {
                     maximum = std::max(maximum, sample(j));
                 }
@@ -270,6 +295,9 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
             k = end;
         }
         maximum = std::max(maximum, bound);
+        if (maximum <= m_mipTransparentUpTo) {
+            return glm::vec4(0.0f);  // what classify gives every value up to there
+        }
     }
     const glm::vec4 rgba = m_function.classify(maximum, m_domain);
     return {glm::vec3(rgba) * rgba.a, rgba.a};

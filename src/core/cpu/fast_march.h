@@ -49,6 +49,7 @@ private:
     const GradientVolume* m_gradients;          // null: central differences on the fly
     std::optional<BrickWalk> m_bricks;          // empty: no leaps
     std::vector<std::uint8_t> m_emptyDistance;  // per brick, 0 where occupied
+    float m_mipTransparentUpTo;                 // -1: no value classifies to opacity 0
 };
 
 }  // namespace voxscope::core
