@@ -27,10 +27,17 @@ struct RenderOptions {
     std::string background = "0,0,0";
     std::string renderer = "gpu";
     std::string jitter = "off";
+    int threads = 0;
     std::string skipping = "on";
     std::string pipeline = "fragment";
     std::string gradients = "precomputed";
 };
+
+/// OpenGL, the fast CPU ray caster, or the CPU reference (the oracle); in --renderer's order.
+enum class Renderer { Gpu, Cpu, Reference };
+
+/// The --renderer name of a renderer, as bench reports it.
+const char* rendererName(Renderer renderer);
 
 /// What the options mean, after checking.
 struct RenderJob {
@@ -38,7 +45,8 @@ struct RenderJob {
     core::OrbitCamera camera;
     int width = 512;
     int height = 512;
-    bool cpuRenderer = false;
+    Renderer renderer = Renderer::Gpu;
+    int threads = 0;  // CPU renderers: 0 for every core
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);

@@ -1,0 +1,306 @@
+#include "core/cpu/fast_march.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "core/cpu/fast_sampler.h"
+#include "core/volume/brick_grid.h"
+#include "core/volume/gradient_volume.h"
+#include "ray_march_constants.glsl"
+
+namespace voxscope::core {
+
+namespace {
+
+// The precomputed gradient texels, filtered and decoded as the reference's gradientAt does.
+class PrecomputedGradient {
+public:
+    PrecomputedGradient(const GradientVolume& gradients, ValueDomain domain)
+        : m_sampler(gradients.texels().data(), gradients.dims()),
+          m_texels(gradients.texels().data()),
+          m_scale(gradients.valueRange() / (domain.high - domain.low)) {}
+
+    glm::vec3 operator()(glm::vec3 voxel) const {
+        const glm::vec4 texel =
+            m_sampler.interpolate<glm::vec4>(
+                voxel, [this](std::ptrdiff_t index) { return glm::vec4(m_texels[index]); }) *
+            (1.0f / 255.0f);
+        return decodeGradient(texel) * m_scale;
+    }
+
+private:
+    TrilinearSampler<glm::u8vec4> m_sampler;
+    const glm::u8vec4* m_texels;
+    float m_scale;  // fractions of the volume's value range to fractions of the domain
+};
+
+// Central differences of h voxels per axis on the fly, as the reference's gradientAt.
+template <class T>
+class OnTheFlyGradient {
+public:
+    OnTheFlyGradient(const TrilinearSampler<T>& sampler, const RenderSettings& settings,
+                     const VolumeGeometry& geometry, ValueDomain domain)
+        : m_sampler(sampler), m_h(settings.gradientStepVoxels) {
+        for (int axis = 0; axis < 3; ++axis) {
+            m_scale[axis] = 1.0f / (2.0f * m_h * geometry.spacingInMinSpacings[axis] *
+                                    (domain.high - domain.low));
+        }
+    }
+
+    glm::vec3 operator()(glm::vec3 voxel) const {
+        glm::vec3 gradient;
+        for (int axis = 0; axis < 3; ++axis) {
+            glm::vec3 offset(0.0f);
+            offset[axis] = m_h;
+            gradient[axis] = (m_sampler.sample(voxel + offset) - m_sampler.sample(voxel - offset)) *
+                             m_scale[axis];
+        }
+        return gradient;
+    }
+
+private:
+    const TrilinearSampler<T>& m_sampler;
+    float m_h;
+    glm::vec3 m_scale;
+};
+
+// The reference's shade: two-sided Phong with a headlight along -direction.
+glm::vec3 shade(const PhongMaterial& phong, const SpecularPower& power, glm::vec3 colour,
+                glm::vec3 gradient, glm::vec3 toLight) {
+    const float length = glm::length(gradient);
+    if (length < kMinGradientLength) {
+        return colour;  // no surface direction here: unshaded
+    }
+    const float cosine = std::abs(glm::dot(gradient, toLight)) / length;
+    const float highlight = power(std::max(2.0f * cosine * cosine - 1.0f, 0.0f));
+    const glm::vec3 lit =
+        colour * (phong.ambient + phong.diffuse * cosine) + glm::vec3(phong.specular * highlight);
+    return glm::min(lit, glm::vec3(1.0f));
+}
+
+void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
+    const float weight = (1.0f - accumulated.a) * sample.a;
+    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
+}
+
+void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
+    accumulated =
+        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+}
+
+// The largest raw value v, if any, that a MIP may treat as "nothing": every value up to it
+// classifies to opacity 0, so a ray whose maximum is at most v shows (0, 0, 0, 0), as the
+// reference's premultiplied classify(maximum) does. Found with the reference's own
+// entryPosition, which rounds monotonically, so no sample at most v lands past the last
+// transparent entry.
+float transparentUpTo(const TransferFunction& function, ValueDomain domain) {
+    int last = -1;
+    while (last + 1 < kTransferEntryCount && function.entry(last + 1).a == 0.0f) {
+        ++last;
+    }
+    if (last < 0) {
+        return -1.0f;
+    }
+    const float guess = std::floor(domain.low + float(last) * (domain.high - domain.low) /
+                                                    float(kTransferEntryCount - 1));
+    float value = guess + 2.0f;
+    while (value >= guess - 2.0f && domain.entryPosition(value) > float(last)) {
+        value -= 1.0f;
+    }
+    return domain.entryPosition(value) <= float(last) ? value : -1.0f;
+}
+
+}  // namespace
+
+FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
+    : m_volume(scene.volume),
+      m_function(scene.transferFunction),
+      m_domain(scene.domain),
+      m_settings(settings),
+      m_geometry(scene.volume),
+      m_table(scene.transferFunction, scene.domain, settings.stepVoxels),
+      m_specular(settings.phong.shininess),
+      m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr),
+      m_mipTransparentUpTo(transparentUpTo(scene.transferFunction, scene.domain)) {
+    if (scene.bricks) {
+        m_bricks.emplace(*scene.bricks);
+        m_emptyDistance = scene.bricks->emptyDistance(
+            scene.bricks->occupancy(scene.transferFunction, scene.domain));
+    }
+}
+
+template <class T>
+const T* FastMarch::voxels() const {
+    if constexpr (sizeof(T) == 1) {
+        return m_volume.voxels8().data();
+    } else {
+        return m_volume.voxels16().data();
+    }
+}
+
+glm::vec4 FastMarch::march(const VoxelRay& ray, glm::vec3 direction) const {
+    const bool mip = m_settings.mode == RenderMode::MaximumIntensityProjection;
+    if (m_volume.type() == VoxelType::UInt8) {
+        return mip ? marchMip<std::uint8_t>(ray)
+                   : marchDvrWithGradients<std::uint8_t>(ray, direction);
+    }
+    return mip ? marchMip<std::uint16_t>(ray)
+               : marchDvrWithGradients<std::uint16_t>(ray, direction);
+}
+
+template <class T>
+glm::vec4 FastMarch::marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direction) const {
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    if (m_gradients) {
+        return marchDvr<T>(ray, direction, PrecomputedGradient(*m_gradients, m_domain));
+    }
+    return marchDvr<T>(ray, direction,
+                       OnTheFlyGradient<T>(sampler, m_settings, m_geometry, m_domain));
+}
+
+// The reference's marchDvr, with the brick test made once per brick: on entering a brick the
+// ray either leaps past it and every empty brick around it (BrickGrid::emptyDistance), or
+// learns how many samples it may take before testing again.
+template <class T, class Gradient>
+glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
+                              const Gradient& gradient) const {
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    const glm::vec3 toLight = -direction;
+    const auto sampleColour = [&](glm::vec3 voxel) {
+        glm::vec4 rgba = m_table.classify(sampler.sample(voxel));
+        if (rgba.a <= 0.0f) {
+            return glm::vec4(0.0f);
+        }
+        if (m_settings.shading) {
+            const glm::vec3 lit =
+                shade(m_settings.phong, m_specular, glm::vec3(rgba), gradient(voxel), toLight);
+            rgba = glm::vec4(lit, rgba.a);
+        }
+        return rgba;
+    };
+    glm::vec4 accumulated(0.0f);
+    if (m_settings.compositing == Compositing::FrontToBack) {
+        if (!m_bricks) {
+            for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha; ++k) {
+                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
+            }
+            return accumulated;
+        }
+        BrickCursor cursor(*m_bricks, ray, 0);
+        for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
+            const int end = cursor.end(ray.count);
+            if (end <= k) {
+                cursor.advance();
+                continue;
+            }
+            const glm::ivec3 brick = cursor.brick();
+            const int empty = m_emptyDistance[m_bricks->index(brick)];
+            if (empty > 1) {
+                // Past the whole cube of empty bricks around this one, then walk on from there.
+                k = m_bricks->nextSampleAfter(ray, brick, k, empty - 1);
+                cursor = BrickCursor(*m_bricks, ray, k);
+                continue;
+            }
+            for (; empty == 0 && k < end && accumulated.a < kTerminationAlpha; ++k) {
+                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
+            }
+            k = std::max(k, end);
+            cursor.advance();
+        }
+    } else {
+        int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
+        for (int k = ray.count - 1; k >= 0;) {
+            const glm::vec3 voxel = ray.start + float(k) * ray.step;
+            if (k <= brickBegin) {
+                const glm::ivec3 brick = m_bricks->brickAt(voxel);
+                const int empty = m_emptyDistance[m_bricks->index(brick)];
+                if (empty > 0) {
+                    k = m_bricks->previousSampleBefore(ray, brick, k, empty - 1);
+                    continue;
+                }
+                brickBegin = m_bricks->previousSampleBefore(ray, brick, k);
+            }
+            compositeBackToFront(accumulated, sampleColour(voxel));
+            --k;
+        }
+    }
+    return accumulated;
+}
+
+// A lower bound of the ray's maximum: every brick that holds one of its samples holds no value
+// below its smallest (BrickGrid's ranges cover what a sample reads), and the samples of the
+// brick with the largest value on the ray, taken first, are a likely maximum.
+template <class T>
+float FastMarch::mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const {
+    float bound = -1.0f;
+    int bestBegin = 0;
+    int bestEnd = 0;
+    float bestMax = -1.0f;
+    BrickCursor cursor(*m_bricks, ray, 0);
+    for (int k = 0; k < ray.count; cursor.advance()) {
+        const int end = cursor.end(ray.count);
+        if (end <= k) {
+            continue;
+        }
+        const ValueRange range = m_bricks->grid().range(cursor.brick());
+        bound = std::max(bound, float(range.min));
+        if (float(range.max) > bestMax) {
+            bestMax = float(range.max);
+            bestBegin = k;
+            bestEnd = end;
+        }
+        k = end;
+    }
+    for (int k = bestBegin; k < bestEnd && std::max(bound, m_mipTransparentUpTo) < bestMax; ++k) {
+        bound = std::max(bound, sampler.sample(ray.start + float(k) * ray.step));
+    }
+    return bound;
+}
+
+// The reference's marchMip, with its leaps made wider: a brick whose largest value beats
+// neither the maximum so far nor the ray's lower bound is leapt over, and so is the rest of a
+// brick once the maximum reaches the brick's largest value. The skipped samples are no larger
+// than the bound, and the bound is a brick minimum or a sample, no larger than the largest
+// sample, so max(maximum, bound) is exactly the largest sample, as the reference finds it.
+template <class T>
+glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
+    if (ray.count == 0) {
+        return glm::vec4(0.0f);
+    }
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    const auto sample = [&](int k) { return sampler.sample(ray.start + float(k) * ray.step); };
+    float maximum = -1.0f;
+    if (!m_bricks) {
+        for (int k = 0; k < ray.count; ++k) {
+            maximum = std::max(maximum, sample(k));
+        }
+    } else {
+        const float bound = mipLowerBound(ray, sampler);
+        // Bricks no brighter than the transparent values cannot change the picture either.
+        const float leapUpTo = std::max(bound, m_mipTransparentUpTo);
+        BrickCursor cursor(*m_bricks, ray, 0);
+        for (int k = 0; k < ray.count; cursor.advance()) {
+            const int end = cursor.end(ray.count);
+            if (end <= k) {
+                continue;
+            }
+            const float brickMax = float(m_bricks->grid().range(cursor.brick()).max);
+            if (brickMax > std::max(maximum, leapUpTo)) {
+                for (int j = k; j < end && maximum < brickMax; ++j) {
+                    maximum = std::max(maximum, sample(j));
+                }
+            }
+            k = end;
+        }
+        maximum = std::max(maximum, bound);
+        if (maximum <= m_mipTransparentUpTo) {
+            return glm::vec4(0.0f);  // what classify gives every value up to there
+        }
+    }
+    const glm::vec4 rgba = m_function.classify(maximum, m_domain);
+    return {glm::vec3(rgba) * rgba.a, rgba.a};
+}
+
+}  // namespace voxscope::core
