@@ -5,14 +5,17 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "core/base/shader_constants.h"
 #include "core/cpu/fast_sampler.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
-#include "ray_march_constants.glsl"
 
 namespace voxscope::core {
 
 namespace {
+
+using shader::kMinGradientLength;
+using shader::kTerminationAlpha;
 
 // The precomputed gradient texels, filtered and decoded as the reference's gradientAt does.
 class PrecomputedGradient {
