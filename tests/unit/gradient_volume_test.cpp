@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/cpu/cpu_ray_marcher.h"
@@ -70,6 +71,9 @@ TEST(GradientVolume, SpacingScalesTheDifferencesPerSmallestSpacing) {
 
 TEST(GradientVolume, FlatRegionsDecodeToZero) {
     Volume volume({6, 6, 6}, glm::vec3(1.0f), VoxelType::UInt8);
+    // The constructor leaves the voxels uninitialised (volume.h): without the fill the test saw
+    // whatever an earlier test had freed there (valueRange 245 when run after the others).
+    std::fill(volume.voxels8().begin(), volume.voxels8().end(), std::uint8_t(0));
     volume.updateValueRange();
     const GradientVolume gradients(volume);
     EXPECT_EQ(decodedAt(gradients, {3, 3, 3}), glm::vec3(0.0f));
