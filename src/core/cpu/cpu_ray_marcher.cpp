@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/shader_constants.h"
+#include "core/cpu/ray_steps.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/volume_geometry.h"
@@ -125,11 +126,6 @@ glm::vec4 classify(const MarchContext& context, float value) {
     return context.transferFunction.classify(value, context.domain);
 }
 
-// Opacity is defined per voxel of the smallest spacing (contracts section 2).
-float correctOpacity(float alpha, float stepVoxels) {
-    return 1.0f - std::pow(1.0f - alpha, stepVoxels);
-}
-
 // Central differences with h voxels per axis, per unit of the smallest spacing, in fractions of
 // the value domain: the gradient's direction respects the spacing, its length is comparable
 // with kMinGradientLength.
@@ -181,27 +177,6 @@ glm::vec4 sampleColour(const MarchContext& context, glm::vec3 local, glm::vec3 d
         colour = shade(context.settings.phong, colour, gradientAt(context, local), direction);
     }
     return {colour, alpha};
-}
-
-// Premultiplied accumulation, C += (1 - A) a c, A += (1 - A) a, returned as (C, A).
-void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
-    const float weight = (1.0f - accumulated.a) * sample.a;
-    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
-}
-
-// C = C (1 - a) + a c, A = A (1 - a) + a.
-void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
-    accumulated =
-        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
-}
-
-// The ray's span is cut into round(length / step) segments of one step each, sampled at
-// entry + (k + offset) * step: offset 0.5 (the segment centres) without jitter, a per-pixel
-// fraction with it. Rounding rather than ceil keeps the sample count exact when the length is a
-// whole number of steps give or take float noise, so n steps of opacity a give 1 - (1 - a)^n.
-// Both compositing orders visit exactly these samples, so they give the same picture.
-int sampleCount(glm::vec2 span, float stepLocal) {
-    return std::max(0, int(std::floor((span.y - span.x) / stepLocal + 0.5f)));
 }
 
 // The sample index of the first sample at or after ray parameter t.
@@ -276,19 +251,6 @@ glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
-// The ray parameter, in local units along `ray`, where the opaque scene's surface lies under
-// pixel (column, row): the world point at its stored depth, as ray_setup.glsl finds it.
-float sceneDepthLimit(const MarchContext& context, const glm::mat4& worldFromClip, const Ray& ray,
-                      const OpaqueLayer& under, int column, int row, int width, int height) {
-    const float depth = under.depth[std::size_t(row) * std::size_t(width) + std::size_t(column)];
-    const glm::vec2 ndc{2.0f * (float(column) + 0.5f) / float(width) - 1.0f,
-                        1.0f - 2.0f * (float(row) + 0.5f) / float(height)};
-    const glm::vec4 world = worldFromClip * glm::vec4(ndc, 2.0f * depth - 1.0f, 1.0f);
-    const glm::vec3 surfaceLocal =
-        glm::vec3(context.localFromWorld * glm::vec4(glm::vec3(world) / world.w, 1.0f));
-    return glm::dot(surfaceLocal - ray.origin, ray.direction);
-}
-
 glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromClip, int column,
                       int row, int width, int height, const OpaqueLayer* under) {
     const Ray worldRay = rayThroughPixel(worldFromClip, column, row, width, height);
@@ -299,8 +261,8 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     glm::vec2 span = intersectBox(ray, context.geometry.extent);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
     if (under) {
-        span.y = std::min(span.y, sceneDepthLimit(context, worldFromClip, ray, *under, column, row,
-                                                  width, height));
+        span.y = std::min(span.y, sceneDepthLimit(worldFromClip, context.localFromWorld, ray,
+                                                  under->depth, column, row, width, height));
     }
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {
@@ -321,6 +283,13 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
 using uint = unsigned;
 #include "jitter_fraction.glsl"
 
+SceneWithGradients::SceneWithGradients(const VolumeScene& scene, const RenderSettings& settings)
+    : m_scene(scene) {
+    if (readsPrecomputedGradients(settings) && !scene.gradients) {
+        m_scene.gradients = &m_own.emplace(scene.volume);
+    }
+}
+
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads) {
     const float aspect = float(width) / float(height);
@@ -331,13 +300,8 @@ Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const Rende
 Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
                 const RenderSettings& settings, int width, int height, int threads,
                 const OpaqueLayer* under) {
-    std::optional<GradientVolume> ownGradients;
-    if (readsPrecomputedGradients(settings) && !scene.gradients) {
-        ownGradients.emplace(scene.volume);
-    }
-    VolumeScene withGradients = scene;
-    withGradients.gradients = ownGradients ? &*ownGradients : scene.gradients;
-    const MarchContext context = makeContext(withGradients, settings);
+    const SceneWithGradients withGradients(scene, settings);
+    const MarchContext context = makeContext(withGradients.scene(), settings);
     const glm::mat4 worldFromClip = glm::inverse(projection * view);
     Image image(width, height);
     const int workers =

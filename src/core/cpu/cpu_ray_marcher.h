@@ -9,12 +9,12 @@
 #include "core/scene/render_settings.h"
 #include "core/transfer/transfer_function.h"
 #include "core/transfer/value_domain.h"
+#include "core/volume/gradient_volume.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {
 
 class BrickGrid;
-class GradientVolume;
 
 /// What the ray marcher needs to know about the volume node it draws.
 struct VolumeScene {
@@ -29,6 +29,20 @@ struct VolumeScene {
     /// The volume's precomputed gradients, for settings that read them
     /// (readsPrecomputedGradients); when null, renderCpu computes them for the call.
     const GradientVolume* gradients = nullptr;
+};
+
+/// A VolumeScene with the precomputed gradients its settings read: the scene's own, or, where
+/// it lends none, made here for as long as this lives (so a renderer's call makes them once).
+class SceneWithGradients {
+public:
+    SceneWithGradients(const VolumeScene& scene, const RenderSettings& settings);
+    SceneWithGradients(const SceneWithGradients&) = delete;
+    SceneWithGradients& operator=(const SceneWithGradients&) = delete;
+    const VolumeScene& scene() const { return m_scene; }
+
+private:
+    std::optional<GradientVolume> m_own;
+    VolumeScene m_scene;
 };
 
 /// The CPU reference ray marcher: the oracle of the GPU path, written to mirror the shader

@@ -7,6 +7,7 @@
 
 #include "core/base/shader_constants.h"
 #include "core/cpu/fast_sampler.h"
+#include "core/cpu/ray_steps.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 
@@ -81,16 +82,6 @@ glm::vec3 shade(const PhongMaterial& phong, const SpecularPower& power, glm::vec
     const glm::vec3 lit =
         colour * (phong.ambient + phong.diffuse * cosine) + glm::vec3(phong.specular * highlight);
     return glm::min(lit, glm::vec3(1.0f));
-}
-
-void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
-    const float weight = (1.0f - accumulated.a) * sample.a;
-    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
-}
-
-void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
-    accumulated =
-        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
 }
 
 // The largest raw value v, if any, that a MIP may treat as "nothing": every value up to it

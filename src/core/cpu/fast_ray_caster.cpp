@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "core/cpu/fast_march.h"
+#include "core/cpu/ray_steps.h"
 #include "core/volume/gradient_volume.h"
 
 namespace voxscope::core {
@@ -49,21 +50,9 @@ FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, cons
             under};
 }
 
-// As the reference's sceneDepthLimit: the ray parameter of the opaque surface under the pixel.
-float sceneDepthLimit(const FrameSetup& frame, const Ray& ray, int column, int row) {
-    const std::size_t pixel = std::size_t(row) * std::size_t(frame.width) + std::size_t(column);
-    const float depth = frame.under->depth[pixel];
-    const glm::vec2 ndc{2.0f * (float(column) + 0.5f) / float(frame.width) - 1.0f,
-                        1.0f - 2.0f * (float(row) + 0.5f) / float(frame.height)};
-    const glm::vec4 world = frame.worldFromClip * glm::vec4(ndc, 2.0f * depth - 1.0f, 1.0f);
-    const glm::vec3 surfaceLocal =
-        glm::vec3(frame.localFromWorld * glm::vec4(glm::vec3(world) / world.w, 1.0f));
-    return glm::dot(surfaceLocal - ray.origin, ray.direction);
-}
-
 // The reference's sample count and positions (sampleCount, tOf), as a ray in voxel coordinates.
 VoxelRay voxelRay(const FrameSetup& frame, const Ray& ray, glm::vec2 span, float offset) {
-    const int count = std::max(0, int(std::floor((span.y - span.x) / frame.stepLocal + 0.5f)));
+    const int count = sampleCount(span, frame.stepLocal);
     const glm::vec3 firstLocal = ray.origin + (span.x + offset * frame.stepLocal) * ray.direction;
     const glm::vec3 step = ray.direction * frame.stepLocal * frame.voxelPerLocal;
     return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin, step, 1.0f / step, count};
@@ -81,7 +70,9 @@ glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
     glm::vec2 span = intersectSlabs(ray, -halfExtent, halfExtent);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
     if (frame.under) {
-        span.y = std::min(span.y, sceneDepthLimit(frame, ray, column, row));
+        span.y = std::min(
+            span.y, sceneDepthLimit(frame.worldFromClip, frame.localFromWorld, ray,
+                                    frame.under->depth, column, row, frame.width, frame.height));
     }
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {
@@ -112,14 +103,8 @@ void renderTiles(const FastMarch& march, const FrameSetup& frame, const RenderSe
 Image renderFast(const VolumeScene& scene, const glm::mat4& view, const glm::mat4& projection,
                  const RenderSettings& settings, int width, int height, int threads,
                  const OpaqueLayer* under) {
-    // As the reference: gradients made for this call where the caller has none to lend.
-    std::optional<GradientVolume> ownGradients;
-    if (readsPrecomputedGradients(settings) && !scene.gradients) {
-        ownGradients.emplace(scene.volume);
-    }
-    VolumeScene withGradients = scene;
-    withGradients.gradients = ownGradients ? &*ownGradients : scene.gradients;
-    const FastMarch march(withGradients, settings);
+    const SceneWithGradients withGradients(scene, settings);
+    const FastMarch march(withGradients.scene(), settings);
     const FrameSetup frame =
         makeFrameSetup(scene, march, view, projection, settings, width, height, under);
     Image image(width, height);

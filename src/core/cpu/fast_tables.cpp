@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/cpu/ray_steps.h"
+
 namespace voxscope::core {
 
 StepTransferTable::StepTransferTable(const TransferFunction& function, ValueDomain domain,
@@ -11,8 +13,8 @@ StepTransferTable::StepTransferTable(const TransferFunction& function, ValueDoma
       m_nodesPerValue(float(kLastNode) / (domain.high - domain.low)) {
     for (int node = 0; node < kNodeCount; ++node) {
         glm::vec4 rgba = function.lookup(float(node) / float(kSubEntries));
-        // As the reference's correctOpacity, so whole entries match it exactly.
-        rgba.a = 1.0f - std::pow(1.0f - rgba.a, stepVoxels);
+        // The reference's correctOpacity, so whole entries match it exactly.
+        rgba.a = correctOpacity(rgba.a, stepVoxels);
         m_nodes[std::size_t(node)] = rgba;
     }
     m_nodes.back() = m_nodes[std::size_t(kNodeCount) - 1];

@@ -1,0 +1,60 @@
+#pragma once
+
+// The per-ray rules both CPU renderers follow, as shaders/ray_march.glsl does: the sample count,
+// opacity correction, compositing and where the opaque scene ends a ray. Written once so the
+// fast caster cannot drift from its oracle in them.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "core/scene/camera.h"
+
+namespace voxscope::core {
+
+// The ray's span is cut into round(length / step) segments of one step each, sampled at
+// entry + (k + offset) * step: offset 0.5 (the segment centres) without jitter, a per-pixel
+// fraction with it. Rounding rather than ceil keeps the sample count exact when the length is a
+// whole number of steps give or take float noise, so n steps of opacity a give 1 - (1 - a)^n.
+// Both compositing orders visit exactly these samples, so they give the same picture.
+inline int sampleCount(glm::vec2 span, float stepLocal) {
+    return std::max(0, int(std::floor((span.y - span.x) / stepLocal + 0.5f)));
+}
+
+// Opacity is defined per voxel of the smallest spacing (contracts section 2).
+inline float correctOpacity(float alpha, float stepVoxels) {
+    return 1.0f - std::pow(1.0f - alpha, stepVoxels);
+}
+
+// Premultiplied accumulation, C += (1 - A) a c, A += (1 - A) a, returned as (C, A).
+inline void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
+    const float weight = (1.0f - accumulated.a) * sample.a;
+    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
+}
+
+// C = C (1 - a) + a c, A = A (1 - a) + a.
+inline void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
+    accumulated =
+        accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+}
+
+// The ray parameter, in local units along the local `ray`, where the opaque scene's surface
+// lies under pixel (column, row) of a width x height frame whose window depths (OpaqueLayer's)
+// are `depths`: the world point at its stored depth, as ray_setup.glsl finds it.
+inline float sceneDepthLimit(const glm::mat4& worldFromClip, const glm::mat4& localFromWorld,
+                             const Ray& ray, const std::vector<float>& depths, int column, int row,
+                             int width, int height) {
+    const float depth = depths[std::size_t(row) * std::size_t(width) + std::size_t(column)];
+    const glm::vec2 ndc{2.0f * (float(column) + 0.5f) / float(width) - 1.0f,
+                        1.0f - 2.0f * (float(row) + 0.5f) / float(height)};
+    const glm::vec4 world = worldFromClip * glm::vec4(ndc, 2.0f * depth - 1.0f, 1.0f);
+    const glm::vec3 surfaceLocal =
+        glm::vec3(localFromWorld * glm::vec4(glm::vec3(world) / world.w, 1.0f));
+    return glm::dot(surfaceLocal - ray.origin, ray.direction);
+}
+
+}  // namespace voxscope::core
