@@ -48,8 +48,11 @@ double TransferFunctionEditor::histogramScale() const {
     return double(std::max<std::uint64_t>(sorted[robust], 1));
 }
 
-int TransferFunctionEditor::barHeight(int bin) const {
-    const double scale = histogramScale();
+int TransferFunctionEditor::barHeight(int bin) const { return barHeight(bin, histogramScale()); }
+
+bool TransferFunctionEditor::barIsCut(int bin) const { return barIsCut(bin, histogramScale()); }
+
+int TransferFunctionEditor::barHeight(int bin, double scale) const {
     if (scale == 0.0) {
         return 0;
     }
@@ -59,8 +62,7 @@ int TransferFunctionEditor::barHeight(int bin) const {
     return int(std::lround(std::min(fraction, 1.0) * kSize));
 }
 
-bool TransferFunctionEditor::barIsCut(int bin) const {
-    const double scale = histogramScale();
+bool TransferFunctionEditor::barIsCut(int bin, double scale) const {
     return scale > 0.0 && double(m_document.loadedVolume().histogram.counts[bin]) > scale;
 }
 
@@ -79,13 +81,14 @@ void TransferFunctionEditor::paintEvent(QPaintEvent*) {
     painter.fillRect(rect(), Qt::white);
     // The histogram: one bar per entry, from the bottom up; a bar cut at the top (linear
     // scale) ends in a red mark.
+    const double scale = histogramScale();  // once a paint: it sorts the bins
     for (int bin = 0; bin < kSize; ++bin) {
-        const int height = barHeight(bin);
+        const int height = barHeight(bin, scale);
         if (height > 0) {
             painter.setPen(QColor(200, 200, 205));
             painter.drawLine(bin, kSize - height, bin, kLast);
         }
-        if (barIsCut(bin)) {
+        if (barIsCut(bin, scale)) {
             painter.setPen(QColor(220, 40, 40));
             painter.drawLine(bin, 0, bin, kCutMarkHeight);
         }

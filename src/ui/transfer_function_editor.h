@@ -60,6 +60,8 @@ private:
     core::Channels m_channels = core::Channels::all();
     /// The count a full-height bar stands for.
     double histogramScale() const;
+    int barHeight(int bin, double scale) const;
+    bool barIsCut(int bin, double scale) const;
     static constexpr int kClippedShare = 2;   // percent of the bins cut on the linear scale
     static constexpr int kCutMarkHeight = 4;  // pixels of red at the top of a cut bar
     bool m_logarithmic = true;  // CT histograms are dominated by air: see the tissue first

@@ -118,19 +118,14 @@ bool ViewportWidget::framePending() const {
 
 void ViewportWidget::drawFrame() {
     if (!isVisible()) {
-        m_frameWanted.stop();
-        m_hiddenFrameWanted = true;  // drawn when the view shows again (showEvent)
-        return;
+        return;  // a hidden view draws when it shows again (showEvent)
     }
     m_surface->draw(frame(frameScale()));
 }
 
 void ViewportWidget::showEvent(QShowEvent* event) {
     QWidget::showEvent(event);
-    if (m_hiddenFrameWanted) {
-        m_hiddenFrameWanted = false;
-        redraw();
-    }
+    redraw();  // what changed while it was hidden (F4 back to four views)
 }
 
 QImage ViewportWidget::grabFramebuffer() { return m_surface->drawNow(frame(frameScale())); }

@@ -40,7 +40,6 @@ public:
 
     static constexpr glm::vec3 kBackground{0.17f, 0.18f, 0.20f};
 
-    const SceneDocument& document() const { return m_document; }
     ViewSurface* surface() const { return m_surface; }
     /// Draws a frame now (at reduced resolution during an interaction) and returns it.
     QImage grabFramebuffer();
@@ -126,7 +125,6 @@ private:
     Tool m_tool = Tool::Select;
     ViewSurface* m_surface;
     QTimer m_frameWanted;  // runs while the picture is out of date: drawFrame() on timeout
-    bool m_hiddenFrameWanted = false;  // a frame was wanted while the view was hidden
     QLabel* m_label;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;
