@@ -9,6 +9,7 @@ uniform mat4 worldFromClip;
 uniform mat4 localFromWorld;
 uniform vec4 viewport;          // x, y, width, height in window pixels
 uniform bool jitter;
+uniform uint jitterFrame;        // which frame of an accumulation
 uniform bool hasSceneDepth;
 uniform sampler2D sceneDepth;   // window-sized depth of the opaque scene, when hasSceneDepth
 
@@ -45,7 +46,7 @@ bool marchPixel(vec2 windowCentre, out vec4 colour) {
     }
     uint column = uint(pixel.x);
     uint row = uint(viewport.w) - 1u - uint(pixel.y);  // the CPU counts rows from the top
-    float offset = jitter ? jitterFraction(column, row) : 0.5;
+    float offset = jitter ? jitterFraction(column, row, jitterFrame) : 0.5;
     colour = march(ray, span, offset);
     return true;
 }

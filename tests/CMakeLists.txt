@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
 add_executable(voxscope_unit_tests
+    unit/accumulation_test.cpp
     unit/atomic_file_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
@@ -51,6 +52,7 @@ add_executable(voxscope_gl_tests
     gl/gpu_limits_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
+    gl/view_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )
 target_link_libraries(voxscope_gl_tests PRIVATE

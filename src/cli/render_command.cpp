@@ -1,5 +1,6 @@
 #include "cli/render_command.h"
 
+#include <functional>
 #include <optional>
 
 #include "core/cpu/cpu_ray_marcher.h"
@@ -16,6 +17,29 @@ core::TransferFunction loadTransferFunction(const std::string& file) {
     return file.empty() ? core::TransferFunction() : core::readTransferFunction(file).function;
 }
 
+namespace {
+
+// Draws job.accumulate frames, frame k with RenderSettings::jitterFrame k, and returns their
+// average (one plain frame when accumulate is 1). One set-up for all of them: the GPU context
+// and upload, or the CPU's brick grid.
+core::Image averageFrames(
+    const RenderJob& job,
+    const std::function<core::Image(const core::RenderSettings&)>& drawFrame) {
+    if (job.accumulate <= 1) {
+        return drawFrame(job.settings);
+    }
+    core::RenderSettings settings = job.settings;
+    settings.jitter = true;  // identical frames would average to the same rings
+    core::Image mean;
+    for (int frame = 0; frame < job.accumulate; ++frame) {
+        settings.jitterFrame = unsigned(frame);
+        core::addToMean(mean, drawFrame(settings), frame);
+    }
+    return mean;
+}
+
+}  // namespace
+
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction) {
     if (job.renderer != Renderer::Gpu) {
@@ -23,15 +47,20 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
         const std::optional<core::BrickGrid> bricks =
             job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
-        return job.renderer == Renderer::Cpu ? core::renderFast(scene, job.camera, job.settings,
-                                                                job.width, job.height, job.threads)
-                                             : core::renderCpu(scene, job.camera, job.settings,
-                                                               job.width, job.height, job.threads);
+        return averageFrames(job, [&](const core::RenderSettings& settings) {
+            return job.renderer == Renderer::Cpu
+                       ? core::renderFast(scene, job.camera, settings, job.width, job.height,
+                                          job.threads)
+                       : core::renderCpu(scene, job.camera, settings, job.width, job.height,
+                                         job.threads);
+        });
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
     gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
-    gpu.draw(job.camera, job.settings);
-    return gpu.read();
+    return averageFrames(job, [&](const core::RenderSettings& settings) {
+        gpu.draw(job.camera, settings);
+        return gpu.read();
+    });
 }
 
 void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes) {

@@ -13,7 +13,8 @@ namespace voxscope::cli {
 /// The ramp for an empty name, else the preset file. Throws core::InputError.
 core::TransferFunction loadTransferFunction(const std::string& file);
 
-/// One picture with the job's renderer (GPU: a fresh headless context). Pixels as the CPU
+/// One picture with the job's renderer (GPU: a fresh headless context): the average of
+/// job.accumulate jittered frames, or one frame as the settings say. Pixels as the CPU
 /// reference gives them: rgb over the background, alpha the volume's own opacity.
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction);

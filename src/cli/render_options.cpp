@@ -103,6 +103,9 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--pipeline", options.pipeline,
                        "fragment or compute (OpenGL 4.3): the GPU stage that marches the rays "
                        "(the picture is the same)");
+    command.add_option("--accumulate", options.accumulate,
+                       "Average N jittered frames into the picture: the converged still image "
+                       "(jitter is on for them)");
 }
 
 const char* rendererName(Renderer renderer) {
@@ -154,6 +157,8 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     camera.fovDeg = options.fov;
     camera.orthoHeight = options.orthoHeight;
     job.renderer = Renderer(choice("renderer", options.renderer, {"gpu", "cpu", "reference"}));
+    requireRange("accumulate", float(options.accumulate), 1.0f, 4096.0f);
+    job.accumulate = options.accumulate;
     s.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
     s.gradients = choice("gradients", options.gradients, {"precomputed", "on-the-fly"}) == 0
                       ? core::Gradients::Precomputed

@@ -31,6 +31,7 @@ struct RenderOptions {
     std::string skipping = "on";
     std::string pipeline = "fragment";
     std::string gradients = "precomputed";
+    int accumulate = 1;
 };
 
 /// OpenGL, the fast CPU ray caster, or the CPU reference (the oracle); in --renderer's order.
@@ -46,7 +47,8 @@ struct RenderJob {
     int width = 512;
     int height = 512;
     Renderer renderer = Renderer::Gpu;
-    int threads = 0;  // CPU renderers: 0 for every core
+    int threads = 0;     // CPU renderers: 0 for every core
+    int accumulate = 1;  // jittered frames averaged into the picture (1: one plain frame)
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);

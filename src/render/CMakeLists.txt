@@ -16,6 +16,7 @@ add_custom_command(
 
 add_library(voxscope_render
     frame.cpp
+    frame_average.cpp
     gl_object.cpp
     gl_state_scope.cpp
     gpu_limits.cpp

@@ -15,6 +15,7 @@ public:
     void bindForScene() const;
     void bindForVolume() const;
     GLuint depthTexture() const { return m_depth.id(); }
+    GLuint colourTexture() const { return m_colour.id(); }
     /// Copies the colour to `framebuffer` (the widget's) of width x height pixels, scaling
     /// with linear filtering when the frame is smaller (a reduced-resolution frame).
     void copyTo(GLuint framebuffer, int width, int height) const;

@@ -2,6 +2,7 @@
 
 #include "core/base/input_error.h"
 #include "render/frame.h"
+#include "render/frame_average.h"
 #include "render/scene_frame.h"
 #include "render/scene_renderer.h"
 #include "render/shared_volume.h"
@@ -15,7 +16,8 @@ ViewRenderer::ViewRenderer(std::shared_ptr<SharedVolume> volume)
       // Shares ownership of the whole SharedVolume, so the textures live as long as it does.
       m_volumeRenderer(std::make_unique<VolumeRenderer>(
           std::shared_ptr<VolumeTextures>(m_volume, &m_volume->textures()))),
-      m_frame(std::make_unique<SceneFrame>()) {}
+      m_frame(std::make_unique<SceneFrame>()),
+      m_average(std::make_unique<FrameAverage>()) {}
 
 ViewRenderer::~ViewRenderer() = default;
 
@@ -28,7 +30,14 @@ std::string ViewRenderer::draw(const core::ViewFrame& frame, unsigned targetFram
     const glm::ivec2 size = frame.drawSize();
     m_frame->resize(size.x, size.y);
     core::composeView(*this, frame);
-    m_frame->copyTo(targetFramebuffer, targetSize.x, targetSize.y);
+    if (frame.scale == 1.0f) {
+        // Every full frame goes into the average, the first of a still view too: whether
+        // refinement follows is known only later.
+        m_average->add(m_frame->colourTexture(), size.x, size.y, frame.framesBefore);
+        m_average->copyTo(targetFramebuffer, targetSize.x, targetSize.y);
+    } else {
+        m_frame->copyTo(targetFramebuffer, targetSize.x, targetSize.y);
+    }
     waitForGpu();
     return m_volumeMessage;
 }

@@ -8,6 +8,7 @@
 
 namespace voxscope::render {
 
+class FrameAverage;
 class SceneFrame;
 class SceneRenderer;
 class SharedVolume;
@@ -25,7 +26,8 @@ public:
     ~ViewRenderer() override;
 
     /// Draws `frame` at frame.drawSize() and copies it to `targetFramebuffer` (a GL framebuffer
-    /// name) of targetSize pixels; returns once the GPU has finished, so a frame's time is the
+    /// name) of targetSize pixels: a full-resolution frame averaged with the frame.framesBefore
+    /// before it; returns once the GPU has finished, so a frame's time is the
     /// whole of it. Returns why the volume is not drawn (empty when it is, or there is none):
     /// the scene is drawn either way.
     std::string draw(const core::ViewFrame& frame, unsigned targetFramebuffer,
@@ -39,7 +41,8 @@ private:
     std::unique_ptr<SceneRenderer> m_sceneRenderer;
     std::unique_ptr<VolumeRenderer> m_volumeRenderer;
     std::unique_ptr<SceneFrame> m_frame;
-    std::string m_volumeMessage;  // of the frame being drawn
+    std::unique_ptr<FrameAverage> m_average;  // of a still view's full-resolution frames
+    std::string m_volumeMessage;              // of the frame being drawn
 };
 
 }  // namespace voxscope::render

@@ -35,6 +35,9 @@ void setUniform(GLuint program, const char* name, float value) {
 void setUniform(GLuint program, const char* name, int value) {
     glUniform1i(glGetUniformLocation(program, name), value);
 }
+void setUniform(GLuint program, const char* name, unsigned value) {
+    glUniform1ui(glGetUniformLocation(program, name), value);
+}
 void setUniform(GLuint program, const char* name, glm::vec2 value) {
     glUniform2fv(glGetUniformLocation(program, name), 1, glm::value_ptr(value));
 }
@@ -131,6 +134,7 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     const core::PhongMaterial& m = settings.phong;
     setUniform(p, "phong", glm::vec4(m.ambient, m.diffuse, m.specular, m.shininess));
     setUniform(p, "jitter", settings.jitter ? 1 : 0);
+    setUniform(p, "jitterFrame", settings.jitterFrame);
     setUniform(p, "occupancyTexture", shader::kOccupancyTextureUnit);
     setUniform(p, "brickMaxTexture", shader::kBrickMaxTextureUnit);
     setUniform(p, "gradientTexture", shader::kGradientTextureUnit);

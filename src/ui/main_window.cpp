@@ -356,6 +356,15 @@ void MainWindow::chooseScreenshot() {
     }
 }
 
+// The window's shortcuts (Q/W/E, F, F4, ...) work wherever the keyboard is in it, but only while
+// it has the keyboard: without a window manager (a bare X server, some remote desktops) nobody
+// gives it to a window that opens, and the keys did nothing until a view was clicked. So the
+// window asks for it itself. (A dialog that closes gives it back to its parent: QDialog does.)
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    activateWindow();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (!m_files->maybeSave()) {
         event->ignore();

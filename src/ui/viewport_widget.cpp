@@ -71,6 +71,10 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     m_frameWanted.setInterval(0);
     connect(&m_frameWanted, &QTimer::timeout, this, &ViewportWidget::drawFrame);
     m_frameWanted.start();
+    // Through the event loop, so that a click or a key waiting there stops refinement first.
+    m_refine.setSingleShot(true);
+    m_refine.setInterval(0);
+    connect(&m_refine, &QTimer::timeout, this, &ViewportWidget::refine);
     m_label = new QLabel(title(), this);  // over the canvas
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
@@ -120,7 +124,31 @@ void ViewportWidget::drawFrame() {
     if (!isVisible()) {
         return;  // a hidden view draws when it shows again (showEvent)
     }
-    m_surface->draw(frame(frameScale()));
+    const float scale = frameScale();
+    m_framesAveraged = scale == 1.0f ? 1 : 0;
+    m_surface->draw(frame(scale));
+}
+
+bool ViewportWidget::refinementWanted() const {
+    // Only on top of a full frame of the view as it is now (none is waiting to be drawn), and
+    // only where there is a volume to sample: the scene alone comes out the same every time.
+    return isVisible() && !m_interacting && !m_frameWanted.isActive() &&
+           !m_surface->framePending() && m_framesAveraged >= 1 &&
+           m_framesAveraged < m_refineFrames &&
+           double(m_framesAveraged) * m_fullFrameMs < kRefineBudgetMs &&
+           m_document.viewFrame().drawsVolume();
+}
+
+void ViewportWidget::refine() {
+    if (!refinementWanted()) {
+        return;
+    }
+    core::ViewFrame next = frame(1.0f);
+    next.framesBefore = m_framesAveraged;
+    next.settings.jitter = true;
+    next.settings.jitterFrame = m_framesAveraged;
+    ++m_framesAveraged;
+    m_surface->draw(std::move(next));
 }
 
 void ViewportWidget::showEvent(QShowEvent* event) {
@@ -128,7 +156,11 @@ void ViewportWidget::showEvent(QShowEvent* event) {
     redraw();  // what changed while it was hidden (F4 back to four views)
 }
 
-QImage ViewportWidget::grabFramebuffer() { return m_surface->drawNow(frame(frameScale())); }
+QImage ViewportWidget::grabFramebuffer() {
+    const float scale = frameScale();
+    m_framesAveraged = scale == 1.0f ? 1 : 0;  // the picture starts again from this frame
+    return m_surface->drawNow(frame(scale));
+}
 
 core::ViewFrame ViewportWidget::frame(float scale) const {
     core::ViewFrame frame = m_document.viewFrame();
@@ -192,6 +224,9 @@ void ViewportWidget::frameDrawn(float scale, double milliseconds) {
         m_fullFrameMs = milliseconds;
     }
     emit frameTimed(milliseconds);
+    if (refinementWanted()) {
+        m_refine.start();
+    }
 }
 
 float ViewportWidget::aspect() const { return float(width()) / float(std::max(height(), 1)); }

@@ -4,6 +4,7 @@
 #include <QPoint>
 #include <QTimer>
 #include <QWidget>
+#include <algorithm>
 #include <optional>
 
 #include "core/scene/camera.h"
@@ -79,6 +80,15 @@ public:
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
+    /// Progressive refinement: once the view is still, up to this many full frames, each
+    /// jittered on, are averaged into the picture (1: no refinement), for no more than about
+    /// kRefineBudgetMs of drawing; any change starts again from one frame.
+    void setRefineFrames(unsigned frames) { m_refineFrames = std::max(frames, 1u); }
+    static constexpr unsigned kDefaultRefineFrames = 16;
+    static constexpr double kRefineBudgetMs = 4000.0;
+    /// Full frames averaged into the picture shown (or being drawn) now.
+    unsigned framesAveraged() const { return m_framesAveraged; }
+
 signals:
     /// Milliseconds the last frame took, GPU work included.
     void frameTimed(double milliseconds);
@@ -110,6 +120,9 @@ private:
     /// Gives the surface the frame the view's state asks for, once per burst of redraw().
     void drawFrame();
     void frameDrawn(float scale, double milliseconds);
+    /// The next jittered frame of a still view, averaged into its picture, while worthwhile.
+    void refine();
+    bool refinementWanted() const;
     void showDrawError(const QString& message);
     void showVolumeMessage(const QString& message);
     void beginNodeDrag(core::NodeId id, QPointF position);
@@ -134,6 +147,9 @@ private:
     double m_fullFrameMs = 0.0;  // the last full-resolution frame's time
     double m_smoothFrameMs = 30.0;
     float m_lastScale = 1.0f;
+    unsigned m_refineFrames = kDefaultRefineFrames;
+    unsigned m_framesAveraged = 0;  // full frames of the still picture given to the surface
+    QTimer m_refine;                // the next refinement frame, after the event loop ran
     Qt::MouseButton m_cameraButton = Qt::NoButton;
 };
 

@@ -2,6 +2,8 @@
 // File > New, opening a second volume, the histogram and curves of the editor, the View menu.
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QDialog>
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
@@ -10,6 +12,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
+#include <QWheelEvent>
 #include <memory>
 
 #include "modal_answerer.h"
@@ -19,6 +22,7 @@
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/transfer_function_panel.h"
+#include "ui/viewport_widget.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -189,6 +193,69 @@ TEST_F(FirstMinutesTest, TheFileMenuOpensVolumesAndTheStatusBarDescribesTheVolum
                                 .arg(range.min)
                                 .arg(range.max))
         << info->text().toStdString();
+}
+
+// Item 9: once a view is still its picture refines, frame by frame (each jittered on), up to
+// ViewportWidget::kDefaultRefineFrames; a turn of the wheel starts again from one frame. The
+// CPU views keep the average in their picture, which must differ from a single frame's.
+TEST(StillViews, RefineUntilTheirFramesAreAveragedAndStartAgainOnInteraction) {
+    for (const auto drawing : {MainWindow::ViewDrawing::Automatic, MainWindow::ViewDrawing::Cpu}) {
+        std::unique_ptr<MainWindow> window = test::showMainWindow({900, 700}, drawing);
+        QSignalSpy finished(window->volumeLoader(), &VolumeLoader::finished);
+        window->openVolume("phantom:shepp-logan-modified:48", false);
+        ASSERT_TRUE(finished.wait(30000));
+        ViewportWidget* view = window->viewport(0);
+        const unsigned wanted = ViewportWidget::kDefaultRefineFrames;
+        const auto refined = [&] {
+            return view->framesAveraged() == wanted && !view->framePending();
+        };
+        EXPECT_TRUE(QTest::qWaitFor(refined, 60000)) << "frames " << view->framesAveraged();
+        QTest::qWait(50);  // the last frame's picture painted
+        const QImage averaged = view->grab().toImage();
+
+        QWheelEvent wheel(QPointF(200, 150), view->mapToGlobal(QPointF(200, 150)), QPoint(),
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &wheel);
+        EXPECT_TRUE(view->isInteracting());
+        EXPECT_TRUE(QTest::qWaitFor([&] { return view->framesAveraged() <= 1; }, 5000));
+        EXPECT_TRUE(QTest::qWaitFor(refined, 60000)) << "frames " << view->framesAveraged();
+
+        if (drawing == MainWindow::ViewDrawing::Cpu) {
+            const QImage single = view->grabFramebuffer();  // one frame, drawn now
+            ASSERT_EQ(single.size(), averaged.size() * averaged.devicePixelRatio());
+            EXPECT_NE(single.convertToFormat(QImage::Format_RGB888),
+                      averaged.convertToFormat(QImage::Format_RGB888));
+        }
+        test::closeWithoutAsking(window);
+    }
+}
+
+// Item 5: the window's one-key shortcuts work while it has the keyboard, so a window that opens
+// takes it (without a window manager nobody gives it: W did nothing until a view was clicked),
+// and gets it back when a dialog of its closes.
+TEST(Keyboard, TheWindowTakesTheKeyboardWhenItOpensAndAfterItsDialogs) {
+    auto window = std::make_unique<MainWindow>();
+    window->resize(900, 700);
+    window->show();  // no click, no activateWindow from here
+    QTRY_COMPARE(QApplication::activeWindow(), window.get());
+
+    QAction* move = nullptr;
+    for (QAction* action : window->findChildren<QAction*>()) {
+        move = action->text() == "Move (W)" ? action : move;
+    }
+    ASSERT_NE(move, nullptr);
+    EXPECT_FALSE(move->isChecked());
+    QTest::keyClick(QApplication::focusWidget() ? QApplication::focusWidget() : window.get(),
+                    Qt::Key_W);
+    EXPECT_TRUE(move->isChecked());
+
+    QDialog dialog(window.get());
+    dialog.show();
+    dialog.activateWindow();
+    QTRY_COMPARE(QApplication::activeWindow(), &dialog);
+    dialog.close();
+    QTRY_COMPARE(QApplication::activeWindow(), window.get());
+    test::closeWithoutAsking(window);
 }
 
 }  // namespace

@@ -51,18 +51,20 @@ TEST(CliInfo, DescribesARawFileAsTheContractSays) {
 }
 
 TEST(CliInfo, DescribesTheBuiltInPhantoms) {
-    const CliRun sheppLogan = run({"info", "phantom:shepp-logan:16"});
+    // At 128^3 the skull is thick enough somewhere for a voxel of bone alone (1000); on coarser
+    // grids every skull voxel is partly brain or air (makeSheppLogan's partial volume).
+    const CliRun sheppLogan = run({"info", "phantom:shepp-logan:128"});
     ASSERT_EQ(sheppLogan.status, 0) << sheppLogan.err;
     const auto info = nlohmann::json::parse(sheppLogan.out);
     EXPECT_EQ(info["format"], "phantom");
-    EXPECT_EQ(info["dims"], nlohmann::json::parse("[16, 16, 16]"));
+    EXPECT_EQ(info["dims"], nlohmann::json::parse("[128, 128, 128]"));
     EXPECT_EQ(info["bits"], 16);
     EXPECT_EQ(info["max"], 1000);
     std::uint64_t total = 0;
     for (const auto& count : info["histogram"]) {
         total += count.get<std::uint64_t>();
     }
-    EXPECT_EQ(total, 16u * 16u * 16u);
+    EXPECT_EQ(total, 128u * 128u * 128u);
 
     const CliRun lobb = run({"info", "phantom:marschner-lobb"});
     ASSERT_EQ(lobb.status, 0) << lobb.err;

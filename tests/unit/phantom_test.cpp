@@ -11,26 +11,52 @@
 namespace voxscope::core {
 namespace {
 
-// On a 21^3 grid over [-1, 1] voxel i has its centre at (2i + 1) / 21 - 1: voxel 10 is at 0,
-// voxel 17 at 0.667.
+// On a 64^3 grid voxel i has its centre at (2i + 1) / 64 - 1: voxel 32 is at 0.016, more than
+// a voxel (0.031) from every surface but the skull's and the brain's, which hold it.
 TEST(SheppLogan, PublishedDensitiesAtHandPickedPoints) {
-    const Volume volume = makeSheppLogan(21);
+    const Volume volume = makeSheppLogan(64);
     EXPECT_EQ(volume.type(), VoxelType::UInt16);
-    EXPECT_EQ(volume.dims(), glm::ivec3(21));
+    EXPECT_EQ(volume.dims(), glm::ivec3(64));
     // The centre lies in the skull (1) and the brain (-0.98) only: 0.02.
-    EXPECT_EQ(volume.at(10, 10, 10), 20);
-    // x = 0.667 is inside the skull's semi-axis 0.69 but outside the brain's 0.6624: bone.
-    EXPECT_EQ(volume.at(17, 10, 10), 1000);
+    EXPECT_EQ(volume.at(32, 32, 32), 20);
     // A corner is outside the head.
     EXPECT_EQ(volume.at(0, 0, 0), 0);
-    EXPECT_EQ(volume.valueRange().max, 1000);
     EXPECT_EQ(volume.valueRange().min, 0);
 }
 
 TEST(SheppLogan, ModifiedContrastHasTheBrainAt0Point2) {
-    const Volume volume = makeSheppLogan(21, SheppLoganContrast::Modified);
-    EXPECT_EQ(volume.at(10, 10, 10), 200);
-    EXPECT_EQ(volume.at(17, 10, 10), 1000);
+    const Volume volume = makeSheppLogan(64, SheppLoganContrast::Modified);
+    EXPECT_EQ(volume.at(32, 32, 32), 200);
+}
+
+// Made once: two seconds at 256^3 (twenty under the sanitizers).
+const Volume& fineSheppLogan() {
+    static const Volume volume = makeSheppLogan(256);
+    return volume;
+}
+
+// The skull runs from x = 0.6624 (the brain's surface) to 0.69. At 256^3 (voxels of 0.0078)
+// voxel 214 (x = 0.676) is more than a voxel from both surfaces, so it is bone alone.
+TEST(SheppLogan, AVoxelWellInsideTheSkullIsBone) {
+    const Volume& volume = fineSheppLogan();
+    EXPECT_EQ(volume.at(214, 128, 128), 1000);
+    EXPECT_EQ(volume.valueRange().max, 1000);
+}
+
+// Across a surface the value ramps over two voxels instead of stepping: along +x through the
+// skull's outer surface (x = 0.69) voxel values fall from 1000 to 0 with one or two between.
+TEST(SheppLogan, SurfacesRampOverTwoVoxels) {
+    const Volume& volume = fineSheppLogan();
+    int between = 0;
+    for (int x = 214; x < 256; ++x) {
+        const int value = volume.at(x, 128, 128);
+        between += value > 0 && value < 1000;
+        if (x > 214) {
+            EXPECT_LE(value, volume.at(x - 1, 128, 128)) << "x = " << x;  // falls outward
+        }
+    }
+    EXPECT_GE(between, 1);
+    EXPECT_LE(between, 2);
 }
 
 TEST(SheppLogan, IsSymmetricInZAboutTheCentreWhereNoEllipsoidIsOffset) {

@@ -7,10 +7,23 @@
 #include <cstring>
 #include <string>
 
+#include "core/base/check.h"
 #include "core/base/input_error.h"
 #include "core/io/atomic_file.h"
 
 namespace voxscope::core {
+
+void addToMean(Image& mean, const Image& frame, int framesBefore) {
+    if (framesBefore == 0) {
+        mean = frame;
+        return;
+    }
+    VOXSCOPE_CHECK(mean.width == frame.width && mean.height == frame.height);
+    const float weight = 1.0f / float(framesBefore + 1);
+    for (std::size_t i = 0; i < mean.pixels.size(); ++i) {
+        mean.pixels[i] += (frame.pixels[i] - mean.pixels[i]) * weight;
+    }
+}
 
 std::uint8_t toByte(float component) {
     const float clamped = std::isnan(component) ? 0.0f : std::clamp(component, 0.0f, 1.0f);

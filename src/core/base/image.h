@@ -23,6 +23,11 @@ struct Image {
     }
 };
 
+/// Folds `frame` into `mean`, the average of `framesBefore` frames so far, so that it becomes the
+/// average of all of them (every frame weighs the same; a running mean needs no sum image).
+/// With framesBefore 0, mean becomes a copy of frame. Both must be the same size then.
+void addToMean(Image& mean, const Image& frame, int framesBefore);
+
 /// A component in [0, 1] as the nearest 8-bit value (clamped).
 std::uint8_t toByte(float component);
 

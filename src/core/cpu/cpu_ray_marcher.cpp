@@ -266,7 +266,9 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     }
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {
-        const float offset = context.settings.jitter ? jitterFraction(column, row) : 0.5f;
+        const float offset = context.settings.jitter
+                                 ? jitterFraction(column, row, context.settings.jitterFrame)
+                                 : 0.5f;
         volume = context.settings.mode == RenderMode::MaximumIntensityProjection
                      ? marchMip(context, ray, span, offset)
                      : marchDvr(context, ray, span, offset);

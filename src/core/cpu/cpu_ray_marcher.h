@@ -70,10 +70,12 @@ Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4
                 const RenderSettings& settings, int width, int height, int threads = 0,
                 const OpaqueLayer* under = nullptr);
 
-/// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row): a
-/// fixed integer hash, so jittered images are reproducible. Defined by the shaders' own code
-/// (shaders/jitter_fraction.glsl), so the GPU jitters each pixel by exactly the same fraction.
-float jitterFraction(unsigned column, unsigned row);
+/// The fraction in [0, 1) by which jitter moves the first sample of pixel (column, row) in
+/// frame `frame` of an accumulation (RenderSettings::jitterFrame): a fixed integer hash, so
+/// jittered images are reproducible, and each further frame moves it on by the golden ratio
+/// (mod 1). Defined by the shaders' own code (shaders/jitter_fraction.glsl), so the GPU
+/// jitters each pixel by exactly the same fraction.
+float jitterFraction(unsigned column, unsigned row, unsigned frame = 0);
 
 /// Where a world ray first sees the volume as the picture shows it: the world distance along
 /// the ray (unit direction) of the first sample at which the opacity composited front to back

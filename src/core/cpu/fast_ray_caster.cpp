@@ -76,7 +76,8 @@ glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
     }
     glm::vec4 volume(0.0f);
     if (span.x < span.y) {
-        const float offset = settings.jitter ? jitterFraction(column, row) : 0.5f;
+        const float offset =
+            settings.jitter ? jitterFraction(column, row, settings.jitterFrame) : 0.5f;
         volume = march.march(voxelRay(frame, ray, span, offset), direction);
     }
     const glm::vec3 behind =

@@ -34,7 +34,10 @@ struct RenderSettings {
     float stepVoxels = 0.5f;          // sample distance, in voxels of the smallest spacing
     float gradientStepVoxels = 1.0f;  // h of the central differences, in voxels per axis
     bool jitter = false;              // offset each ray's first sample by a per-pixel fraction
-    bool emptySpaceSkipping = true;   // leap over bricks that cannot change the picture
+    // Not a user's setting (never saved): which frame of an accumulation of jittered frames
+    // this is, so that each frame moves every pixel's samples on (core::jitterFraction).
+    unsigned jitterFrame = 0;
+    bool emptySpaceSkipping = true;          // leap over bricks that cannot change the picture
     Pipeline pipeline = Pipeline::Fragment;  // GPU only; compute needs OpenGL 4.3
     // Precomputed: on llvmpipe a shaded frame of foot.raw takes half the time (850 -> 410 CPU
     // ms), for 4 bytes a voxel of memory. Used only where h is the texture's 1 voxel.

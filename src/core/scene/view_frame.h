@@ -44,6 +44,10 @@ struct ViewFrame {
     bool orthographic = false;
     glm::ivec2 fullSize{1};  // device pixels of the whole view
     float scale = 1.0f;      // the fraction of fullSize per side this frame is drawn at
+    /// Progressive refinement of a still view: the number of full-resolution frames of this
+    /// same view already averaged into the picture; this one (jittered on by
+    /// settings.jitterFrame) is averaged in with them. 0: a picture of its own.
+    unsigned framesBefore = 0;
     glm::vec3 background{0.0f};
 
     /// fullSize * scale, at least one pixel a side.

@@ -1,7 +1,9 @@
 #include "core/volume/phantom.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <numbers>
@@ -50,6 +52,21 @@ glm::mat3 eulerRotation(glm::vec3 eulerDeg) {
     return glm::transpose(glm::mat3(row0, row1, row2));
 }
 
+// The fraction of a voxel (side `voxel`, in the grid's [-1, 1] units) inside an ellipsoid, from
+// the voxel centre's position q in the ellipsoid's unit-sphere frame (q = (R p - c) / a): its
+// signed distance to the surface to first order, (|q| - 1) / |grad |q||, on a ramp one voxel
+// wide. Sampling the indicator at the centre alone gives each surface voxel steps, which
+// shading shows as concentric terraces ("wood grain") at any ray step; this partial volume
+// gives the smooth surface the analytic phantom has. |grad |q|| = |q / a| / |q| (R is a
+// rotation).
+constexpr float kEdgeVoxels = 2.0f;
+float coverage(glm::vec3 q, glm::vec3 semiAxes, float voxel) {
+    const float radius = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    const float slope = glm::length(q / semiAxes) / std::max(radius, 1e-6f);
+    const float distance = (radius - 1.0f) / std::max(slope, 1e-6f);
+    return std::clamp(0.5f - distance / (kEdgeVoxels * voxel), 0.0f, 1.0f);
+}
+
 // Voxel centre i of n, mapped into [-1, 1].
 float gridCoordinate(int i, int n) { return (2.0f * float(i) + 1.0f) / float(n) - 1.0f; }
 
@@ -64,6 +81,7 @@ Volume makeSheppLogan(int size, SheppLoganContrast contrast) {
     }
     Volume volume({size, size, size}, {1.0f, 1.0f, 1.0f}, VoxelType::UInt16);
     auto voxels = volume.voxels16();
+    const float voxel = 2.0f / float(size);
     for (int z = 0; z < size; ++z) {
         for (int y = 0; y < size; ++y) {
             for (int x = 0; x < size; ++x) {
@@ -73,9 +91,7 @@ Volume makeSheppLogan(int size, SheppLoganContrast contrast) {
                 for (std::size_t k = 0; k < kSheppLoganGeometry.size(); ++k) {
                     const Ellipsoid& e = kSheppLoganGeometry[k];
                     const glm::vec3 q = (rotation[k] * p - e.centre) / e.semiAxes;
-                    if (q.x * q.x + q.y * q.y + q.z * q.z <= 1.0f) {
-                        sum += density[k];
-                    }
+                    sum += density[k] * coverage(q, e.semiAxes, voxel);
                 }
                 voxels[volume.index(x, y, z)] =
                     static_cast<std::uint16_t>(std::lround(std::max(0.0f, 1000.0f * sum)));

@@ -11,8 +11,11 @@ enum class SheppLoganContrast {
 };
 
 /// The 3D Shepp-Logan head phantom (Kak and Slaney's ten ellipsoids, geometry from Toft),
-/// sampled at the voxel centres of a size^3 grid over [-1, 1]^3, +y up (the nose points at +y).
-/// 16-bit: voxel value = round(1000 x summed density), so the skull is 1000.
+/// on a size^3 grid over [-1, 1]^3, +y up (the nose points at +y). 16-bit: voxel value =
+/// round(1000 x summed density), so the skull is 1000. Each ellipsoid counts with the fraction
+/// of the voxel inside it (a one-voxel ramp across its surface), so surfaces are smooth rather
+/// than voxel steps; a voxel more than half a voxel inside or outside every surface has the
+/// published density exactly.
 Volume makeSheppLogan(int size, SheppLoganContrast contrast = SheppLoganContrast::Original);
 
 /// The Marschner-Lobb test signal (f_M = 6, alpha = 0.25) over [-1, 1]^3, sampled at the voxel

@@ -27,6 +27,16 @@ QImage CpuFrameDrawer::toQImage(const core::Image& image) {
     return picture;
 }
 
+const core::Image& CpuFrameDrawer::averaged(const core::Image& image,
+                                            const core::ViewFrame& frame) {
+    if (frame.scale != 1.0f) {
+        return image;  // an interaction's reduced frame stands alone
+    }
+    const bool sameSize = m_average.width == image.width && m_average.height == image.height;
+    core::addToMean(m_average, image, sameSize ? int(frame.framesBefore) : 0);
+    return m_average;
+}
+
 void CpuFrameDrawer::request(core::ViewFrame frame) {
     m_waiting = std::move(frame);
     if (!m_drawing) {
@@ -45,7 +55,7 @@ void CpuFrameDrawer::startNext() {
     m_worker = std::thread([this, frame = std::move(*m_waiting)]() mutable {
         QElapsedTimer timer;
         timer.start();
-        QImage picture = toQImage(core::drawViewOnCpu(frame));
+        QImage picture = toQImage(averaged(core::drawViewOnCpu(frame), frame));
         const double milliseconds = double(timer.nsecsElapsed()) / 1e6;
         // Before the frame is reported, not when the thread ends: once a view has its frame,
         // nothing of a volume closed meanwhile is held here.

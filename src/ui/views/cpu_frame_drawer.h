@@ -37,10 +37,14 @@ signals:
 
 private:
     void startNext();
+    /// On the worker: a full-resolution image folded into the average of the frame.framesBefore
+    /// before it, and that average; other images as they are.
+    const core::Image& averaged(const core::Image& image, const core::ViewFrame& frame);
 
     std::optional<core::ViewFrame> m_waiting;
     bool m_drawing = false;
     QImage m_latest;
+    core::Image m_average;  // of a still view's full frames; only the worker touches it
     std::thread m_worker;
 };
 

@@ -1,0 +1,79 @@
+// A view's frames drawn with OpenGL (render::ViewRenderer) against the same frames drawn on the
+// CPU (core::drawViewOnCpu), here for progressive refinement: a still view's jittered frames
+// averaged in the GPU's float texture give the picture that averaging the CPU's frames gives.
+#include "render/view_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/cpu/cpu_view_layers.h"
+#include "core/volume/phantom.h"
+#include "image_compare.h"
+#include "render/headless_context.h"
+#include "render/offscreen_target.h"
+#include "render/shared_volume.h"
+
+namespace voxscope::render {
+namespace {
+
+constexpr int kSize = 96;
+
+core::ViewFrame phantomFrame() {
+    core::ViewFrame frame;
+    frame.volumeNode = frame.scene.add(core::NodeKind::Volume, "volume");
+    frame.volume.volume = std::make_shared<const core::Volume>(
+        core::makeSheppLogan(64, core::SheppLoganContrast::Modified));
+    frame.volume.version = 1;
+    frame.view = glm::lookAt(glm::vec3(0.3f, 0.2f, 1.6f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    frame.projection = glm::perspective(glm::radians(30.0f), 1.0f, 0.1f, 10.0f);
+    frame.fullSize = {kSize, kSize};
+    frame.background = {0.17f, 0.18f, 0.20f};
+    frame.settings.stepVoxels = 1.0f;  // coarse, so that the frames differ
+    frame.settings.gradients = core::Gradients::OnTheFly;
+    return frame;
+}
+
+// Frame k of a still view, as ViewportWidget::refine makes it.
+core::ViewFrame refinementFrame(unsigned framesBefore) {
+    core::ViewFrame frame = phantomFrame();
+    frame.framesBefore = framesBefore;
+    frame.settings.jitter = framesBefore > 0;
+    frame.settings.jitterFrame = framesBefore;
+    return frame;
+}
+
+TEST(ViewRenderer, AveragesAStillViewsFramesAsTheCpuDoes) {
+    const HeadlessContext context;
+    const OffscreenTarget target(kSize, kSize);
+    target.bind();
+    GLint targetFramebuffer = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &targetFramebuffer);
+    ViewRenderer renderer(std::make_shared<SharedVolume>());
+
+    constexpr unsigned kFrames = 8;
+    core::Image cpuAverage, gpuFirst;
+    for (unsigned k = 0; k < kFrames; ++k) {
+        const core::ViewFrame frame = refinementFrame(k);
+        EXPECT_EQ(renderer.draw(frame, GLuint(targetFramebuffer), {kSize, kSize}), "");
+        if (k == 0) {
+            gpuFirst = target.readColour();
+        }
+        core::addToMean(cpuAverage, core::drawViewOnCpu(frame), int(k));
+    }
+    const core::Image gpuAverage = target.readColour();
+    // The averages agree as single frames do (the GL tests' 40 dB), and averaging moved the
+    // picture: eight frames at a one-voxel step are not the first one.
+    std::printf("GPU average against the CPU's %.1f dB, against its own first frame %.1f dB\n",
+                test::psnr(gpuAverage, cpuAverage), test::psnr(gpuAverage, gpuFirst));
+    EXPECT_GT(test::psnr(gpuAverage, cpuAverage), 40.0);
+    EXPECT_LT(test::psnr(gpuAverage, gpuFirst), 60.0);
+
+    // A frame with framesBefore 0 starts again: the picture is that frame alone.
+    renderer.draw(refinementFrame(0), GLuint(targetFramebuffer), {kSize, kSize});
+    EXPECT_EQ(test::maxByteDifference(target.readColour(), gpuFirst), 0);
+}
+
+}  // namespace
+}  // namespace voxscope::render
