@@ -52,4 +52,13 @@ void SceneFrame::copyTo(GLuint framebuffer, int width, int height) const {
     glViewport(0, 0, width, height);
 }
 
+void SceneFrame::copyRowsTo(GLuint framebuffer, int firstRow, int endRow) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_volumeTarget.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, firstRow, m_width, endRow, 0, firstRow, m_width, endRow,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, m_width, m_height);
+}
+
 }  // namespace voxscope::render

@@ -19,6 +19,9 @@ public:
     /// Copies the colour to `framebuffer` (the widget's) of width x height pixels, scaling
     /// with linear filtering when the frame is smaller (a reduced-resolution frame).
     void copyTo(GLuint framebuffer, int width, int height) const;
+    /// Copies rows [firstRow, endRow) (OpenGL's, from the bottom) to the same rows of
+    /// `framebuffer`, which is this frame's size.
+    void copyRowsTo(GLuint framebuffer, int firstRow, int endRow) const;
     int width() const { return m_width; }
     int height() const { return m_height; }
 

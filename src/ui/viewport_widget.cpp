@@ -170,6 +170,7 @@ core::ViewFrame ViewportWidget::frame(float scale) const {
     const qreal ratio = devicePixelRatioF();
     frame.fullSize = {int(width() * ratio), int(height() * ratio)};
     frame.scale = scale;
+    frame.bandMs = scale == 1.0f && m_fullFrameMs > kBandedAboveMs ? kBandMs : 0.0;
     frame.background = kBackground;
     return frame;
 }

@@ -70,6 +70,10 @@ public:
     /// The fraction of the resolution (per side) the last frame was drawn at.
     float lastFrameScale() const { return m_lastScale; }
     static constexpr float kMinInteractiveScale = 0.25f;
+    /// Full frames slower than this are drawn in bands of about kBandMs each, so that the
+    /// window answers the mouse and keys between them (core::ViewFrame::bandMs).
+    static constexpr double kBandedAboveMs = 150.0;
+    static constexpr double kBandMs = 40.0;
     /// The frame time (ms) interactive frames aim at: slower full frames drop to the
     /// resolution that should meet it, down to a quarter per side.
     void setSmoothFrameMs(double milliseconds) { m_smoothFrameMs = milliseconds; }

@@ -75,5 +75,57 @@ TEST(ViewRenderer, AveragesAStillViewsFramesAsTheCpuDoes) {
     EXPECT_EQ(test::maxByteDifference(target.readColour(), gpuFirst), 0);
 }
 
+// Item 10 of the first-minutes issue: a slow full frame is drawn in bands of rows, one a call,
+// so that the window answers between them. Whole, it is exactly the frame drawn at once; half
+// drawn, the target shows the new rows at the top over the last picture shown.
+TEST(ViewRenderer, AFrameDrawnInBandsIsTheFrameDrawnAtOnce) {
+    const HeadlessContext context;
+    const OffscreenTarget target(kSize, kSize);
+    target.bind();
+    GLint targetFramebuffer = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &targetFramebuffer);
+    ViewRenderer renderer(std::make_shared<SharedVolume>());
+
+    core::ViewFrame empty = phantomFrame();
+    empty.scene.remove(empty.volumeNode);  // the background alone, shown first
+    renderer.draw(empty, GLuint(targetFramebuffer), {kSize, kSize});
+    const core::Image background = target.readColour();
+
+    core::ViewFrame whole = phantomFrame();
+    renderer.draw(whole, GLuint(targetFramebuffer), {kSize, kSize});
+    EXPECT_FALSE(renderer.bandsPending());
+    const core::Image atOnce = target.readColour();
+    renderer.draw(empty, GLuint(targetFramebuffer), {kSize, kSize});
+
+    core::ViewFrame banded = phantomFrame();
+    banded.bandMs = 1e-6;  // the smallest bands: a few rows each
+    renderer.draw(banded, GLuint(targetFramebuffer), {kSize, kSize});
+    ASSERT_TRUE(renderer.bandsPending());
+    const core::Image firstBand = target.readColour();
+    int calls = 1;
+    while (renderer.bandsPending() && calls < 1000) {
+        renderer.draw(banded, GLuint(targetFramebuffer), {kSize, kSize}, true);
+        ++calls;
+    }
+    EXPECT_FALSE(renderer.bandsPending());
+    EXPECT_GE(calls, kSize / 16);  // 16 rows at first, then a few a band
+    EXPECT_EQ(test::maxByteDifference(target.readColour(), atOnce), 0);
+
+    // After the first band: its 16 rows at the top as drawn whole, the bottom still the
+    // background (the phantom covers the middle rows, so the two differ there).
+    int topDifferent = 0, bottomDifferent = 0;
+    for (int column = 0; column < kSize; ++column) {
+        for (int row = 0; row < 16; ++row) {
+            topDifferent += firstBand.at(column, row) != atOnce.at(column, row);
+        }
+        for (int row = 16; row < kSize; ++row) {
+            bottomDifferent += firstBand.at(column, row) != background.at(column, row);
+        }
+    }
+    EXPECT_EQ(topDifferent, 0);
+    EXPECT_EQ(bottomDifferent, 0);
+    EXPECT_GT(test::maxByteDifference(atOnce, background), 50);
+}
+
 }  // namespace
 }  // namespace voxscope::render

@@ -48,6 +48,10 @@ struct ViewFrame {
     /// same view already averaged into the picture; this one (jittered on by
     /// settings.jitterFrame) is averaged in with them. 0: a picture of its own.
     unsigned framesBefore = 0;
+    /// Above 0: a full-resolution frame is drawn in bands of rows of about this many
+    /// milliseconds each, over several calls, so that the window answers input between them
+    /// (a big volume on software OpenGL took 2.5 s a frame). 0: all at once.
+    double bandMs = 0.0;
     glm::vec3 background{0.0f};
 
     /// fullSize * scale, at least one pixel a side.

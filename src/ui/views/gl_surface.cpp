@@ -32,7 +32,12 @@ public:
         }
     }
 
-    void setFrame(core::ViewFrame frame) { m_frame = std::move(frame); }
+    void setFrame(core::ViewFrame frame) {
+        m_frame = std::move(frame);
+        m_frameIsNew = true;
+    }
+    /// A frame drawn in bands is not yet whole (its next band comes with the next paint).
+    bool bandsPending() const { return m_renderer && m_renderer->bandsPending(); }
 
 protected:
     void initializeGL() override {
@@ -68,10 +73,22 @@ protected:
         timer.start();
         const qreal ratio = devicePixelRatioF();
         const glm::ivec2 targetSize{int(width() * ratio), int(height() * ratio)};
+        const bool nextBand = !m_frameIsNew && m_renderer->bandsPending();
+        m_frameIsNew = false;
+        if (!nextBand) {
+            m_bandsMs = 0.0;
+        }
         const std::string volumeMessage =
-            m_renderer->draw(m_frame, defaultFramebufferObject(), targetSize);
+            m_renderer->draw(m_frame, defaultFramebufferObject(), targetSize, nextBand);
+        m_bandsMs += double(timer.nsecsElapsed()) / 1e6;
+        if (m_renderer->bandsPending()) {
+            // The next band after the events that came meanwhile: a drag that starts now
+            // replaces this frame with its own.
+            update();
+            return;
+        }
         emit m_surface.volumeMessage(QString::fromStdString(volumeMessage));
-        emit m_surface.frameDrawn(m_frame.scale, double(timer.nsecsElapsed()) / 1e6);
+        emit m_surface.frameDrawn(m_frame.scale, m_bandsMs);
     }
 
 private:
@@ -87,6 +104,8 @@ private:
     render::SharedVolumeSlot& m_volumeSlot;
     std::unique_ptr<render::ViewRenderer> m_renderer;
     core::ViewFrame m_frame;
+    bool m_frameIsNew = false;  // set since the last paint: start it, not the next band
+    double m_bandsMs = 0.0;     // the frame's time so far, over all its bands
 };
 
 GlSurface::GlSurface(render::SharedVolumeSlot& volumeSlot, QWidget* parent)
@@ -100,11 +119,14 @@ void GlSurface::draw(core::ViewFrame frame) {
 }
 
 QImage GlSurface::drawNow(core::ViewFrame frame) {
+    frame.bandMs = 0.0;  // the whole picture, now
     m_canvas->setFrame(std::move(frame));
     return m_canvas->grabFramebuffer();
 }
 
 std::optional<render::GpuLimits> GlSurface::gpuLimits() { return queryGpuLimits(m_canvas); }
+
+bool GlSurface::framePending() const { return m_canvas->bandsPending(); }
 
 QOpenGLWidget* GlSurface::canvas() const { return m_canvas; }
 

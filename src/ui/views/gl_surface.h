@@ -21,8 +21,9 @@ public:
 
     void draw(core::ViewFrame frame) override;
     QImage drawNow(core::ViewFrame frame) override;
-    /// Never: a frame given is drawn by the next paint, on this thread.
-    bool framePending() const override { return false; }
+    /// While a frame is drawn in bands (one a paint, on this thread); a frame drawn whole is
+    /// drawn by the next paint.
+    bool framePending() const override;
     std::optional<render::GpuLimits> gpuLimits() override;
     QString drawnWith() const override { return {}; }
 
