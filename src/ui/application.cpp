@@ -65,7 +65,7 @@ int runApplication(int argc, char** argv) {
     }
 
     MainWindow window(renderer == "cpu" ? MainWindow::ViewDrawing::Cpu
-                                        : MainWindow::ViewDrawing::Automatic);
+                                        : MainWindow::ViewDrawing::OpenGl);
     // A screenshot run has nobody to answer a question or close a message box: either would
     // wait forever. A volume too large for the GPU is shown downsampled, and said so on stderr.
     window.setUnattended(parser.isSet(screenshotOption));

@@ -72,9 +72,8 @@ const QString kMouseHint = QObject::tr(
 MainWindow::MainWindow(ViewDrawing drawing)
     : m_document(new SceneDocument(this)),
       m_messages(this),
-      m_cpuReason(drawing == ViewDrawing::Cpu ? tr("chosen with --renderer cpu")
-                                              : probeOpenGl().reason),
-      m_views(new ViewGrid(*m_document, m_cpuReason)),
+      m_drawing(chooseDrawing(drawing)),
+      m_views(new ViewGrid(*m_document, m_drawing.cpuReason)),
       // What the GPU holds is asked before each load through the active view (the one place
       // that asks).
       m_load(new LoadWorkflow(
@@ -109,16 +108,38 @@ MainWindow::MainWindow(ViewDrawing drawing)
 
 MainWindow::~MainWindow() = default;
 
+MainWindow::DrawingChoice MainWindow::chooseDrawing(ViewDrawing drawing) {
+    if (drawing == ViewDrawing::Cpu) {
+        return {tr("chosen with --renderer cpu"), {}};
+    }
+    const OpenGlSupport gl = probeOpenGl();
+    if (!gl.usable) {
+        return {gl.reason, gl.renderer};
+    }
+    return {{}, gl.renderer};
+}
+
 void MainWindow::buildStatusBar() {
     m_frameTime = new QLabel;
     m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") +
                                  8);
     connect(m_views, &ViewGrid::frameTimed, this,
             [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
-    if (!m_cpuReason.isEmpty()) {
-        auto* note = new QLabel(tr("Views drawn on the CPU (%1)").arg(m_cpuReason));
+    // Which renderer draws the views, always: a user comparing timings needs to know.
+    if (!m_drawing.cpuReason.isEmpty()) {
+        auto* note = new QLabel(tr("Views drawn on the CPU (%1)").arg(m_drawing.cpuReason));
         note->setObjectName("cpuViewsLabel");
         note->setStyleSheet("color: #b35c00;");
+        statusBar()->addPermanentWidget(note);
+    } else {
+        // The driver's name without its details ("llvmpipe", "NVIDIA H100 80GB HBM3"): the
+        // whole string is in the tooltip.
+        const QString& renderer = m_drawing.glRenderer;
+        const QString name = renderer.section('/', 0, 0).section(" (", 0, 0);
+        auto* note = new QLabel(isSoftwareRenderer(renderer) ? tr("OpenGL: %1 (software)").arg(name)
+                                                             : tr("OpenGL: %1").arg(name));
+        note->setToolTip(renderer);
+        note->setObjectName("openGlLabel");
         statusBar()->addPermanentWidget(note);
     }
     m_volumeInfo = new QLabel;

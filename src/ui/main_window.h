@@ -31,13 +31,15 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
-    /// How the views draw: with OpenGL where a 3.3 context can be made (else on the CPU,
-    /// saying why), or on the CPU whatever OpenGL offers (--renderer cpu).
-    enum class ViewDrawing { Automatic, Cpu };
+    /// How the views draw: with OpenGL where a 3.3 context can be made, else on the CPU,
+    /// saying why (--renderer gpu, the default), or on the CPU whatever OpenGL offers
+    /// (--renderer cpu). Software OpenGL (llvmpipe) stays the default where it works: the CPU
+    /// ray caster is faster there in MIP only so far (issue 16's note has the figures).
+    enum class ViewDrawing { OpenGl, Cpu };
 
     static constexpr int kViewCount = ViewGrid::kViewCount;  // perspective, top, front, side
 
-    explicit MainWindow(ViewDrawing drawing = ViewDrawing::Automatic);
+    explicit MainWindow(ViewDrawing drawing = ViewDrawing::OpenGl);
     ~MainWindow() override;
 
     SceneDocument& document() { return *m_document; }
@@ -50,7 +52,7 @@ public:
     /// still hold the document's volume).
     bool framesPending() const;
     /// Why the views draw on the CPU, or empty where they draw with OpenGL.
-    QString cpuReason() const { return m_cpuReason; }
+    QString cpuReason() const { return m_drawing.cpuReason; }
 
     /// Opens a scene file; on failure shows the message and keeps the current scene.
     bool openScene(const QString& path);
@@ -92,7 +94,12 @@ private:
 
     SceneDocument* m_document;
     UserMessages m_messages;
-    QString m_cpuReason;  // why the views draw on the CPU, or empty
+    struct DrawingChoice {
+        QString cpuReason;   // why the views draw on the CPU, or empty
+        QString glRenderer;  // the OpenGL driver's GL_RENDERER, where it was asked
+    };
+    static DrawingChoice chooseDrawing(ViewDrawing drawing);
+    DrawingChoice m_drawing;
     ViewGrid* m_views;
     LoadWorkflow* m_load;
     SceneFiles* m_files;

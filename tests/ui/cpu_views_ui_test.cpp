@@ -67,7 +67,7 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
         GTEST_SKIP() << "no OpenGL 3.3 here to compare with";
     }
     std::unique_ptr<MainWindow> gl =
-        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Automatic);
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::OpenGl);
     std::unique_ptr<MainWindow> cpu =
         test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Cpu);
     for (MainWindow* window : {gl.get(), cpu.get()}) {
@@ -182,7 +182,7 @@ TEST(CpuViews, AScreenshotWaitsForTheirFrames) {
 // A transfer-function or render-settings edit changes every view's picture, so every view draws
 // a new frame, with OpenGL and on the CPU alike.
 TEST(Views, RedrawWhenTheTransferFunctionOrTheRenderSettingsChange) {
-    for (const auto drawing : {MainWindow::ViewDrawing::Automatic, MainWindow::ViewDrawing::Cpu}) {
+    for (const auto drawing : {MainWindow::ViewDrawing::OpenGl, MainWindow::ViewDrawing::Cpu}) {
         std::unique_ptr<MainWindow> window = test::showMainWindow({1200, 900}, drawing);
         openVolume(*window, "phantom:marschner-lobb:16");
         QTest::qWait(500);  // past the frames that opening draws
@@ -231,7 +231,7 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     EXPECT_TRUE(support.reason.contains(none ? "found none" : "found 3.0"))
         << support.reason.toStdString();
     std::unique_ptr<MainWindow> window =
-        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::Automatic);
+        test::showMainWindow({1200, 900}, MainWindow::ViewDrawing::OpenGl);
     openVolume(*window, "phantom:shepp-logan-modified:64");
     addCubeIntoTheVolume(*window);
     EXPECT_EQ(window->cpuReason(), support.reason);
@@ -252,6 +252,34 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     std::filesystem::create_directories(folder);
     const auto screenshot = folder / (none ? "window-without-opengl.png" : "window-opengl-3.0.png");
     EXPECT_TRUE(window->saveScreenshot(QString::fromStdString(screenshot.string())));
+    test::closeWithoutAsking(window);
+}
+
+TEST(SoftwareOpenGl, IsKnownByItsRendererString) {
+    EXPECT_TRUE(isSoftwareRenderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
+    EXPECT_TRUE(isSoftwareRenderer("softpipe"));
+    EXPECT_TRUE(isSoftwareRenderer("Software Rasterizer"));
+    EXPECT_FALSE(isSoftwareRenderer("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+    EXPECT_FALSE(isSoftwareRenderer("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.7)"));
+}
+
+// The status bar says which renderer draws the views: the OpenGL driver, and that it is
+// software where it is (llvmpipe in CI), since frame times are then a CPU's.
+TEST(CpuViews, TheStatusBarNamesTheOpenGlDriver) {
+    const OpenGlSupport support = probeOpenGl();
+    if (!support.usable) {
+        GTEST_SKIP() << "no OpenGL 3.3 here: the views draw on the CPU, as the tests above show";
+    }
+    std::printf("OpenGL here: %s (software: %s)\n", qPrintable(support.renderer),
+                support.software ? "yes" : "no");
+    std::unique_ptr<MainWindow> window = test::showMainWindow({900, 700});
+    EXPECT_EQ(qobject_cast<CpuSurface*>(window->viewport(0)->surface()), nullptr);
+    const auto* note = window->statusBar()->findChild<QLabel*>("openGlLabel");
+    ASSERT_NE(note, nullptr);
+    EXPECT_TRUE(note->text().contains(support.renderer.section(' ', 0, 0)))
+        << note->text().toStdString();
+    EXPECT_EQ(note->toolTip(), support.renderer);
+    EXPECT_EQ(note->text().contains("software"), support.software) << note->text().toStdString();
     test::closeWithoutAsking(window);
 }
 

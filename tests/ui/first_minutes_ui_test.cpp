@@ -199,7 +199,7 @@ TEST_F(FirstMinutesTest, TheFileMenuOpensVolumesAndTheStatusBarDescribesTheVolum
 // ViewportWidget::kDefaultRefineFrames; a turn of the wheel starts again from one frame. The
 // CPU views keep the average in their picture, which must differ from a single frame's.
 TEST(StillViews, RefineUntilTheirFramesAreAveragedAndStartAgainOnInteraction) {
-    for (const auto drawing : {MainWindow::ViewDrawing::Automatic, MainWindow::ViewDrawing::Cpu}) {
+    for (const auto drawing : {MainWindow::ViewDrawing::OpenGl, MainWindow::ViewDrawing::Cpu}) {
         std::unique_ptr<MainWindow> window = test::showMainWindow({900, 700}, drawing);
         QSignalSpy finished(window->volumeLoader(), &VolumeLoader::finished);
         window->openVolume("phantom:shepp-logan-modified:48", false);

@@ -145,8 +145,7 @@ TEST(Memory, LoadingAndClosingAVolume50TimesKeepsTheResidentSizeFlat) {
     GTEST_SKIP() << kUnderAddressSanitizer;
 #endif
     const QTemporaryDir scratch;
-    loadAndCloseFiftyTimes(footOrGenerated(scratch), MainWindow::ViewDrawing::Automatic,
-                           {900, 700});
+    loadAndCloseFiftyTimes(footOrGenerated(scratch), MainWindow::ViewDrawing::OpenGl, {900, 700});
 }
 
 // The CPU views hold the volume and its bricks in the frames their worker threads draw: all of

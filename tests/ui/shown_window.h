@@ -19,7 +19,7 @@ namespace voxscope::test {
 
 inline std::unique_ptr<ui::MainWindow> showMainWindow(
     QSize size = {1200, 900},
-    ui::MainWindow::ViewDrawing drawing = ui::MainWindow::ViewDrawing::Automatic) {
+    ui::MainWindow::ViewDrawing drawing = ui::MainWindow::ViewDrawing::OpenGl) {
     auto window = std::make_unique<ui::MainWindow>(drawing);
     window->resize(size);
     window->show();
