@@ -106,9 +106,16 @@ target_compile_definitions(voxscope_ui_tests PRIVATE
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_ui_tests)
 find_program(XVFB_RUN xvfb-run REQUIRED)
+# Two entries, so that each stays well inside its timeout and they run side by side: the
+# memory tests (50 loads each) and everything else.
 add_test(NAME ui.main_window
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>)
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>
+        --gtest_filter=-Memory.*)
 set_tests_properties(ui.main_window PROPERTIES LABELS ui TIMEOUT 300)
+add_test(NAME ui.memory
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:voxscope_ui_tests>
+        --gtest_filter=Memory.*)
+set_tests_properties(ui.memory PROPERTIES LABELS ui TIMEOUT 300)
 # The views where OpenGL 3.3 is missing: Mesa made to offer 3.0 only, and Qt made to offer no
 # OpenGL at all (a window with a QOpenGLWidget then crashes inside Qt: the views draw on the CPU).
 add_test(NAME ui.opengl_3_0
@@ -138,7 +145,7 @@ set_tests_properties(ui.monkey_cpu_views PROPERTIES LABELS ui TIMEOUT 300
     ENVIRONMENT "QT_XCB_GL_INTEGRATION=none;VOXSCOPE_MONKEY_SECONDS=20")
 if(VOXSCOPE_SANITIZE)
     # LeakSanitizer reports in third-party libraries (libdbus), listed and explained there.
-    set_tests_properties(ui.main_window ui.monkey PROPERTIES
+    set_tests_properties(ui.main_window ui.memory ui.monkey PROPERTIES
         ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
     set_tests_properties(ui.opengl_3_0 PROPERTIES ENVIRONMENT
         "MESA_GL_VERSION_OVERRIDE=3.0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")

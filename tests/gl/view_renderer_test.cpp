@@ -44,25 +44,39 @@ core::ViewFrame refinementFrame(unsigned framesBefore) {
     return frame;
 }
 
-TEST(ViewRenderer, AveragesAStillViewsFramesAsTheCpuDoes) {
+// A view renderer drawing into an offscreen target of kSize^2, in its own context.
+struct ViewOnTarget {
+    ViewOnTarget() {
+        target.bind();
+        GLint bound = 0;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+        framebuffer = GLuint(bound);
+    }
+    std::string draw(const core::ViewFrame& frame, bool nextBand = false) {
+        return renderer.draw(frame, framebuffer, {kSize, kSize}, nextBand);
+    }
+    core::Image picture() const { return target.readColour(); }
+
     const HeadlessContext context;
-    const OffscreenTarget target(kSize, kSize);
-    target.bind();
-    GLint targetFramebuffer = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &targetFramebuffer);
-    ViewRenderer renderer(std::make_shared<SharedVolume>());
+    const OffscreenTarget target{kSize, kSize};
+    GLuint framebuffer = 0;
+    ViewRenderer renderer{std::make_shared<SharedVolume>()};
+};
+
+TEST(ViewRenderer, AveragesAStillViewsFramesAsTheCpuDoes) {
+    ViewOnTarget view;
 
     constexpr unsigned kFrames = 8;
     core::Image cpuAverage, gpuFirst;
     for (unsigned k = 0; k < kFrames; ++k) {
         const core::ViewFrame frame = refinementFrame(k);
-        EXPECT_EQ(renderer.draw(frame, GLuint(targetFramebuffer), {kSize, kSize}), "");
+        EXPECT_EQ(view.draw(frame), "");
         if (k == 0) {
-            gpuFirst = target.readColour();
+            gpuFirst = view.picture();
         }
         core::addToMean(cpuAverage, core::drawViewOnCpu(frame), int(k));
     }
-    const core::Image gpuAverage = target.readColour();
+    const core::Image gpuAverage = view.picture();
     // The averages agree as single frames do (the GL tests' 40 dB), and averaging moved the
     // picture: eight frames at a one-voxel step are not the first one.
     std::printf("GPU average against the CPU's %.1f dB, against its own first frame %.1f dB\n",
@@ -71,45 +85,40 @@ TEST(ViewRenderer, AveragesAStillViewsFramesAsTheCpuDoes) {
     EXPECT_LT(test::psnr(gpuAverage, gpuFirst), 60.0);
 
     // A frame with framesBefore 0 starts again: the picture is that frame alone.
-    renderer.draw(refinementFrame(0), GLuint(targetFramebuffer), {kSize, kSize});
-    EXPECT_EQ(test::maxByteDifference(target.readColour(), gpuFirst), 0);
+    view.draw(refinementFrame(0));
+    EXPECT_EQ(test::maxByteDifference(view.picture(), gpuFirst), 0);
 }
 
 // Item 10 of the first-minutes issue: a slow full frame is drawn in bands of rows, one a call,
 // so that the window answers between them. Whole, it is exactly the frame drawn at once; half
 // drawn, the target shows the new rows at the top over the last picture shown.
 TEST(ViewRenderer, AFrameDrawnInBandsIsTheFrameDrawnAtOnce) {
-    const HeadlessContext context;
-    const OffscreenTarget target(kSize, kSize);
-    target.bind();
-    GLint targetFramebuffer = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &targetFramebuffer);
-    ViewRenderer renderer(std::make_shared<SharedVolume>());
+    ViewOnTarget view;
 
     core::ViewFrame empty = phantomFrame();
     empty.scene.remove(empty.volumeNode);  // the background alone, shown first
-    renderer.draw(empty, GLuint(targetFramebuffer), {kSize, kSize});
-    const core::Image background = target.readColour();
+    view.draw(empty);
+    const core::Image background = view.picture();
 
     core::ViewFrame whole = phantomFrame();
-    renderer.draw(whole, GLuint(targetFramebuffer), {kSize, kSize});
-    EXPECT_FALSE(renderer.bandsPending());
-    const core::Image atOnce = target.readColour();
-    renderer.draw(empty, GLuint(targetFramebuffer), {kSize, kSize});
+    view.draw(whole);
+    EXPECT_FALSE(view.renderer.bandsPending());
+    const core::Image atOnce = view.picture();
+    view.draw(empty);
 
     core::ViewFrame banded = phantomFrame();
     banded.bandMs = 1e-6;  // the smallest bands: a few rows each
-    renderer.draw(banded, GLuint(targetFramebuffer), {kSize, kSize});
-    ASSERT_TRUE(renderer.bandsPending());
-    const core::Image firstBand = target.readColour();
+    view.draw(banded);
+    ASSERT_TRUE(view.renderer.bandsPending());
+    const core::Image firstBand = view.picture();
     int calls = 1;
-    while (renderer.bandsPending() && calls < 1000) {
-        renderer.draw(banded, GLuint(targetFramebuffer), {kSize, kSize}, true);
+    while (view.renderer.bandsPending() && calls < 1000) {
+        view.draw(banded, true);
         ++calls;
     }
-    EXPECT_FALSE(renderer.bandsPending());
+    EXPECT_FALSE(view.renderer.bandsPending());
     EXPECT_GE(calls, kSize / 16);  // 16 rows at first, then a few a band
-    EXPECT_EQ(test::maxByteDifference(target.readColour(), atOnce), 0);
+    EXPECT_EQ(test::maxByteDifference(view.picture(), atOnce), 0);
 
     // After the first band: its 16 rows at the top as drawn whole, the bottom still the
     // background (the phantom covers the middle rows, so the two differ there).
