@@ -102,6 +102,8 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     }
 
     const bool dvr = job.settings.mode == core::RenderMode::DirectVolumeRendering;
+    const std::uint64_t samples =
+        core::samplesWithoutLeaps(volume, job.camera, job.settings, job.width, job.height);
     const nlohmann::json result = {
         {"file", options.source},
         {"renderer", rendererName(job.renderer)},
@@ -118,6 +120,10 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"threads", job.renderer == Renderer::Gpu ? 0 : job.threads},
         {"first_frame_ms", firstFrameMs},
         {"ms_per_frame", summary(times)},
+        // The first frame's samples without leaps or termination, over the median frame time:
+        // the fetch rate a marcher without skipping would need (set against the machine's).
+        {"samples_per_frame", samples},
+        {"gsamples_per_s", double(samples) / (median(times) * 1e6)},
         {"load_ms", loadMs},
         {"upload_ms", uploadMs},
     };

@@ -222,6 +222,23 @@ TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {
 }
 
 // An opaque scene: a wall of one colour at a world depth, in front of the volume's far half.
+// Face on, orthographic, the view exactly the box's face: every one of 64 x 64 rays crosses the
+// unit box (1 local unit long), and at half a voxel of a 32^3 volume that is 64 samples each.
+TEST(SamplesWithoutLeaps, AreEveryRaysSpanOverTheStep) {
+    const Volume volume = constantVolume({32, 32, 32}, 100);
+    OrbitCamera camera;
+    camera.projection = Projection::Orthographic;
+    camera.azimuthDeg = 0.0f;
+    camera.elevationDeg = 0.0f;
+    camera.orthoHeight = 1.0f;
+    RenderSettings settings;
+    settings.stepVoxels = 0.5f;
+    EXPECT_EQ(samplesWithoutLeaps(volume, camera, settings, 64, 64), 64u * 64u * 64u);
+    // Twice as tall a view: the box covers the middle half of the rows and columns.
+    camera.orthoHeight = 2.0f;
+    EXPECT_EQ(samplesWithoutLeaps(volume, camera, settings, 64, 64), 32u * 32u * 64u);
+}
+
 TEST(FastRayCaster, AnOpaqueLayerCutsTheRaysAsInTheReference) {
     const Volume volume = makeSheppLogan(32, SheppLoganContrast::Modified);
     const TransferFunction ramp;

@@ -125,4 +125,26 @@ Image renderFast(const VolumeScene& scene, const OrbitCamera& camera,
                       height, threads);
 }
 
+std::uint64_t samplesWithoutLeaps(const Volume& volume, const OrbitCamera& camera,
+                                  const RenderSettings& settings, int width, int height) {
+    const VolumeGeometry geometry(volume);
+    const float aspect = float(width) / float(height);
+    const glm::mat4 worldFromClip =
+        glm::inverse(camera.projectionMatrix(aspect) * camera.viewMatrix());
+    const float stepLocal = settings.stepVoxels * geometry.voxelLocal;
+    const glm::vec3 halfExtent = 0.5f * geometry.extent;
+    std::uint64_t samples = 0;
+    for (int row = 0; row < height; ++row) {
+        for (int column = 0; column < width; ++column) {
+            const Ray ray = rayThroughPixel(worldFromClip, column, row, width, height);
+            glm::vec2 span = intersectSlabs(ray, -halfExtent, halfExtent);
+            span.x = std::max(span.x, 0.0f);
+            if (span.x < span.y) {
+                samples += std::uint64_t(sampleCount(span, stepLocal));
+            }
+        }
+    }
+    return samples;
+}
+
 }  // namespace voxscope::core

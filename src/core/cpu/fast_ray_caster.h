@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 
 #include "core/base/image.h"
@@ -21,5 +22,12 @@ Image renderFast(const VolumeScene& scene, const glm::mat4& view, const glm::mat
 
 Image renderFast(const VolumeScene& scene, const OrbitCamera& camera,
                  const RenderSettings& settings, int width, int height, int threads = 0);
+
+/// How many samples a frame of the volume (node at the origin, unturned) takes without leaps
+/// or early termination: every pixel's ray, sampleCount over its span through the box. The
+/// most a ray marcher can fetch at this step, so samples per second can be held against a
+/// machine's trilinear-fetch rate (voxscope bench).
+std::uint64_t samplesWithoutLeaps(const Volume& volume, const OrbitCamera& camera,
+                                  const RenderSettings& settings, int width, int height);
 
 }  // namespace voxscope::core

@@ -1,5 +1,7 @@
 #include "core/volume/phantom.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -82,7 +84,8 @@ Volume makeSheppLogan(int size, SheppLoganContrast contrast) {
     Volume volume({size, size, size}, {1.0f, 1.0f, 1.0f}, VoxelType::UInt16);
     auto voxels = volume.voxels16();
     const float voxel = 2.0f / float(size);
-    for (int z = 0; z < size; ++z) {
+    // Slices in parallel: 512^3 takes 16 s on one core, and each voxel is written once.
+    tbb::parallel_for(0, size, [&](int z) {
         for (int y = 0; y < size; ++y) {
             for (int x = 0; x < size; ++x) {
                 const glm::vec3 p{gridCoordinate(x, size), gridCoordinate(y, size),
@@ -97,7 +100,7 @@ Volume makeSheppLogan(int size, SheppLoganContrast contrast) {
                     static_cast<std::uint16_t>(std::lround(std::max(0.0f, 1000.0f * sum)));
             }
         }
-    }
+    });
     volume.updateValueRange();
     return volume;
 }
