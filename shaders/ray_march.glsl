@@ -27,7 +27,7 @@ uniform float gradientScale;         // the volume's value range / the domain's
 // for every pixel whichever way it goes: a uniform `shading` that is off still paid for six
 // gradient fetches per sample (foot.raw, unshaded DVR: 2930 -> 700 CPU ms per frame).
 const bool shading = VOXSCOPE_SHADING != 0;
-const int mode = VOXSCOPE_MODE;                // kModeDvr or kModeMip
+const int mode = VOXSCOPE_MODE;                // kModeDvr, kModeMip, kModeMinip, kModeAverage
 const int compositing = VOXSCOPE_COMPOSITING;  // kCompositingFrontToBack or ...BackToFront
 const bool skipping = VOXSCOPE_SKIPPING != 0;  // leap over bricks that cannot change the picture
 const bool gradientsPrecomputed = VOXSCOPE_PRECOMPUTED_GRADIENTS != 0;
@@ -255,9 +255,47 @@ vec4 marchMip(Ray ray, vec2 span, float offset) {
     return vec4(rgba.rgb * rgba.a, rgba.a);
 }
 
+// The smallest value along the ray, then its colour, premultiplied. Every sample is read (no
+// leaps: the bricks keep no smallest value), as in the CPU reference.
+vec4 marchMinip(Ray ray, vec2 span, float offset) {
+    int count = sampleCount(span);
+    if (count == 0) {
+        return vec4(0.0);
+    }
+    float minimum = 1e30;
+    for (int k = 0; k < count; ++k) {
+        float t = span.x + (float(k) + offset) * stepLocal;
+        minimum = min(minimum, sampleVolume(ray.origin + t * ray.direction));
+    }
+    vec4 rgba = classify(minimum);
+    return vec4(rgba.rgb * rgba.a, rgba.a);
+}
+
+// The mean of the ray's samples inside the volume (an X-ray-like picture), then its colour,
+// premultiplied.
+vec4 marchAverage(Ray ray, vec2 span, float offset) {
+    int count = sampleCount(span);
+    if (count == 0) {
+        return vec4(0.0);
+    }
+    float sum = 0.0;
+    for (int k = 0; k < count; ++k) {
+        float t = span.x + (float(k) + offset) * stepLocal;
+        sum += sampleVolume(ray.origin + t * ray.direction);
+    }
+    vec4 rgba = classify(sum / float(count));
+    return vec4(rgba.rgb * rgba.a, rgba.a);
+}
+
 vec4 march(Ray ray, vec2 span, float offset) {
     if (mode == kModeMip) {
         return marchMip(ray, span, offset);
+    }
+    if (mode == kModeMinip) {
+        return marchMinip(ray, span, offset);
+    }
+    if (mode == kModeAverage) {
+        return marchAverage(ray, span, offset);
     }
     return skipping ? marchDvrSkipping(ray, span, offset) : marchDvrPlain(ray, span, offset);
 }

@@ -28,6 +28,8 @@ const float kBrickVoxels = float(kBrickSize);
 // core::RenderMode and core::Compositing (switches, not uniforms: ray_march.glsl says why).
 const int kModeDvr = 0;
 const int kModeMip = 1;
+const int kModeMinip = 2;
+const int kModeAverage = 3;
 const int kCompositingFrontToBack = 0;
 const int kCompositingBackToFront = 1;
 

@@ -20,6 +20,7 @@ add_executable(voxscope_unit_tests
     unit/image_test.cpp
     unit/phantom_test.cpp
     unit/picking_test.cpp
+    unit/projection_modes_test.cpp
     unit/visible_picking_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp

@@ -112,7 +112,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
                                                                         : "fragment"},
         {"gl_renderer", gpu ? gpu->glRenderer() : "none"},
         {"size", {job.width, job.height}},
-        {"mode", dvr ? "dvr" : "mip"},
+        {"mode", core::renderModeName(job.settings.mode)},
         {"shading", dvr && job.settings.shading},
         {"step", job.settings.stepVoxels},
         {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},

@@ -75,7 +75,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("FILE", options.source, "Raw volume file, or phantom:NAME[:SIZE]")
         ->required();
     command.add_option("--tf", options.transferFunctionFile, "Transfer function (ParaView preset)");
-    command.add_option("--mode", options.mode, "dvr or mip");
+    command.add_option("--mode", options.mode,
+                       "dvr, mip, minip (minimum intensity) or average (mean intensity)");
     command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
     command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr)");
     command.add_option("--step", options.step, "Sample distance in voxels");
@@ -123,9 +124,7 @@ const char* rendererName(Renderer renderer) {
 RenderJob makeRenderJob(const RenderOptions& options) {
     RenderJob job;
     core::RenderSettings& s = job.settings;
-    s.mode = choice("mode", options.mode, {"dvr", "mip"}) == 0
-                 ? core::RenderMode::DirectVolumeRendering
-                 : core::RenderMode::MaximumIntensityProjection;
+    s.mode = core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average"}));
     s.compositing =
         choice("compositing", options.compositing, {"front-to-back", "back-to-front"}) == 0
             ? core::Compositing::FrontToBack

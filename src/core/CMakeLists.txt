@@ -26,6 +26,7 @@ add_library(voxscope_core
     scene/mesh.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
+    scene/render_settings.cpp
     scene/scene.cpp
     scene/transform.cpp
     scene/view_camera.cpp

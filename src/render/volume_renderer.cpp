@@ -144,17 +144,18 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
 }
 
 GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
-    const bool mip = settings.mode == core::RenderMode::MaximumIntensityProjection;
+    const bool dvr = settings.mode == core::RenderMode::DirectVolumeRendering;
     const bool compute = settings.pipeline == core::Pipeline::Compute;
     const auto define = [](const char* name, int value) {
         return "#define " + std::string(name) + " " + std::to_string(value) + "\n";
     };
     const std::string defines =
-        define("VOXSCOPE_MODE", mip ? shader::kModeMip : shader::kModeDvr) +
+        // The shader's mode constants are RenderMode's values (shader_constants_test).
+        define("VOXSCOPE_MODE", int(settings.mode)) +
         define("VOXSCOPE_COMPOSITING", settings.compositing == core::Compositing::BackToFront
                                            ? shader::kCompositingBackToFront
                                            : shader::kCompositingFrontToBack) +
-        define("VOXSCOPE_SHADING", !mip && settings.shading ? 1 : 0) +
+        define("VOXSCOPE_SHADING", dvr && settings.shading ? 1 : 0) +
         define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
         define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
         define("VOXSCOPE_COMPUTE", compute ? 1 : 0);

@@ -25,6 +25,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     : QWidget(parent),
       m_document(document),
       m_mip(new QCheckBox(tr("Maximum intensity projection"))),
+      m_mode(new QComboBox),
       m_compositing(new QComboBox),
       m_lighting(new QCheckBox(tr("Lighting (Phong, central-difference gradients)"))),
       m_ambient(makeBox(0, 1, 0.05, 2)),
@@ -35,8 +36,13 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
       m_step(makeBox(0.05, 4, 0.05, 2)),
       m_jitter(new QCheckBox(tr("Jitter ray starts"))) {
     m_compositing->addItems({tr("Front to back"), tr("Back to front")});
+    // In RenderMode's order. The assignment's MIP checkbox stays, as a shortcut to the second.
+    m_mode->addItems({tr("Direct volume rendering"), tr("Maximum intensity"),
+                      tr("Minimum intensity"), tr("Average intensity")});
+    m_mode->setObjectName("renderModeBox");
     auto* form = new QFormLayout(this);
     form->addRow(m_mip);
+    form->addRow(tr("Mode"), m_mode);
     form->addRow(tr("Compositing"), m_compositing);
     form->addRow(m_lighting);
     form->addRow(tr("Ambient"), m_ambient);
@@ -51,9 +57,17 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
             apply(mergeKey);
         }
     };
-    for (QCheckBox* box : {m_mip, m_lighting, m_jitter}) {
+    for (QCheckBox* box : {m_lighting, m_jitter}) {
         connect(box, &QCheckBox::toggled, this, [changed] { changed({}); });
     }
+    // The checkbox picks MIP or DVR in the mode box, whose change applies it.
+    connect(m_mip, &QCheckBox::toggled, this, [this](bool checked) {
+        if (!m_refreshing) {
+            m_mode->setCurrentIndex(int(checked ? core::RenderMode::MaximumIntensityProjection
+                                                : core::RenderMode::DirectVolumeRendering));
+        }
+    });
+    connect(m_mode, &QComboBox::currentIndexChanged, this, [changed] { changed({}); });
     connect(m_compositing, &QComboBox::currentIndexChanged, this, [changed] { changed({}); });
     // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
     // another field starts a new one.
@@ -72,6 +86,7 @@ void RenderSettingsPanel::refresh() {
     m_refreshing = true;
     const core::RenderSettings& s = m_document.renderSettings();
     m_mip->setChecked(s.mode == core::RenderMode::MaximumIntensityProjection);
+    m_mode->setCurrentIndex(int(s.mode));
     m_compositing->setCurrentIndex(s.compositing == core::Compositing::BackToFront ? 1 : 0);
     m_lighting->setChecked(s.shading);
     m_ambient->setValue(s.phong.ambient);
@@ -81,7 +96,8 @@ void RenderSettingsPanel::refresh() {
     m_gradientStep->setValue(s.gradientStepVoxels);
     m_step->setValue(s.stepVoxels);
     m_jitter->setChecked(s.jitter);
-    // What does not apply is greyed out: MIP has no compositing order and no lighting.
+    // What does not apply is greyed out: the projections have no compositing order and no
+    // lighting.
     const bool dvr = s.mode == core::RenderMode::DirectVolumeRendering;
     m_compositing->setEnabled(dvr);
     m_lighting->setEnabled(dvr);
@@ -93,8 +109,7 @@ void RenderSettingsPanel::refresh() {
 
 void RenderSettingsPanel::apply(MergeKey mergeKey) {
     core::RenderSettings s = m_document.renderSettings();
-    s.mode = m_mip->isChecked() ? core::RenderMode::MaximumIntensityProjection
-                                : core::RenderMode::DirectVolumeRendering;
+    s.mode = core::RenderMode(m_mode->currentIndex());
     s.compositing = m_compositing->currentIndex() == 1 ? core::Compositing::BackToFront
                                                        : core::Compositing::FrontToBack;
     s.shading = m_lighting->isChecked();

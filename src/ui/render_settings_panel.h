@@ -22,6 +22,7 @@ public:
     explicit RenderSettingsPanel(SceneDocument& document, QWidget* parent = nullptr);
 
     QCheckBox* mipBox() const { return m_mip; }
+    QComboBox* modeBox() const { return m_mode; }
 
 private:
     void refresh();
@@ -30,6 +31,7 @@ private:
 
     SceneDocument& m_document;
     QCheckBox* m_mip;
+    QComboBox* m_mode;  // RenderMode, by index
     QComboBox* m_compositing;
     QCheckBox* m_lighting;
     QDoubleSpinBox *m_ambient, *m_diffuse, *m_specular, *m_shininess;

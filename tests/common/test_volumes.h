@@ -119,4 +119,28 @@ inline core::RenderSettings unshaded() {
     return settings;
 }
 
+/// Every entry distinct and partly opaque, so a wrong value shows in every channel.
+inline core::TransferFunction distinctFunction() {
+    core::TransferFunction function;
+    for (int i = 0; i < core::kTransferEntryCount; ++i) {
+        const float f = float(i) / float(core::kTransferEntryCount - 1);
+        function.setEntry(i, {f, 0.5f, 1.0f - f, 0.5f + 0.5f * f});
+    }
+    return function;
+}
+
+/// 32^3 of `value`, with the voxels of z in [first, end) set to `slab`.
+inline core::Volume slabVolume(std::uint8_t value, std::uint8_t slab, int first, int end) {
+    core::Volume volume({32, 32, 32}, glm::vec3(1.0f), core::VoxelType::UInt8);
+    for (int z = 0; z < 32; ++z) {
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 32; ++x) {
+                volume.voxels8()[volume.index(x, y, z)] = z >= first && z < end ? slab : value;
+            }
+        }
+    }
+    volume.updateValueRange();
+    return volume;
+}
+
 }  // namespace voxscope::test

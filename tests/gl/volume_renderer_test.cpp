@@ -116,6 +116,26 @@ TEST(GpuRayMarcher, MipOfABrightBallShowsTheTransferFunctionOfItsMaximum) {
     EXPECT_EQ(core::toByte(image.at(0, 0).a), 0);             // misses the box
 }
 
+// The projections of the unit tests (tests/unit/projection_modes_test.cpp) on the GPU: a thin
+// dark slab is each ray's minimum, two halves average to the middle value.
+TEST(GpuRayMarcher, MinimumAndAverageProjectionsShowTheValuesWorkedOutByHand) {
+    const TransferFunction function = distinctFunction();
+    const auto expect = [&](const Volume& volume, core::RenderMode mode, float value) {
+        RenderSettings settings;
+        settings.mode = mode;
+        const Image image = renderGpu(volume, function, headOn(), settings, 15, 15);
+        const glm::vec4 rgba = function.classify(value, core::defaultValueDomain(volume));
+        for (const int at : {4, 7, 10}) {
+            EXPECT_NEAR(image.at(at, 7).r, rgba.r * rgba.a, kOneStep) << core::renderModeName(mode);
+            EXPECT_NEAR(image.at(at, 7).b, rgba.b * rgba.a, kOneStep) << core::renderModeName(mode);
+            EXPECT_NEAR(image.at(at, 7).a, rgba.a, kOneStep) << core::renderModeName(mode);
+        }
+        EXPECT_EQ(core::toByte(image.at(0, 0).a), 0);  // beside the box
+    };
+    expect(slabVolume(200, 40, 15, 17), core::RenderMode::MinimumIntensityProjection, 40.0f);
+    expect(slabVolume(0, 200, 16, 32), core::RenderMode::AverageIntensityProjection, 100.0f);
+}
+
 TEST(GpuRayMarcher, AnisotropicSpacingGivesASquareSilhouetteHeadOn) {
     const Volume volume = constantVolume({64, 64, 32}, 255, {1.0f, 1.0f, 2.0f});
     const Image image =
@@ -191,8 +211,8 @@ TEST_P(GpuMatchesCpuReference, WithinFortyDecibels) {
     if (decibels < 40.0) {
         const std::string name =
             std::string(c.file) +
-            (c.projection == core::Projection::Perspective ? "-persp" : "-ortho") +
-            (c.mode == core::RenderMode::MaximumIntensityProjection ? "-mip" : "-dvr");
+            (c.projection == core::Projection::Perspective ? "-persp" : "-ortho") + "-" +
+            core::renderModeName(c.mode);
         ADD_FAILURE() << "PSNR " << decibels << " dB < 40 dB; images in "
                       << writeComparison(name, gpu, cpu);
     }
@@ -204,7 +224,9 @@ std::vector<ReferenceCase> allReferenceCases() {
         for (const auto projection :
              {core::Projection::Perspective, core::Projection::Orthographic}) {
             for (const auto mode : {core::RenderMode::DirectVolumeRendering,
-                                    core::RenderMode::MaximumIntensityProjection}) {
+                                    core::RenderMode::MaximumIntensityProjection,
+                                    core::RenderMode::MinimumIntensityProjection,
+                                    core::RenderMode::AverageIntensityProjection}) {
                 cases.push_back({file, projection, mode});
             }
         }
@@ -219,10 +241,9 @@ INSTANTIATE_TEST_SUITE_P(RealData, GpuMatchesCpuReference, testing::ValuesIn(all
                              name += param.param.projection == core::Projection::Perspective
                                          ? "Perspective"
                                          : "Orthographic";
-                             name +=
-                                 param.param.mode == core::RenderMode::MaximumIntensityProjection
-                                     ? "Mip"
-                                     : "ShadedDvr";
+                             const std::string mode = core::renderModeName(param.param.mode);
+                             name += mode == "dvr" ? std::string("ShadedDvr")
+                                                   : char(std::toupper(mode[0])) + mode.substr(1);
                              return name;
                          });
 

@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLWidget>
@@ -178,6 +179,29 @@ TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
     mip->click();
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
+}
+
+// The mode box picks any of the four; the MIP checkbox follows it, lighting and compositing
+// grey out for the projections, and one undo brings the previous mode back.
+TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
+    openVolume("phantom:marschner-lobb:16");
+    RenderSettingsPanel* panel = m_window->renderSettingsPanel();
+    QComboBox* mode = panel->modeBox();
+    ASSERT_EQ(mode->count(), 4);
+    mode->setCurrentIndex(int(core::RenderMode::MinimumIntensityProjection));
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MinimumIntensityProjection);
+    EXPECT_FALSE(panel->mipBox()->isChecked());
+    mode->setCurrentIndex(int(core::RenderMode::MaximumIntensityProjection));
+    EXPECT_TRUE(panel->mipBox()->isChecked());
+    mode->setCurrentIndex(int(core::RenderMode::AverageIntensityProjection));
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::AverageIntensityProjection);
+    EXPECT_FALSE(panel->mipBox()->isChecked());
+    document().undoStack().undo();
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
+    EXPECT_EQ(mode->currentIndex(), int(core::RenderMode::MaximumIntensityProjection));
+    panel->mipBox()->click();  // off: back to DVR
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
+    EXPECT_EQ(mode->currentIndex(), 0);
 }
 
 // While the user interacts, slow frames drop to a lower resolution; a full frame follows as soon

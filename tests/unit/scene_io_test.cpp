@@ -32,7 +32,7 @@ SceneDocument sampleDocument() {
     VolumeState volumeState;
     volumeState.source = "../shared/data/lobster.raw";
     volumeState.transferFunction.drawLine(10, 0.25f, 90, 0.75f, Channels::all());
-    volumeState.settings.mode = RenderMode::MaximumIntensityProjection;
+    volumeState.settings.mode = RenderMode::AverageIntensityProjection;
     volumeState.settings.stepVoxels = 0.25f;
     volumeState.settings.background = {0.1f, 0.2f, 0.3f};
     document.volume = volumeState;
@@ -64,7 +64,7 @@ TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     ASSERT_TRUE(loaded.volume);
     EXPECT_EQ(loaded.volume->source, saved.volume->source);
     EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);  // bit-exact
-    EXPECT_EQ(loaded.volume->settings.mode, RenderMode::MaximumIntensityProjection);
+    EXPECT_EQ(loaded.volume->settings.mode, RenderMode::AverageIntensityProjection);
     EXPECT_EQ(loaded.volume->settings.stepVoxels, 0.25f);
     EXPECT_EQ(loaded.volume->settings.background, glm::vec3(0.1f, 0.2f, 0.3f));
     EXPECT_EQ(loaded.volume->settings.shading, saved.volume->settings.shading);
@@ -105,6 +105,16 @@ TEST(SceneFile, RefusesWhatIsNotAScene) {
         {"name": 5, "kind": "cube", "transform": {"translation": [1, 2, 3],
          "rotation": [1, 0, 0, 0], "scale": [1, 1, 1]}}]})"),
                 HasSubstr("string"));
+}
+
+TEST(SceneFile, RefusesAnUnknownRenderMode) {
+    voxscope::test::ScratchDir dir;
+    writeScene(dir.file("scene.json"), sampleDocument());
+    std::string json = voxscope::test::readFile(dir.file("scene.json"));
+    const std::size_t at = json.find("\"average\"");
+    ASSERT_NE(at, std::string::npos);
+    json.replace(at, 9, "\"teapot\"");
+    EXPECT_THAT(refusal(json), HasSubstr("mode: expected dvr, mip, minip or average, found"));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // shader text the renderer compiles holds that very file (and the one jitter hash), so the CPU
 // reference and the GPU read the same constants.
 #include "core/base/shader_constants.h"
+#include "core/scene/render_settings.h"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,10 @@ static_assert(core::kTransferEntryCount == core::shader::kTransferEntryCount);
 static_assert(std::tuple_size_v<core::TransferFunction::Entries> ==
               std::size_t(core::shader::kTransferEntryCount));
 static_assert(core::BrickGrid::kBrickSize == core::shader::kBrickSize);
-static_assert(core::shader::kModeDvr != core::shader::kModeMip);
+static_assert(core::shader::kModeDvr == int(core::RenderMode::DirectVolumeRendering));
+static_assert(core::shader::kModeMip == int(core::RenderMode::MaximumIntensityProjection));
+static_assert(core::shader::kModeMinip == int(core::RenderMode::MinimumIntensityProjection));
+static_assert(core::shader::kModeAverage == int(core::RenderMode::AverageIntensityProjection));
 static_assert(core::shader::kCompositingFrontToBack != core::shader::kCompositingBackToFront);
 
 TEST(ShaderConstants, FloatFormsMatchTheCounts) {

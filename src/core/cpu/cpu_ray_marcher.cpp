@@ -251,6 +251,39 @@ glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
+// The smallest value along the ray (every sample read), or the mean of the samples, then its
+// transfer-function colour, premultiplied: minimum and average intensity projection.
+glm::vec4 marchProjection(const MarchContext& context, const Ray& ray, glm::vec2 span,
+                          float offset) {
+    const int count = sampleCount(span, context.stepLocal);
+    if (count == 0) {
+        return glm::vec4(0.0f);
+    }
+    const bool minimumWanted = context.settings.mode == RenderMode::MinimumIntensityProjection;
+    float minimum = 1e30f, sum = 0.0f;
+    for (int k = 0; k < count; ++k) {
+        const float t = span.x + (float(k) + offset) * context.stepLocal;
+        const float value = sampleVolume(context, ray.origin + t * ray.direction);
+        minimum = std::min(minimum, value);
+        sum += value;
+    }
+    const glm::vec4 rgba = classify(context, minimumWanted ? minimum : sum / float(count));
+    return {glm::vec3(rgba) * rgba.a, rgba.a};
+}
+
+glm::vec4 marchFor(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
+    switch (context.settings.mode) {
+        case RenderMode::DirectVolumeRendering:
+            return marchDvr(context, ray, span, offset);
+        case RenderMode::MaximumIntensityProjection:
+            return marchMip(context, ray, span, offset);
+        case RenderMode::MinimumIntensityProjection:
+        case RenderMode::AverageIntensityProjection:
+            return marchProjection(context, ray, span, offset);
+    }
+    return glm::vec4(0.0f);
+}
+
 glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromClip, int column,
                       int row, int width, int height, const OpaqueLayer* under) {
     const Ray worldRay = rayThroughPixel(worldFromClip, column, row, width, height);
@@ -269,9 +302,7 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
         const float offset = context.settings.jitter
                                  ? jitterFraction(column, row, context.settings.jitterFrame)
                                  : 0.5f;
-        volume = context.settings.mode == RenderMode::MaximumIntensityProjection
-                     ? marchMip(context, ray, span, offset)
-                     : marchDvr(context, ray, span, offset);
+        volume = marchFor(context, ray, span, offset);
     }
     const glm::vec3 behind =
         under ? glm::vec3(under->colour.at(column, row)) : context.settings.background;
@@ -338,6 +369,14 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
     span.x = std::max(span.x, 0.0f);
     const int count = span.x < span.y ? sampleCount(span, context.stepLocal) : 0;
     const auto tOf = [&](int k) { return span.x + (float(k) + 0.5f) * context.stepLocal; };
+    if (settings.mode == RenderMode::MinimumIntensityProjection ||
+        settings.mode == RenderMode::AverageIntensityProjection) {
+        // One value for the whole ray: visible where its colour is opaque enough, at the box.
+        if (count == 0 || marchProjection(context, ray, span, 0.5f).a < opacity) {
+            return std::nullopt;
+        }
+        return span.x / localPerWorld;
+    }
     if (settings.mode == RenderMode::MaximumIntensityProjection) {
         // The pixel shows the transfer function of the ray's largest value: visible where
         // that is opaque enough, at the depth of that value.

@@ -135,13 +135,37 @@ const T* FastMarch::voxels() const {
 }
 
 glm::vec4 FastMarch::march(const VoxelRay& ray, glm::vec3 direction) const {
-    const bool mip = m_settings.mode == RenderMode::MaximumIntensityProjection;
-    if (m_volume.type() == VoxelType::UInt8) {
-        return mip ? marchMip<std::uint8_t>(ray)
-                   : marchDvrWithGradients<std::uint8_t>(ray, direction);
+    const bool bytes = m_volume.type() == VoxelType::UInt8;
+    switch (m_settings.mode) {
+        case RenderMode::DirectVolumeRendering:
+            return bytes ? marchDvrWithGradients<std::uint8_t>(ray, direction)
+                         : marchDvrWithGradients<std::uint16_t>(ray, direction);
+        case RenderMode::MaximumIntensityProjection:
+            return bytes ? marchMip<std::uint8_t>(ray) : marchMip<std::uint16_t>(ray);
+        case RenderMode::MinimumIntensityProjection:
+        case RenderMode::AverageIntensityProjection:
+            return bytes ? marchProjection<std::uint8_t>(ray) : marchProjection<std::uint16_t>(ray);
     }
-    return mip ? marchMip<std::uint16_t>(ray)
-               : marchDvrWithGradients<std::uint16_t>(ray, direction);
+    return glm::vec4(0.0f);
+}
+
+// The reference's marchProjection: every sample read, the smallest or the mean classified.
+template <class T>
+glm::vec4 FastMarch::marchProjection(const VoxelRay& ray) const {
+    if (ray.count == 0) {
+        return glm::vec4(0.0f);
+    }
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    float minimum = 1e30f, sum = 0.0f;
+    for (int k = 0; k < ray.count; ++k) {
+        const float value = sampler.sample(ray.start + float(k) * ray.step);
+        minimum = std::min(minimum, value);
+        sum += value;
+    }
+    const bool minimumWanted = m_settings.mode == RenderMode::MinimumIntensityProjection;
+    const glm::vec4 rgba =
+        m_function.classify(minimumWanted ? minimum : sum / float(ray.count), m_domain);
+    return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
 template <class T>

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/base/input_error.h"
 #include "core/io/atomic_file.h"
@@ -136,7 +137,7 @@ ViewCamera viewFromJson(const Json& json) {
 }
 
 Json settingsToJson(const RenderSettings& s) {
-    return {{"mode", s.mode == RenderMode::MaximumIntensityProjection ? "mip" : "dvr"},
+    return {{"mode", renderModeName(s.mode)},
             {"compositing",
              s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
             {"shading", s.shading},
@@ -150,10 +151,14 @@ Json settingsToJson(const RenderSettings& s) {
             {"background", toJson(s.background)}};
 }
 
-RenderSettings settingsFromJson(const Json& json) {
+RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
     RenderSettings s;
-    s.mode = json.at("mode").get<std::string>() == "mip" ? RenderMode::MaximumIntensityProjection
-                                                         : RenderMode::DirectVolumeRendering;
+    const std::string modeName = json.at("mode").get<std::string>();
+    const std::optional<RenderMode> mode = renderModeNamed(modeName);
+    if (!mode) {
+        err.fail("volume settings mode", "dvr, mip, minip or average", quoteFound(modeName));
+    }
+    s.mode = *mode;
     s.compositing = json.at("compositing").get<std::string>() == "back-to-front"
                         ? Compositing::BackToFront
                         : Compositing::FrontToBack;
@@ -220,7 +225,7 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
             state.source = volume.at("source").get<std::string>();
             state.transferFunction =
                 parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
-            state.settings = settingsFromJson(volume.at("settings"));
+            state.settings = settingsFromJson(volume.at("settings"), err);
             document.volume = std::move(state);
         }
     } catch (const Json::exception& e) {

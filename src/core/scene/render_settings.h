@@ -1,10 +1,24 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <optional>
+#include <string_view>
 
 namespace voxscope::core {
 
-enum class RenderMode { DirectVolumeRendering, MaximumIntensityProjection };
+/// DVR composites classified samples; the projections take one value per ray (the largest,
+/// the smallest, or the mean of the samples inside the volume) and show its transfer-function
+/// colour.
+enum class RenderMode {
+    DirectVolumeRendering,
+    MaximumIntensityProjection,
+    MinimumIntensityProjection,
+    AverageIntensityProjection,
+};
+/// The --mode and scene-file names: "dvr", "mip", "minip", "average", in RenderMode's order.
+const char* renderModeName(RenderMode mode);
+/// The mode of a name renderModeName gives; nullopt for any other word.
+std::optional<RenderMode> renderModeNamed(std::string_view name);
 enum class Compositing { FrontToBack, BackToFront };
 /// Where a shaded sample's central-difference gradient comes from: six volume samples around it
 /// (on the fly, any h), or one trilinear read of gradients precomputed at the voxels
