@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(voxscope VERSION 0.1.0 LANGUAGES CXX)
+# C as well as C++: ITK's CMake config (its HDF5 module) needs the C compiler.
+project(voxscope VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,6 +1,7 @@
 #include "cli/info_command.h"
 
 #include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/io/volume_source.h"
@@ -27,25 +28,69 @@ nlohmann::json toJson(glm::vec3 v) {
     return nlohmann::json::array({shortestDouble(v.x), shortestDouble(v.y), shortestDouble(v.z)});
 }
 
+nlohmann::json toJson(glm::dvec3 v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+// A stored value in data units; whole numbers stay integers, so raw files print as before.
+nlohmann::json dataValue(const core::Volume& volume, std::uint16_t stored) {
+    const double value = volume.units().value(stored);
+    if (value == std::floor(value) && std::abs(value) < 1e15) {
+        return static_cast<std::int64_t>(value);
+    }
+    return value;
+}
+
+// The keys of contracts section 5 that a medical file adds: its voxel type, the storage's map
+// to data units, and its place in patient space.
+void addFileFacts(const core::OpenedVolume& opened, nlohmann::json& info) {
+    const core::Volume& volume = opened.volume;
+    info["type"] = opened.facts.voxelType;
+    info["storage"] = {{"bits", core::bitsPerVoxel(volume.type())},
+                       {"offset", volume.units().offset},
+                       {"scale", volume.units().scale}};
+    if (!opened.facts.precision.empty()) {
+        info["precision"] = opened.facts.precision;
+    }
+    if (!opened.facts.notes.empty()) {
+        info["notes"] = opened.facts.notes;
+    }
+    if (const auto& patient = volume.patient()) {
+        info["origin"] = toJson(patient->origin);
+        info["axes"] = {toJson(patient->axes[0]), toJson(patient->axes[1]),
+                        toJson(patient->axes[2])};
+        info["space"] = "LPS";
+    }
+    if (opened.facts.format == "dicom") {
+        info["series"] = nlohmann::json::array();
+        for (const core::SeriesSummary& series : opened.facts.series) {
+            info["series"].push_back({{"uid", series.uid},
+                                      {"description", series.description},
+                                      {"modality", series.modality},
+                                      {"images", series.images}});
+        }
+    }
+}
+
 }  // namespace
 
 void runInfo(const std::string& source, std::ostream& out) {
-    const core::Volume volume = core::openVolume(source);
+    const core::OpenedVolume opened = core::openVolumeWithFacts(source);
+    const core::Volume& volume = opened.volume;
     const core::ValueDomain domain = core::defaultValueDomain(volume);
     const core::Histogram histogram = core::computeHistogram(volume, domain);
-    const nlohmann::json info = {
+    nlohmann::json info = {
         {"file", source},
-        {"format", core::volumeSourceFormat(source)},
+        {"format", opened.facts.format},
         {"dims", toJson(volume.dims())},
         {"spacing", toJson(volume.spacing())},
         {"extent", toJson(volume.normalizedExtent())},
         {"bits", core::bitsPerVoxel(volume.type())},
         {"voxels", volume.voxelCount()},
-        {"min", volume.valueRange().min},
-        {"max", volume.valueRange().max},
+        {"min", dataValue(volume, volume.valueRange().min)},
+        {"max", dataValue(volume, volume.valueRange().max)},
         {"histogram_domain", {domain.low, domain.high}},
         {"histogram", histogram.counts},
     };
+    addFileFacts(opened, info);
     out << info.dump() << '\n';
 }
 

@@ -48,3 +48,9 @@ target_link_libraries(voxscope_core
     PUBLIC glm::glm Threads::Threads
     PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb)
 voxscope_warnings(voxscope_core)
+
+# io/medical: the medical readers behind core::openVolume. A library of its own so that only its
+# files see ITK; it uses core (Volume, InputError) and core's openVolume uses it, a cycle CMake
+# allows between static libraries.
+add_subdirectory(io/medical)
+target_link_libraries(voxscope_core PRIVATE voxscope_medical_io)

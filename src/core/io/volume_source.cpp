@@ -51,15 +51,28 @@ Volume openPhantom(std::string_view spec, std::string_view source) {
 
 }  // namespace
 
-Volume openVolume(std::string_view source) {
-    if (source.starts_with(kPhantomPrefix)) {
-        return openPhantom(source.substr(kPhantomPrefix.size()), source);
+Volume openVolume(std::string_view source) { return openVolumeWithFacts(source).volume; }
+
+OpenedVolume openVolumeWithFacts(std::string_view source) {
+    const std::string format = volumeSourceFormat(source);
+    if (format != "phantom" && format != "raw") {
+        MedicalVolume medical = readMedicalVolume(std::filesystem::path(source));
+        return {std::move(medical.volume), std::move(medical.facts)};
     }
-    return loadRaw(std::filesystem::path(source));
+    Volume volume = format == "phantom" ? openPhantom(source.substr(kPhantomPrefix.size()), source)
+                                        : loadRaw(std::filesystem::path(source));
+    MedicalFileFacts facts;
+    facts.format = format;
+    facts.voxelType = volume.type() == VoxelType::UInt8 ? "uint8" : "uint16";
+    return {std::move(volume), std::move(facts)};
 }
 
 std::string volumeSourceFormat(std::string_view source) {
-    return source.starts_with(kPhantomPrefix) ? "phantom" : "raw";
+    if (source.starts_with(kPhantomPrefix)) {
+        return "phantom";
+    }
+    const std::string medical = medicalFormatOf(std::filesystem::path(source));
+    return medical.empty() ? "raw" : medical;
 }
 
 }  // namespace voxscope::core

@@ -107,6 +107,15 @@ Volume downsample(const Volume& volume, glm::ivec3 factors, const DownsampleProg
         boxFilter(volume.voxels16(), inDims, factors, copy.voxels16(), outDims, progress);
     }
     copy.updateValueRange();
+    copy.setUnits(volume.units());
+    if (volume.patient()) {
+        // The copy spans the same box: its first voxel centre is half a new voxel in from the
+        // box's corner, which lies half an old voxel before the old first centre.
+        PatientPlacement placement = *volume.patient();
+        const glm::dvec3 shift = 0.5 * (glm::dvec3(spacing) - glm::dvec3(volume.spacing()));
+        placement.origin += placement.axes * shift;
+        copy.setPatient(placement);
+    }
     return copy;
 }
 

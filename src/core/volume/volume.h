@@ -3,7 +3,10 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <span>
+
+#include "core/volume/patient_space.h"
 
 namespace voxscope::core {
 
@@ -72,11 +75,20 @@ public:
     /// (dims x spacing) scaled so that the longest side is 1, aspect ratio kept.
     glm::vec3 normalizedExtent() const;
 
+    /// The file's units for stored values (identity unless a medical reader set them).
+    const DataUnits& units() const { return m_units; }
+    void setUnits(const DataUnits& units) { m_units = units; }
+    /// The grid's place in patient space; none for raw files and phantoms (no orientation).
+    const std::optional<PatientPlacement>& patient() const { return m_patient; }
+    void setPatient(const PatientPlacement& placement) { m_patient = placement; }
+
 private:
     glm::ivec3 m_dims;
     glm::vec3 m_spacing;
     VoxelType m_type;
     ValueRange m_range;
+    DataUnits m_units;
+    std::optional<PatientPlacement> m_patient;
     struct FreeVoxels {
         void operator()(void* voxels) const;
     };

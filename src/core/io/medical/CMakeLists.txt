@@ -1,0 +1,30 @@
+# The medical file readers: the only target that sees ITK, GDCM and libnifti2. Its public header
+# (medical_reader.h) includes none of them; itk_file_reader.cpp is the only file that includes
+# ITK, dicom_series_reader.cpp the only one with GDCM, nifti_file_reader.cpp the only one with
+# NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so ITKIONIFTI is
+# deliberately not linked: libnifti2 reads NIfTI-1 and NIfTI-2 alike).
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta)
+find_package(GDCM REQUIRED)
+# Debian 12's NIFTIConfig.cmake names /usr/lib/libznz.so.3.0.0, which the package installs
+# elsewhere, so libnifti2 is found by hand.
+find_path(NIFTI2_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_library(voxscope_medical_io STATIC
+    dicom_series.cpp
+    dicom_series_reader.cpp
+    header_scan.cpp
+    itk_file_reader.cpp
+    medical_reader.cpp
+    nifti_file_reader.cpp
+    size_guard.cpp
+    voxel_storage.cpp
+)
+# The third-party headers as system headers: their warnings are not ours to fix.
+target_include_directories(voxscope_medical_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS} ${NIFTI2_INCLUDE_DIR})
+target_link_libraries(voxscope_medical_io
+    PUBLIC voxscope_core
+    PRIVATE ${ITK_LIBRARIES} gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
+voxscope_warnings(voxscope_medical_io)

@@ -1,0 +1,304 @@
+// DICOM series through GDCM (the only file that includes it): GDCM's scanner reads the headers
+// of every file in the folder, dicom_series.cpp orders them, GDCM decodes each image (native,
+// RLE, JPEG, JPEG-LS, JPEG 2000) into one buffer of the file's voxel type.
+#include <gdcmImage.h>
+#include <gdcmImageReader.h>
+#include <gdcmScanner.h>
+#include <gdcmTrace.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include "core/io/medical/dicom_series.h"
+#include "core/io/medical/format_readers.h"
+#include "core/io/medical/size_guard.h"
+#include "core/io/medical/voxel_storage.h"
+
+namespace voxscope::core::medical {
+
+namespace {
+
+const gdcm::Tag kSeriesUid(0x0020, 0x000e);
+const gdcm::Tag kPosition(0x0020, 0x0032);
+const gdcm::Tag kOrientation(0x0020, 0x0037);
+const gdcm::Tag kRows(0x0028, 0x0010);
+const gdcm::Tag kColumns(0x0028, 0x0011);
+const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
+const gdcm::Tag kDescription(0x0008, 0x103e);
+const gdcm::Tag kModality(0x0008, 0x0060);
+
+// Image codecs (JPEG-LS, JPEG 2000, RLE) can shrink a flat image far more than deflate: a
+// compressed image may claim at most this many times its file's size before we allocate.
+constexpr std::uint64_t kMaxCodecRatio = 65536;
+
+std::vector<double> numbers(const char* text) {
+    std::vector<double> values;
+    std::istringstream in(text ? text : "");
+    for (std::string field; std::getline(in, field, '\\');) {
+        try {
+            values.push_back(std::stod(field));
+        } catch (const std::exception&) {
+            return {};
+        }
+    }
+    return values;
+}
+
+std::string trimmedValue(const char* text) {
+    std::string value(text ? text : "");
+    while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) {
+        value.pop_back();
+    }
+    return value;
+}
+
+DicomSlice sliceOf(const gdcm::Scanner& scanner, const std::string& file) {
+    DicomSlice slice;
+    slice.file = file;
+    slice.seriesUid = trimmedValue(scanner.GetValue(file.c_str(), kSeriesUid));
+    const std::vector<double> position = numbers(scanner.GetValue(file.c_str(), kPosition));
+    if (position.size() == 3) {
+        slice.position = {position[0], position[1], position[2]};
+        slice.hasPosition = true;
+    }
+    const std::vector<double> cosines = numbers(scanner.GetValue(file.c_str(), kOrientation));
+    if (cosines.size() == 6) {
+        slice.rowDirection = {cosines[0], cosines[1], cosines[2]};
+        slice.columnDirection = {cosines[3], cosines[4], cosines[5]};
+    }
+    const std::vector<double> rows = numbers(scanner.GetValue(file.c_str(), kRows));
+    const std::vector<double> columns = numbers(scanner.GetValue(file.c_str(), kColumns));
+    slice.rows = rows.size() == 1 ? int(rows[0]) : 0;
+    slice.columns = columns.size() == 1 ? int(columns[0]) : 0;
+    const std::vector<double> spacing = numbers(scanner.GetValue(file.c_str(), kPixelSpacing));
+    if (spacing.size() == 2 && spacing[0] > 0 && spacing[1] > 0) {
+        slice.pixelSpacing = {spacing[1], spacing[0]};  // DICOM gives row spacing first
+    }
+    return slice;
+}
+
+struct FolderScan {
+    std::map<std::string, std::vector<DicomSlice>> series;  // by SeriesInstanceUID
+    std::vector<SeriesSummary> summaries;                   // most images first
+};
+
+FolderScan scanFolder(const std::vector<std::string>& files) {
+    gdcm::Scanner scanner;
+    for (const gdcm::Tag& tag : {kSeriesUid, kPosition, kOrientation, kRows, kColumns,
+                                 kPixelSpacing, kDescription, kModality}) {
+        scanner.AddTag(tag);
+    }
+    scanner.Scan(files);
+    FolderScan scan;
+    std::map<std::string, SeriesSummary> summaries;
+    for (const std::string& file : files) {
+        if (!scanner.IsKey(file.c_str()) || !scanner.GetValue(file.c_str(), kRows)) {
+            continue;  // not DICOM, or DICOM without an image (a DICOMDIR, a report)
+        }
+        DicomSlice slice = sliceOf(scanner, file);
+        SeriesSummary& summary = summaries[slice.seriesUid];
+        summary.uid = slice.seriesUid;
+        summary.description = trimmedValue(scanner.GetValue(file.c_str(), kDescription));
+        summary.modality = trimmedValue(scanner.GetValue(file.c_str(), kModality));
+        ++summary.images;
+        scan.series[slice.seriesUid].push_back(std::move(slice));
+    }
+    for (auto& [uid, summary] : summaries) {
+        scan.summaries.push_back(summary);
+    }
+    std::stable_sort(
+        scan.summaries.begin(), scan.summaries.end(),
+        [](const SeriesSummary& a, const SeriesSummary& b) { return a.images > b.images; });
+    return scan;
+}
+
+std::vector<std::string> filesIn(const std::filesystem::path& folder, const InputErrorSource& err) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        if (entry.is_regular_file(ec)) {
+            files.push_back(entry.path().string());
+        }
+    }
+    if (ec) {
+        err.fail("", "a readable folder", "an error listing it: " + ec.message());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::string chosenUid(const FolderScan& scan, const std::filesystem::path& path,
+                      const MedicalReadOptions& options, const InputErrorSource& err) {
+    if (!options.seriesUid.empty()) {
+        if (!scan.series.contains(options.seriesUid)) {
+            err.fail("", "a series with UID " + options.seriesUid,
+                     std::to_string(scan.summaries.size()) + " other series");
+        }
+        return options.seriesUid;
+    }
+    if (!std::filesystem::is_directory(path)) {  // a file names its own series
+        for (const auto& [uid, slices] : scan.series) {
+            for (const DicomSlice& slice : slices) {
+                if (std::filesystem::equivalent(slice.file, path)) {
+                    return uid;
+                }
+            }
+        }
+        err.fail("", "a DICOM image file", "a file without an image GDCM reads");
+    }
+    return scan.summaries.front().uid;
+}
+
+FileVoxelType voxelTypeOf(const gdcm::PixelFormat& format, const std::string& file) {
+    const InputErrorSource err(file);
+    if (format.GetSamplesPerPixel() != 1) {
+        err.fail("pixel data", "one sample a pixel (greyscale)",
+                 std::to_string(format.GetSamplesPerPixel()) + " (colour)");
+    }
+    const bool isSigned = format.GetPixelRepresentation() == 1;
+    switch (format.GetBitsAllocated()) {
+        case 8:
+            return isSigned ? FileVoxelType::Int8 : FileVoxelType::UInt8;
+        case 16:
+            return isSigned ? FileVoxelType::Int16 : FileVoxelType::UInt16;
+        case 32:
+            return format.GetScalarType() == gdcm::PixelFormat::FLOAT32
+                       ? FileVoxelType::Float32
+                       : (isSigned ? FileVoxelType::Int32 : FileVoxelType::UInt32);
+        default:
+            break;
+    }
+    err.fail("pixel data", "8, 16 or 32 bits allocated a pixel",
+             std::to_string(format.GetBitsAllocated()));
+}
+
+// What every image of the series must agree on, taken from the first.
+struct ImageFormat {
+    FileVoxelType type = FileVoxelType::UInt16;
+    std::uint64_t bytes = 0;  // one image file's voxels (all its frames)
+    glm::uvec3 dims{0};
+    DataUnits units;
+};
+
+ImageFormat formatOf(const gdcm::Image& image, const std::string& file) {
+    ImageFormat format;
+    format.type = voxelTypeOf(image.GetPixelFormat(), file);
+    const unsigned* dims = image.GetDimensions();
+    format.dims = {dims[0], dims[1], image.GetNumberOfDimensions() > 2 ? dims[2] : 1u};
+    const std::uint64_t grid[3] = {format.dims.x, format.dims.y, format.dims.z};
+    format.bytes = claimedBytes(grid, fileVoxelBytes(format.type), InputErrorSource(file));
+    format.units = {image.GetIntercept(), image.GetSlope()};
+    return format;
+}
+
+// Reads one image into destination (format.bytes of it). GDCM, like ITK, takes a file whose
+// pixel data is cut short without complaint, so the stored length is checked here.
+void readImage(gdcm::ImageReader& reader, const ImageFormat& format,
+               std::span<std::byte> destination, const std::string& file) {
+    const InputErrorSource err(file);
+    const gdcm::Image& image = reader.GetImage();
+    const std::uint64_t fileBytes = regularFileBytes(file, err);
+    const gdcm::DataElement& pixels = image.GetDataElement();
+    const bool encapsulated = pixels.GetSequenceOfFragments() != nullptr;
+    if (const gdcm::ByteValue* value = pixels.GetByteValue()) {
+        if (value->GetLength() < format.bytes) {
+            err.fail("pixel data", std::to_string(format.bytes) + " bytes",
+                     std::to_string(value->GetLength()) + " (the file is cut short)");
+        }
+    }
+    checkClaimFits(format.bytes,
+                   encapsulated ? fileBytes * (kMaxCodecRatio / kMaxDeflateRatio) : fileBytes,
+                   encapsulated, err);
+    if (image.GetBufferLength() != format.bytes ||
+        !image.GetBuffer(reinterpret_cast<char*>(destination.data()))) {
+        err.fail("pixel data", "an image GDCM decodes (" + std::to_string(format.bytes) + " bytes)",
+                 "one it cannot (transfer syntax " +
+                     std::string(image.GetTransferSyntax().GetString()) + ")");
+    }
+}
+
+// Whether another image of the series has the named file's ImagePositionPatient.
+bool sharesItsPosition(const std::vector<DicomSlice>& slices, const std::filesystem::path& path) {
+    const auto named = std::find_if(slices.begin(), slices.end(), [&](const DicomSlice& s) {
+        return std::filesystem::equivalent(s.file, path);
+    });
+    return named != slices.end() &&
+           std::count_if(slices.begin(), slices.end(),
+                         [&](const DicomSlice& s) { return s.position == named->position; }) > 1;
+}
+
+bool readHeaderAndPixels(gdcm::ImageReader& reader, const std::string& file) {
+    reader.SetFileName(file.c_str());
+    return reader.Read();
+}
+
+std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format) {
+    std::vector<std::byte> voxels;
+    for (std::size_t i = 0; i < stack.slices.size(); ++i) {
+        const std::string& file = stack.slices[i].file;
+        gdcm::ImageReader reader;
+        if (!readHeaderAndPixels(reader, file)) {
+            InputErrorSource(file).fail("", "a readable DICOM image", "a file GDCM cannot read");
+        }
+        const ImageFormat mine = formatOf(reader.GetImage(), file);
+        if (i == 0) {
+            format = mine;
+            voxels.resize(format.bytes * stack.slices.size());
+        } else if (mine.type != format.type || mine.bytes != format.bytes ||
+                   !(mine.units == format.units)) {
+            InputErrorSource(file).fail(
+                "", "the voxel type, size and rescale of the series' first image",
+                "different ones");
+        }
+        readImage(reader, format, std::span(voxels).subspan(i * format.bytes, format.bytes), file);
+    }
+    return voxels;
+}
+
+}  // namespace
+
+MedicalVolume readDicomSeries(const std::filesystem::path& path,
+                              const MedicalReadOptions& options) {
+    const InputErrorSource err(path.string());
+    gdcm::Trace::SetWarning(false);  // GDCM's notes go to stderr; ours is the one line
+    gdcm::Trace::SetError(false);
+    const bool folder = std::filesystem::is_directory(path);
+    if (!folder) {
+        regularFileBytes(path, err);
+    }
+    const std::vector<std::string> files = filesIn(folder ? path : path.parent_path(), err);
+    const FolderScan scan = scanFolder(files);
+    if (scan.series.empty()) {
+        err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
+    }
+    const std::string uid = chosenUid(scan, path, options, err);
+    std::vector<DicomSlice> slices = scan.series.at(uid);
+    std::vector<std::string> notes;
+    if (!folder && sharesItsPosition(slices, path)) {
+        // Copies of one image (one slice in several encodings, say): the file named is shown.
+        notes.push_back("several images of series " + uid + " lie at this file's position; " +
+                        "this file alone is shown");
+        std::erase_if(slices, [&](const DicomSlice& s) {
+            return !std::filesystem::equivalent(s.file, path);
+        });
+    }
+    const SliceStack stack = stackSlices(std::move(slices), err);
+    ImageFormat format;
+    const std::vector<std::byte> voxels = readStack(stack, format);
+    const glm::ivec3 dims(int(format.dims.x), int(format.dims.y),
+                          int(format.dims.z * stack.slices.size()));
+    StoredVoxels stored =
+        storeVoxels(voxels, format.type, dims, glm::vec3(stack.spacing), format.units);
+    stored.volume.setPatient(stack.placement);
+    MedicalVolume result{std::move(stored.volume), {}};
+    result.facts.format = "dicom";
+    result.facts.voxelType = std::string(fileVoxelTypeName(format.type));
+    result.facts.precision = std::move(stored.precision);
+    result.facts.series = scan.summaries;
+    result.facts.notes = std::move(notes);
+    return result;
+}
+
+}  // namespace voxscope::core::medical

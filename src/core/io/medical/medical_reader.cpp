@@ -1,0 +1,88 @@
+#include "core/io/medical/medical_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+#include "core/io/medical/format_readers.h"
+
+namespace voxscope::core {
+
+namespace {
+
+std::string lowerCase(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return text;
+}
+
+// A DICOM Part 10 file: 128 bytes of preamble, then "DICM".
+bool hasDicomMark(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    char mark[132] = {};
+    in.read(mark, sizeof mark);
+    return in.gcount() == sizeof mark && std::string_view(mark + 128, 4) == "DICM";
+}
+
+}  // namespace
+
+std::string medicalFormatOf(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        return "dicom";
+    }
+    const std::string name = lowerCase(path.filename().string());
+    const auto endsWith = [&](std::string_view suffix) { return name.ends_with(suffix); };
+    if (endsWith(".nrrd") || endsWith(".nhdr")) {
+        return "nrrd";
+    }
+    if (endsWith(".mha") || endsWith(".mhd")) {
+        return "metaimage";
+    }
+    if (endsWith(".nii") || endsWith(".nii.gz")) {
+        return "nifti";
+    }
+    if (endsWith(".dcm") || endsWith(".dicom") || endsWith(".ima") || hasDicomMark(path)) {
+        return "dicom";
+    }
+    return {};
+}
+
+MedicalVolume readMedicalVolume(const std::filesystem::path& path,
+                                const MedicalReadOptions& options) {
+    const std::string format = medicalFormatOf(path);
+    if (format == "dicom") {
+        return medical::readDicomSeries(path, options);
+    }
+    if (format == "nifti") {
+        return medical::readNiftiFile(path);
+    }
+    if (format == "nrrd" || format == "metaimage") {
+        return medical::readItkFile(path, format);
+    }
+    InputErrorSource(path.string())
+        .fail("", "a .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or DICOM file or folder",
+              "another kind of file");
+}
+
+namespace medical {
+
+std::uint64_t regularFileBytes(const std::filesystem::path& path, const InputErrorSource& err) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) {
+        err.fail("", "an existing file", "no such file");
+    }
+    if (!std::filesystem::is_regular_file(status)) {
+        err.fail("", "a regular file", "a directory, device, pipe or socket");
+    }
+    const std::uint64_t bytes = std::filesystem::file_size(path, ec);
+    if (ec || !std::ifstream(path, std::ios::binary)) {
+        err.fail("", "a readable file", "one that cannot be opened");
+    }
+    return bytes;
+}
+
+}  // namespace medical
+
+}  // namespace voxscope::core

@@ -1,0 +1,173 @@
+#include "core/io/medical/voxel_storage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "core/base/check.h"
+
+namespace voxscope::core::medical {
+
+namespace {
+
+constexpr double kLevels16 = 65535.0;
+
+struct Span {
+    double min = 0.0;
+    double max = 0.0;
+    bool integral = true;  // every value is a whole number (always so for integer types)
+};
+
+// The file's bytes as values of T; memcpy per value, since the buffer need not be aligned.
+template <class T>
+T valueAt(std::span<const std::byte> bytes, std::size_t i) {
+    T value;
+    std::memcpy(&value, bytes.data() + i * sizeof(T), sizeof(T));
+    return value;
+}
+
+// Non-finite floats (NaN marks "no data" in some files) count as the smallest finite value.
+template <class T>
+double finiteOr(T value, double fallback) {
+    const double v = double(value);
+    return std::isfinite(v) ? v : fallback;
+}
+
+template <class T>
+Span spanOf(std::span<const std::byte> bytes, std::size_t count) {
+    Span span{std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(), true};
+    for (std::size_t i = 0; i < count; ++i) {
+        const double v = double(valueAt<T>(bytes, i));
+        if (!std::isfinite(v)) {
+            continue;
+        }
+        span.min = std::min(span.min, v);
+        span.max = std::max(span.max, v);
+        if constexpr (std::is_floating_point_v<T>) {
+            span.integral = span.integral && v == std::floor(v);
+        }
+    }
+    if (span.min > span.max) {  // nothing finite at all
+        span = Span{};
+    }
+    return span;
+}
+
+// stored = round((value - base) * factor), for both the exact shift (factor 1) and rounding.
+template <class T, class S>
+void storeAs(std::span<const std::byte> bytes, double base, double factor, std::span<S> out) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double v = finiteOr(valueAt<T>(bytes, i), base);
+        out[i] = static_cast<S>(std::lround((v - base) * factor));
+    }
+}
+
+template <class T>
+StoredVoxels storeTyped(std::span<const std::byte> bytes, glm::ivec3 dims, glm::vec3 spacing,
+                        DataUnits fileUnits) {
+    const std::size_t count = std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
+    VOXSCOPE_CHECK(bytes.size() >= count * sizeof(T));
+    const Span span = spanOf<T>(bytes, count);
+    const double range = span.max - span.min;
+    const bool eightBit = sizeof(T) == 1;
+    // Unsigned 8- and 16-bit values are stored as they are, like a raw file's.
+    const bool keep = eightBit ? std::is_unsigned_v<T> : (std::is_same_v<T, std::uint16_t>);
+    const double base = keep ? 0.0 : span.min;
+    const bool exact = (span.integral || range == 0.0) && range <= kLevels16;
+    const double factor = exact ? 1.0 : kLevels16 / range;
+
+    StoredVoxels stored{Volume(dims, spacing, eightBit ? VoxelType::UInt8 : VoxelType::UInt16), {}};
+    if (eightBit) {
+        storeAs<T>(bytes, base, 1.0, stored.volume.voxels8());
+    } else {
+        storeAs<T>(bytes, base, factor, stored.volume.voxels16());
+    }
+    const double step = 1.0 / factor;
+    stored.volume.setUnits({fileUnits.value(base), fileUnits.scale * step});
+    if (!exact) {
+        stored.precision = "rounded to 65536 levels: steps of " +
+                           std::to_string(std::abs(fileUnits.scale * step)) + " in data units";
+    }
+    stored.volume.updateValueRange();
+    return stored;
+}
+
+}  // namespace
+
+std::string_view fileVoxelTypeName(FileVoxelType type) {
+    switch (type) {
+        case FileVoxelType::UInt8:
+            return "uint8";
+        case FileVoxelType::Int8:
+            return "int8";
+        case FileVoxelType::UInt16:
+            return "uint16";
+        case FileVoxelType::Int16:
+            return "int16";
+        case FileVoxelType::UInt32:
+            return "uint32";
+        case FileVoxelType::Int32:
+            return "int32";
+        case FileVoxelType::UInt64:
+            return "uint64";
+        case FileVoxelType::Int64:
+            return "int64";
+        case FileVoxelType::Float32:
+            return "float32";
+        case FileVoxelType::Float64:
+            return "float64";
+    }
+    return "unknown";
+}
+
+int fileVoxelBytes(FileVoxelType type) {
+    switch (type) {
+        case FileVoxelType::UInt8:
+        case FileVoxelType::Int8:
+            return 1;
+        case FileVoxelType::UInt16:
+        case FileVoxelType::Int16:
+            return 2;
+        case FileVoxelType::UInt32:
+        case FileVoxelType::Int32:
+        case FileVoxelType::Float32:
+            return 4;
+        case FileVoxelType::UInt64:
+        case FileVoxelType::Int64:
+        case FileVoxelType::Float64:
+            return 8;
+    }
+    return 1;
+}
+
+StoredVoxels storeVoxels(std::span<const std::byte> fileVoxels, FileVoxelType type, glm::ivec3 dims,
+                         glm::vec3 spacing, DataUnits fileUnits) {
+    switch (type) {
+        case FileVoxelType::UInt8:
+            return storeTyped<std::uint8_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Int8:
+            return storeTyped<std::int8_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::UInt16:
+            return storeTyped<std::uint16_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Int16:
+            return storeTyped<std::int16_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::UInt32:
+            return storeTyped<std::uint32_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Int32:
+            return storeTyped<std::int32_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::UInt64:
+            return storeTyped<std::uint64_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Int64:
+            return storeTyped<std::int64_t>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Float32:
+            return storeTyped<float>(fileVoxels, dims, spacing, fileUnits);
+        case FileVoxelType::Float64:
+            return storeTyped<double>(fileVoxels, dims, spacing, fileUnits);
+    }
+    return storeTyped<std::uint8_t>(fileVoxels, dims, spacing, fileUnits);
+}
+
+}  // namespace voxscope::core::medical
