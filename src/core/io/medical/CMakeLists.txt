@@ -13,12 +13,14 @@ find_library(ZNZ_LIBRARY znz REQUIRED)
 find_package(ZLIB REQUIRED)
 
 add_library(voxscope_medical_io STATIC
+    deflate_check.cpp
     dicom_series.cpp
     dicom_series_reader.cpp
     header_scan.cpp
     itk_file_reader.cpp
     medical_reader.cpp
     nifti_file_reader.cpp
+    regular_file.cpp
     size_guard.cpp
     voxel_storage.cpp
 )

@@ -3,16 +3,19 @@
 // RLE, JPEG, JPEG-LS, JPEG 2000) into one buffer of the file's voxel type.
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
+#include <gdcmReader.h>
 #include <gdcmScanner.h>
 #include <gdcmTrace.h>
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/io/medical/dicom_series.h"
 #include "core/io/medical/format_readers.h"
+#include "core/io/medical/regular_file.h"
 #include "core/io/medical/size_guard.h"
 #include "core/io/medical/voxel_storage.h"
 
@@ -28,6 +31,7 @@ const gdcm::Tag kColumns(0x0028, 0x0011);
 const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
 const gdcm::Tag kDescription(0x0008, 0x103e);
 const gdcm::Tag kModality(0x0008, 0x0060);
+const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
 // Image codecs (JPEG-LS, JPEG 2000, RLE) can shrink a flat image far more than deflate: a
 // compressed image may claim at most this many times its file's size before we allocate.
@@ -195,7 +199,7 @@ ImageFormat formatOf(const gdcm::Image& image, const std::string& file) {
 
 // Reads one image into destination (format.bytes of it). GDCM, like ITK, takes a file whose
 // pixel data is cut short without complaint, so the stored length is checked here.
-void readImage(gdcm::ImageReader& reader, const ImageFormat& format,
+void readImage(const gdcm::ImageReader& reader, const ImageFormat& format,
                std::span<std::byte> destination, const std::string& file) {
     const InputErrorSource err(file);
     const gdcm::Image& image = reader.GetImage();
@@ -229,16 +233,106 @@ bool sharesItsPosition(const std::vector<DicomSlice>& slices, const std::filesys
                          [&](const DicomSlice& s) { return s.position == named->position; }) > 1;
 }
 
-bool readHeaderAndPixels(gdcm::ImageReader& reader, const std::string& file) {
+struct PixelElement {
+    std::uint64_t valueOffset = 0;  // where the value starts in the file
+    std::uint32_t length = 0;       // 0xffffffff: undefined (encapsulated fragments)
+};
+
+std::uint32_t lengthField(const unsigned char* bytes, int size, bool bigEndian) {
+    std::uint32_t value = 0;
+    for (int i = 0; i < size; ++i) {
+        value |= std::uint32_t(bytes[bigEndian ? size - 1 - i : i]) << (8 * i);
+    }
+    return value;
+}
+
+// The pixel data element, its value skipped: GDCM stops right after its length field (the
+// last 4 bytes before the value, in every transfer syntax: pixel data is OB, OW or implicit).
+PixelElement pixelElementOf(const std::string& file, const InputErrorSource& err) {
+    gdcm::Reader header;
+    header.SetFileName(file.c_str());
+    if (!header.ReadUpToTag(kPixelData, {kPixelData})) {
+        err.fail("pixel data", "a DICOM header and a pixel data element", "none GDCM reads");
+    }
+    // The element's 8 (implicit) or 12 (explicit) header bytes end at the value.
+    const std::uint64_t valueOffset = header.GetStreamCurrentPosition();
+    std::string head(12, '\0');
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(valueOffset - std::min<std::uint64_t>(valueOffset, 12)));
+    in.read(head.data(), std::streamsize(head.size()));
+    const auto tagAt = [&](std::size_t at) {
+        const std::string_view tag = std::string_view(head).substr(at, 4);
+        using namespace std::string_view_literals;  // the tag holds a zero byte
+        return tag == "\xe0\x7f\x10\x00"sv || tag == "\x7f\xe0\x00\x10"sv;
+    };
+    if (valueOffset < 12 || in.gcount() != 12 || !(tagAt(0) || tagAt(4))) {
+        err.fail("pixel data", "a pixel data element", "none (the file ends before one)");
+    }
+    const auto* field = reinterpret_cast<const unsigned char*>(head.data() + 8);
+    const bool bigEndian = header.GetFile().GetHeader().GetDataSetTransferSyntax().GetSwapCode() ==
+                           gdcm::SwapCode::BigEndian;
+    return {valueOffset, lengthField(field, 4, bigEndian)};
+}
+
+// Whether the last kilobyte after offset holds the sequence delimiter (FFFE,E0DD) that ends
+// encapsulated fragments: a file cut inside them has none.
+bool endsFragments(const std::string& file, std::uint64_t offset, std::uint64_t fileBytes) {
+    const std::uint64_t start =
+        std::max(offset, fileBytes - std::min<std::uint64_t>(fileBytes, 1024));
+    std::string tail(fileBytes - start, '\0');
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(start));
+    in.read(tail.data(), std::streamsize(tail.size()));
+    return tail.find("\xfe\xff\xdd\xe0") != std::string::npos ||
+           tail.find("\xff\xfe\xe0\xdd") != std::string::npos;
+}
+
+// GDCM asserts (aborting the program) on some files cut inside their pixel data and reads
+// others short without complaint, as ITK does: the pixel data element is checked against the
+// file before GDCM reads it.
+void checkPixelDataInFile(const std::string& file, std::uint64_t fileBytes,
+                          const InputErrorSource& err) {
+    const PixelElement element = pixelElementOf(file, err);
+    if (element.length == 0xffffffffu) {
+        if (!endsFragments(file, element.valueOffset, fileBytes)) {
+            err.fail("pixel data", "compressed fragments ending in a sequence delimiter",
+                     "the file ending inside them (cut short)");
+        }
+    } else if (element.valueOffset + element.length > fileBytes) {
+        err.fail("pixel data", std::to_string(element.length) + " bytes",
+                 std::to_string(fileBytes - std::min(element.valueOffset, fileBytes)) +
+                     " (the file is cut short)");
+    }
+}
+
+// gdcm::ImageReader::Read reads the whole file, and when an element after the pixel data is
+// cut short it retries in a compatibility mode that asserts (aborting the program): this one
+// stops at the end of the pixel data, then builds the image as Read does.
+class UpToPixelDataReader : public gdcm::ImageReader {
+public:
+    bool readUpToPixelData() {
+        if (!ReadUpToTag(kPixelData)) {
+            return false;
+        }
+        PixelData->SetTransferSyntax(F->GetHeader().GetDataSetTransferSyntax());
+        gdcm::MediaStorage storage;
+        storage.SetFromFile(*F);
+        return gdcm::MediaStorage::IsImage(storage) ? ReadImage(storage) : ReadACRNEMAImage();
+    }
+};
+
+bool readHeaderAndPixels(UpToPixelDataReader& reader, const std::string& file) {
+    checkPixelDataInFile(file, regularFileBytes(file, InputErrorSource(file)),
+                         InputErrorSource(file));
     reader.SetFileName(file.c_str());
-    return reader.Read();
+    return reader.readUpToPixelData();
 }
 
 std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format) {
     std::vector<std::byte> voxels;
     for (std::size_t i = 0; i < stack.slices.size(); ++i) {
         const std::string& file = stack.slices[i].file;
-        gdcm::ImageReader reader;
+        UpToPixelDataReader reader;
         if (!readHeaderAndPixels(reader, file)) {
             InputErrorSource(file).fail("", "a readable DICOM image", "a file GDCM cannot read");
         }

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "core/base/input_error.h"
-#include "core/io/medical/medical_reader.h"
+#include "core/io/medical/medical_volume.h"
 
 namespace voxscope::core::medical {
 
@@ -14,8 +14,5 @@ MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& 
 MedicalVolume readNiftiFile(const std::filesystem::path& path);
 /// A DICOM series through GDCM: path is a folder, or one file of the series.
 MedicalVolume readDicomSeries(const std::filesystem::path& path, const MedicalReadOptions& options);
-
-/// The file's size, after checking that it is a readable regular file.
-std::uint64_t regularFileBytes(const std::filesystem::path& path, const InputErrorSource& err);
 
 }  // namespace voxscope::core::medical

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/io/medical/format_readers.h"
+#include "core/io/medical/regular_file.h"
 
 namespace voxscope::core::medical {
 
@@ -110,9 +111,10 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
         if (key == "compresseddata") {
             data.compressed = lowerCase(value) == "true";
         } else if (key == "elementdatafile") {  // always the last key of the header
-            data.availableBytes = lowerCase(value) == "local"
-                                      ? fileBytes - std::min<std::uint64_t>(pos, fileBytes)
-                                      : detachedBytes(path, value, err);
+            const bool local = lowerCase(value) == "local";
+            data.file = local ? path : path.parent_path() / std::string(value);
+            data.offset = local ? std::min<std::uint64_t>(pos, fileBytes) : 0;
+            data.availableBytes = local ? fileBytes - data.offset : detachedBytes(path, value, err);
             return data;
         }
     }

@@ -12,6 +12,8 @@ namespace voxscope::core::medical {
 struct VoxelData {
     std::uint64_t availableBytes = 0;  // bytes of the file (or part of it) that hold the voxels
     bool compressed = false;           // gzip, zlib or bzip2: availableBytes is the stream
+    std::filesystem::path file;        // the file holding them (the header's own, or beside it)
+    std::uint64_t offset = 0;          // where they start in it
 };
 
 /// From a .nrrd (data after the blank line) or .nhdr ("data file:" beside it) header.

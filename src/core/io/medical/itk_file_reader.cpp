@@ -7,8 +7,10 @@
 #include <sstream>
 #include <vector>
 
+#include "core/io/medical/deflate_check.h"
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/header_scan.h"
+#include "core/io/medical/regular_file.h"
 #include "core/io/medical/size_guard.h"
 #include "core/io/medical/voxel_storage.h"
 
@@ -29,15 +31,28 @@ private:
     std::streambuf* m_saved;
 };
 
-// ITK's descriptions run over several lines; the message keeps the first non-empty one.
-std::string firstLine(const itk::ExceptionObject& e) {
+// ITK's descriptions run over several lines, from the general ("ITK ERROR: NrrdImageIO(0x...):
+// Read: Error reading FILE") to the cause ("[nrrd] _nrrdEncodingGzip_read: expected 2801664
+// bytes but received 131035"): the message keeps the last, without the library's prefixes,
+// printable and short.
+std::string reasonOf(const itk::ExceptionObject& e) {
     std::istringstream lines(e.GetDescription());
+    std::string reason = "an error without a description";
     for (std::string line; std::getline(lines, line);) {
         if (line.find_first_not_of(" \t\r") != std::string::npos) {
-            return line;
+            reason = line;
         }
     }
-    return "an error without a description";
+    if (reason.starts_with('[') && reason.find("] ") != std::string::npos) {
+        reason.erase(0, reason.find("] ") + 2);
+    }
+    if (const std::size_t colon = reason.find("): ");
+        reason.find("ERROR: ") < colon && colon != std::string::npos) {
+        reason.erase(0, colon + 3);
+    }
+    std::erase_if(reason, [](char c) { return c < 0x20 || c > 0x7e; });
+    constexpr std::size_t kShown = 160;
+    return reason.size() > kShown ? reason.substr(0, kShown) + "..." : reason;
 }
 
 FileVoxelType voxelTypeOf(const itk::ImageIOBase& io, const InputErrorSource& err) {
@@ -126,7 +141,7 @@ MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& 
     try {
         io->ReadImageInformation();
     } catch (const itk::ExceptionObject& e) {
-        err.fail("header", "a readable " + format + " header", quoteFound(firstLine(e)));
+        err.fail("header", "a readable " + format + " header", reasonOf(e));
     }
     if (io->GetNumberOfComponents() != 1) {
         err.fail("header", "one value a voxel",
@@ -136,14 +151,16 @@ MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& 
     const Grid grid = gridOf(*io, err);
     const std::uint64_t bytes = claimedBytes(grid.dims, fileVoxelBytes(type), err);
     checkClaimFits(bytes, data.availableBytes, data.compressed, err);
+    if (format == "metaimage" && data.compressed) {
+        checkDeflateStream(data.file, data.offset, bytes, InputErrorSource(data.file.string()));
+    }
 
     std::vector<std::byte> voxels(bytes);
     setWholeRegion(*io, grid);
     try {
         io->Read(voxels.data());
     } catch (const itk::ExceptionObject& e) {
-        err.fail("voxel data", std::to_string(bytes) + " bytes of voxels",
-                 quoteFound(firstLine(e)));
+        err.fail("voxel data", std::to_string(bytes) + " bytes of voxels", reasonOf(e));
     }
     StoredVoxels stored = storeVoxels(voxels, type, grid.dims3, grid.spacing, {});
     stored.volume.setPatient(grid.placement);

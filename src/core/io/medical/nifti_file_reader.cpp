@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/io/medical/format_readers.h"
+#include "core/io/medical/regular_file.h"
 #include "core/io/medical/size_guard.h"
 #include "core/io/medical/voxel_storage.h"
 
