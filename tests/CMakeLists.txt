@@ -9,6 +9,7 @@ add_executable(voxscope_unit_tests
     unit/cli_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
+    unit/dicom_series_test.cpp
     unit/fast_ray_caster_test.cpp
     unit/downsample_test.cpp
     unit/framing_test.cpp
@@ -17,6 +18,8 @@ add_executable(voxscope_unit_tests
     unit/gpu_limits_test.cpp
     unit/histogram_test.cpp
     unit/image_test.cpp
+    unit/medical_hostile_test.cpp
+    unit/medical_reader_test.cpp
     unit/phantom_test.cpp
     unit/picking_test.cpp
     unit/visible_picking_test.cpp
@@ -30,9 +33,10 @@ add_executable(voxscope_unit_tests
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
     unit/volume_test.cpp
+    unit/voxel_storage_test.cpp
 )
 target_link_libraries(voxscope_unit_tests PRIVATE
-    voxscope_core voxscope_render voxscope_cli nlohmann_json::nlohmann_json
+    voxscope_core voxscope_medical_io voxscope_render voxscope_cli nlohmann_json::nlohmann_json
     GTest::gmock GTest::gtest_main)
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"

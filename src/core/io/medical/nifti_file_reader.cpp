@@ -1,6 +1,7 @@
 // NIfTI-1 and NIfTI-2 through libnifti2 (the only file that includes it): ITK 5.2 reads no
 // NIfTI-2, and one library for both keeps their geometry the same.
 #include <nifti2_io.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <memory>
@@ -101,6 +102,22 @@ DataUnits unitsOf(const nifti_image& image) {
     return {};
 }
 
+// NIfTI-2 headers are 540 bytes long and say so in their first field (NIfTI-1's say 348); zlib
+// reads plain and gzip files alike. libnifti's nifti_type does not tell the two apart.
+bool hasNifti2Header(const std::filesystem::path& path) {
+    gzFile file = gzopen(path.c_str(), "rb");
+    if (!file) {
+        return false;
+    }
+    unsigned char size[4] = {};
+    const int read = gzread(file, size, sizeof size);
+    gzclose(file);
+    const std::uint32_t little =
+        size[0] | size[1] << 8 | size[2] << 16 | std::uint32_t(size[3]) << 24;
+    const std::uint32_t big = size[3] | size[2] << 8 | size[1] << 16 | std::uint32_t(size[0]) << 24;
+    return read == 4 && (little == 540 || big == 540);
+}
+
 }  // namespace
 
 MedicalVolume readNiftiFile(const std::filesystem::path& path) {
@@ -137,7 +154,7 @@ MedicalVolume readNiftiFile(const std::filesystem::path& path) {
         result.facts.notes.push_back("4D file: the first of its " + std::to_string(volumes) +
                                      " volumes is shown");
     }
-    if (image->nifti_type == NIFTI_FTYPE_NIFTI2_1 || image->nifti_type == NIFTI_FTYPE_NIFTI2_2) {
+    if (hasNifti2Header(path)) {
         result.facts.notes.push_back("NIfTI-2 header");
     }
     return result;
