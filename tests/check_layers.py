@@ -14,6 +14,7 @@ says, what was found) otherwise, 2 on bad usage. What it checks:
 - ui draws only through render: no OpenGL call in any spelling (glFoo(, f->glFoo(, .glFoo(),
   and no render (or core) header whose project includes reach a GL header, so that epoxy does
   not leak into ui through render's public headers;
+- ITK, GDCM and NIfTI headers only in src/core/io/medical (the medical readers' library);
 - no include cycle between modules of a layer (a module is foo.h with foo.cpp; across layers
   the dependency rule forbids one already): a.cpp including b.h
   while b.cpp includes a.h is two classes calling each other back, the knot that the view
@@ -57,6 +58,11 @@ FORBIDDEN_SYSTEM_HEADERS = {
     ],
     "app": [],
 }
+
+# The medical libraries' headers (ITK's are heavy: keep them in the few files that need them):
+# only the medical readers' folder includes them, so nothing else pays for them or depends on them.
+MEDICAL = re.compile(r"(itk[A-Za-z0-9_]*\.h|gdcm[A-Za-z0-9_]*\.h|nifti[0-9]?_io\.h|nifti[12]\.h|znzlib\.h)$")
+MEDICAL_FOLDER = "core/io/medical/"
 
 # An OpenGL call in any spelling: glClear(, f->glClear(, ctx.glClear(, QOpenGLFunctions::glClear(.
 GL_CALL = re.compile(r"(?<![A-Za-z0-9_])gl[A-Z][A-Za-z0-9_]*\s*\(")
@@ -192,6 +198,10 @@ class Checker:
             for pattern, rule in FORBIDDEN_SYSTEM_HEADERS[source.layer]:
                 if pattern.match(path):
                     self.report(source, line, f"{rule}, found <{path}>")
+            if MEDICAL.match(path.rsplit("/", 1)[-1]) and not source.relative.startswith(
+                    MEDICAL_FOLDER):
+                self.report(source, line, "only src/core/io/medical includes ITK, GDCM or "
+                            f"NIfTI headers, found <{path}>")
 
     def check_gl_calls(self, source):
         for match in GL_CALL.finditer(source.code):
@@ -253,7 +263,7 @@ def main(argv):
         return 1
     print(f"layer rule holds in {len(checker.sources)} files: each layer includes only the "
           "layers it may use; no Qt in core, render or cli; no GL headers in core; ui neither "
-          "calls GL nor sees its headers; no include cycle between modules")
+          "calls GL nor sees its headers; no include cycle between modules; ITK, GDCM and NIfTI only in core/io/medical")
     return 0
 
 

@@ -73,6 +73,14 @@ class PlantedViolations(unittest.TestCase):
         self.assert_caught("core/volume/downsample.cpp", line, "core uses no OpenGL",
                            "<epoxy/gl.h>")
 
+    def test_itk_outside_the_medical_readers(self):
+        line = self.plant("core/volume/volume.h", "#include <itkImage.h>\n")
+        self.assert_caught("core/volume/volume.h", line, "only src/core/io/medical", "itkImage.h")
+
+    def test_gdcm_in_cli(self):
+        line = self.plant("cli/info_command.cpp", "#include <gdcmReader.h>\n")
+        self.assert_caught("cli/info_command.cpp", line, "gdcmReader.h")
+
     def test_render_including_qstring(self):
         line = self.plant("render/frame.cpp", "#include <QString>\n")
         self.assert_caught("render/frame.cpp", line, "render uses no Qt", "<QString>")

@@ -24,6 +24,7 @@ add_library(voxscope_core
     scene/camera.cpp
     scene/framing.cpp
     scene/mesh.cpp
+    scene/patient_placement.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
     scene/scene.cpp

@@ -129,7 +129,15 @@ TEST(MedicalHostile, NiftiCutShort) {
 TEST(MedicalHostile, NiftiGzipThatIsNotGzip) {
     const ScratchDir dir;
     const auto path = dir.write("garbage.nii.gz", "\x1f\x8b\x08\x00 this is not deflate data");
-    EXPECT_THAT(readError(path), HasSubstr("expected a NIfTI-1 or NIfTI-2 header"));
+    EXPECT_THAT(readError(path), HasSubstr("header: expected a NIfTI header (sizeof_hdr 348 or "
+                                           "540), found a gzip stream that is corrupt"));
+}
+
+TEST(MedicalHostile, NiftiWithAnEmptyAxis) {
+    const ScratchDir dir;
+    const auto path = dir.write("empty-axis.nii", niftiHeader(4, 0, 4) + std::string(100, 0));
+    EXPECT_THAT(readError(path), HasSubstr("expected dim[1..dim[0]] of at least 1, found dim[2] "
+                                           "= 0"));
 }
 
 TEST(MedicalHostile, EmptyFolder) {

@@ -30,3 +30,8 @@ target_link_libraries(voxscope_medical_io
     PUBLIC voxscope_core
     PRIVATE ${ITK_LIBRARIES} gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
 voxscope_warnings(voxscope_medical_io)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Debian's ITK headers accept only GCC: cmake/itk_clang_prelude.h says why and how.
+    set_source_files_properties(itk_file_reader.cpp PROPERTIES COMPILE_OPTIONS
+        "-include;${PROJECT_SOURCE_DIR}/cmake/itk_clang_prelude.h;-Wno-builtin-macro-redefined")
+endif()

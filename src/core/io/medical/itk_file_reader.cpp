@@ -129,10 +129,8 @@ void setWholeRegion(itk::ImageIOBase& io, const Grid& grid) {
     io.SetIORegion(region);
 }
 
-}  // namespace
-
-MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& format) {
-    const InputErrorSource err(path.string());
+MedicalVolume readWithItk(const std::filesystem::path& path, const std::string& format,
+                          const InputErrorSource& err) {
     const VoxelData data =
         format == "nrrd" ? nrrdVoxelData(path, err) : metaImageVoxelData(path, err);
     const SilencedStandardError quiet;
@@ -173,6 +171,18 @@ MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& 
                                      " volumes is shown");
     }
     return result;
+}
+
+}  // namespace
+
+MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& format) {
+    const InputErrorSource err(path.string());
+    try {
+        return readWithItk(path, format, err);
+    } catch (const itk::ExceptionObject& e) {
+        // Any other ITK call that refuses the file (an unknown voxel type, say).
+        err.fail("", "a readable " + format + " file", reasonOf(e));
+    }
 }
 
 }  // namespace voxscope::core::medical

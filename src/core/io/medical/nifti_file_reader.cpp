@@ -3,7 +3,9 @@
 #include <nifti2_io.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "core/io/medical/format_readers.h"
@@ -102,20 +104,79 @@ DataUnits unitsOf(const nifti_image& image) {
     return {};
 }
 
-// NIfTI-2 headers are 540 bytes long and say so in their first field (NIfTI-1's say 348); zlib
-// reads plain and gzip files alike. libnifti's nifti_type does not tell the two apart.
-bool hasNifti2Header(const std::filesystem::path& path) {
+// The header's first bytes, through zlib (which reads plain and gzip files alike).
+std::string headerBytes(const std::filesystem::path& path) {
+    constexpr int kNifti2HeaderBytes = 540;
+    std::string bytes(kNifti2HeaderBytes, '\0');
     gzFile file = gzopen(path.c_str(), "rb");
-    if (!file) {
-        return false;
+    const int read = file ? gzread(file, bytes.data(), unsigned(bytes.size())) : 0;
+    if (file) {
+        gzclose(file);
     }
-    unsigned char size[4] = {};
-    const int read = gzread(file, size, sizeof size);
-    gzclose(file);
-    const std::uint32_t little =
-        size[0] | size[1] << 8 | size[2] << 16 | std::uint32_t(size[3]) << 24;
-    const std::uint32_t big = size[3] | size[2] << 8 | size[1] << 16 | std::uint32_t(size[0]) << 24;
-    return read == 4 && (little == 540 || big == 540);
+    bytes.resize(std::size_t(std::max(read, 0)));
+    return bytes;
+}
+
+template <class T>
+T fieldAt(const std::string& bytes, std::size_t at, bool swapped) {
+    T value{};
+    if (at + sizeof(T) <= bytes.size()) {
+        std::memcpy(&value, bytes.data() + at, sizeof(T));
+        if (swapped) {
+            auto* raw = reinterpret_cast<unsigned char*>(&value);
+            std::reverse(raw, raw + sizeof(T));
+        }
+    }
+    return value;
+}
+
+struct HeaderKind {
+    bool nifti2 = false;
+    bool swapped = false;
+};
+
+// Checks the fields libnifti2 complains about on stderr (it prints "** ERROR" lines whatever
+// its debug level), so that a bad header gives our one line only: the header size (348 for
+// NIfTI-1, 540 for NIfTI-2, in either byte order), the grid (1 to 7 axes, none empty) and a
+// scalar voxel type.
+HeaderKind checkHeader(const std::filesystem::path& path, const InputErrorSource& err) {
+    const std::string bytes = headerBytes(path);
+    const std::int32_t size = fieldAt<std::int32_t>(bytes, 0, false);
+    const std::int32_t swappedSize = fieldAt<std::int32_t>(bytes, 0, true);
+    HeaderKind kind;
+    kind.nifti2 = size == 540 || swappedSize == 540;
+    kind.swapped = swappedSize == 348 || swappedSize == 540;
+    if (!kind.nifti2 && size != 348 && swappedSize != 348) {
+        err.fail("header", "a NIfTI header (sizeof_hdr 348 or 540)",
+                 bytes.size() >= 4 ? "sizeof_hdr " + std::to_string(size)
+                 : path.string().ends_with(".gz")
+                     ? std::string("a gzip stream that is corrupt or holds under 4 bytes")
+                     : "a file of " + std::to_string(bytes.size()) + " bytes");
+    }
+    std::int64_t dim[8];
+    for (int a = 0; a < 8; ++a) {
+        dim[a] = kind.nifti2 ? fieldAt<std::int64_t>(bytes, 16 + 8 * a, kind.swapped)
+                             : fieldAt<std::int16_t>(bytes, 40 + 2 * a, kind.swapped);
+    }
+    if (dim[0] < 1 || dim[0] > 7) {
+        err.fail("header", "dim[0] from 1 to 7", std::to_string(dim[0]));
+    }
+    for (int a = 1; a <= dim[0]; ++a) {
+        if (dim[a] < 1) {
+            err.fail("header", "dim[1..dim[0]] of at least 1",
+                     "dim[" + std::to_string(a) + "] = " + std::to_string(dim[a]));
+        }
+    }
+    const std::int16_t datatype = fieldAt<std::int16_t>(bytes, kind.nifti2 ? 12 : 70, kind.swapped);
+    constexpr std::int16_t kScalarTypes[] = {DT_UINT8,   DT_INT8,   DT_UINT16, DT_INT16,
+                                             DT_UINT32,  DT_INT32,  DT_UINT64, DT_INT64,
+                                             DT_FLOAT32, DT_FLOAT64};
+    if (std::find(std::begin(kScalarTypes), std::end(kScalarTypes), datatype) ==
+        std::end(kScalarTypes)) {
+        err.fail("header", "a scalar voxel type (integers of 8 to 64 bits, float32, float64)",
+                 "datatype " + std::to_string(datatype));
+    }
+    return kind;
 }
 
 }  // namespace
@@ -123,6 +184,7 @@ bool hasNifti2Header(const std::filesystem::path& path) {
 MedicalVolume readNiftiFile(const std::filesystem::path& path) {
     const InputErrorSource err(path.string());
     const std::uint64_t fileBytes = regularFileBytes(path, err);
+    const HeaderKind kind = checkHeader(path, err);
     const NiftiImage image = readHeader(path, err);
     const FileVoxelType type = voxelTypeOf(*image, err);
     std::vector<std::uint64_t> dims;
@@ -154,7 +216,7 @@ MedicalVolume readNiftiFile(const std::filesystem::path& path) {
         result.facts.notes.push_back("4D file: the first of its " + std::to_string(volumes) +
                                      " volumes is shown");
     }
-    if (hasNifti2Header(path)) {
+    if (kind.nifti2) {
         result.facts.notes.push_back("NIfTI-2 header");
     }
     return result;
