@@ -6,6 +6,7 @@ add_executable(voxscope_unit_tests
     unit/atomic_file_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
+    unit/cli_medical_test.cpp
     unit/cli_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp

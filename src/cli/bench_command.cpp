@@ -52,7 +52,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         loadTransferFunction(options.transferFunctionFile);
 
     auto start = Clock::now();
-    const core::Volume volume = core::openVolume(options.source);
+    const core::Volume volume = core::openVolume(options.source, options.series);
     const double loadMs = millisecondsSince(start);
 
     std::optional<render::HeadlessVolumeRenderer> gpu;

@@ -34,7 +34,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
 
     std::string infoSource;
     CLI::App* info = app.add_subcommand("info", "Print a JSON description of a volume");
-    info->add_option("FILE", infoSource, "Raw volume file, or phantom:NAME[:SIZE]")->required();
+    info->add_option("FILE", infoSource, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
+        ->required();
+    std::string infoSeries;
+    info->add_option("--series", infoSeries, "DICOM series UID (default: the most images)");
 
     RenderOptions renderOptions;
     std::string renderOutput;
@@ -61,7 +64,7 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     }
 
     if (*info) {
-        runInfo(infoSource, out);
+        runInfo(infoSource, out, infoSeries);
         return 0;
     }
     if (*render) {

@@ -72,8 +72,8 @@ void addFileFacts(const core::OpenedVolume& opened, nlohmann::json& info) {
 
 }  // namespace
 
-void runInfo(const std::string& source, std::ostream& out) {
-    const core::OpenedVolume opened = core::openVolumeWithFacts(source);
+void runInfo(const std::string& source, std::ostream& out, const std::string& seriesUid) {
+    const core::OpenedVolume opened = core::openVolumeWithFacts(source, seriesUid);
     const core::Volume& volume = opened.volume;
     const core::ValueDomain domain = core::defaultValueDomain(volume);
     const core::Histogram histogram = core::computeHistogram(volume, domain);

@@ -36,7 +36,7 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
 
 void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes) {
     const RenderJob job = makeRenderJob(options);
-    const core::Volume volume = core::openVolume(options.source);
+    const core::Volume volume = core::openVolume(options.source, options.series);
     const core::TransferFunction transferFunction =
         loadTransferFunction(options.transferFunctionFile);
     core::Image image;

@@ -72,8 +72,10 @@ glm::vec3 parseBackground(const std::string& text) {
 }  // namespace
 
 void addRenderOptions(CLI::App& command, RenderOptions& options) {
-    command.add_option("FILE", options.source, "Raw volume file, or phantom:NAME[:SIZE]")
+    command
+        .add_option("FILE", options.source, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
         ->required();
+    command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
     command.add_option("--tf", options.transferFunctionFile, "Transfer function (ParaView preset)");
     command.add_option("--mode", options.mode, "dvr or mip");
     command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");

@@ -11,6 +11,7 @@ namespace voxscope::cli {
 /// The options render and bench share (contracts section 4), as typed, then checked.
 struct RenderOptions {
     std::string source;
+    std::string series;                // a DICOM series UID; empty: the series with the most images
     std::string transferFunctionFile;  // empty: the default ramp
     std::string mode = "dvr";
     std::string compositing = "front-to-back";

@@ -51,12 +51,20 @@ Volume openPhantom(std::string_view spec, std::string_view source) {
 
 }  // namespace
 
-Volume openVolume(std::string_view source) { return openVolumeWithFacts(source).volume; }
+Volume openVolume(std::string_view source, std::string_view seriesUid) {
+    return openVolumeWithFacts(source, seriesUid).volume;
+}
 
-OpenedVolume openVolumeWithFacts(std::string_view source) {
+OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid) {
     const std::string format = volumeSourceFormat(source);
+    if (!seriesUid.empty() && format != "dicom") {
+        throw InputError(std::string(source) + ": expected a DICOM file or folder for --series " +
+                         std::string(seriesUid) + ", found a " + format + " source");
+    }
     if (format != "phantom" && format != "raw") {
-        MedicalVolume medical = readMedicalVolume(std::filesystem::path(source));
+        MedicalReadOptions options;
+        options.seriesUid = seriesUid;
+        MedicalVolume medical = readMedicalVolume(std::filesystem::path(source), options);
         return {std::move(medical.volume), std::move(medical.facts)};
     }
     Volume volume = format == "phantom" ? openPhantom(source.substr(kPhantomPrefix.size()), source)

@@ -13,15 +13,17 @@ namespace voxscope::core {
 ///   (N voxels per side, 2..512; defaults 128 and 41); a medical file or DICOM folder
 ///   (.nrrd/.nhdr, .mha/.mhd, .nii/.nii.gz, .dcm or a file marked DICM, a folder: contracts
 ///   section 5); or else the path of a raw volume file.
-/// Throws InputError for an unknown phantom, a bad size, or a file its reader refuses.
-Volume openVolume(std::string_view source);
+/// seriesUid picks a DICOM series (contracts section 5's --series); empty: the one with the most
+/// images. Throws InputError for an unknown phantom, a bad size, a file its reader refuses, or
+/// a series named for a source that is not DICOM.
+Volume openVolume(std::string_view source, std::string_view seriesUid = {});
 
 /// A volume with what its source says about it beyond the Volume (for `info`).
 struct OpenedVolume {
     Volume volume;
     MedicalFileFacts facts;  // for raw files and phantoms: format and voxel type only
 };
-OpenedVolume openVolumeWithFacts(std::string_view source);
+OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid = {});
 
 /// "phantom" for the built-in phantoms; "nrrd", "metaimage", "nifti" or "dicom" for medical
 /// files and folders; "raw" for other files.

@@ -1,0 +1,96 @@
+// `voxscope info` on medical files: the keys contracts section 5 adds, and --series.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/cli_main.h"
+#include "test_files.h"
+
+namespace voxscope::cli {
+namespace {
+
+using testing::HasSubstr;
+using voxscope::test::realDataFile;
+
+struct CliRun {
+    int status;
+    std::string out;
+    std::string err;
+};
+
+CliRun run(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    const int status = runCli(args, out, err);
+    return {status, out.str(), err.str()};
+}
+
+constexpr const char* kCtSeries = "1.3.6.1.4.1.5962.1.3.1.1.20040119072730.12322";
+
+TEST(CliMedicalInfo, SignedMetaImageInDataUnits) {
+    const auto path = realDataFile("formats/metaimage/cthead-signed.mhd");
+    VOXSCOPE_REQUIRE_DATA(path);
+    const CliRun result = run({"info", path.string()});
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["format"], "metaimage");
+    EXPECT_EQ(info["type"], "int16");
+    EXPECT_EQ(info["storage"], nlohmann::json::parse(R"({"bits": 16, "offset": -1024.0,
+                                                         "scale": 1.0})"));
+    EXPECT_EQ(info["min"], -1024);
+    EXPECT_EQ(info["max"], 2248);
+    EXPECT_EQ(info["space"], "LPS");
+    EXPECT_EQ(info["origin"], nlohmann::json::parse("[0.0, 0.0, 0.0]"));
+    EXPECT_EQ(info["axes"], nlohmann::json::parse("[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], "
+                                                  "[0.0, 0.0, 1.0]]"));
+}
+
+TEST(CliMedicalInfo, DicomListsTheSeriesBesideTheFile) {
+    const auto path = realDataFile("formats/dicom/single/CT_small.dcm");
+    VOXSCOPE_REQUIRE_DATA(path);
+    const CliRun result = run({"info", path.string()});
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["format"], "dicom");
+    EXPECT_EQ(info["min"], -896);
+    ASSERT_EQ(info["series"].size(), 2u);  // most images first: MR_small's six, then CT_small
+    EXPECT_EQ(info["series"][0]["images"], 6);
+    EXPECT_EQ(info["series"][0]["modality"], "MR");
+    EXPECT_EQ(info["series"][1]["uid"], kCtSeries);
+    EXPECT_EQ(info["series"][1]["images"], 1);
+}
+
+TEST(CliMedicalInfo, SeriesPicksOneSeriesOfAFolder) {
+    const auto folder = realDataFile("formats/dicom/single");
+    VOXSCOPE_REQUIRE_DATA(folder);
+    // By default the series with the most images: MR_small's six encodings of one slice,
+    // which do not stack.
+    const CliRun mostImages = run({"info", folder.string()});
+    EXPECT_EQ(mostImages.status, 1);
+    EXPECT_THAT(mostImages.err, HasSubstr("expected one image at each slice position"));
+    const CliRun ct = run({"info", folder.string(), "--series", kCtSeries});
+    ASSERT_EQ(ct.status, 0) << ct.err;
+    const auto info = nlohmann::json::parse(ct.out);
+    EXPECT_EQ(info["dims"], nlohmann::json::parse("[128, 128, 1]"));
+    EXPECT_EQ(info["max"], 1167);
+}
+
+TEST(CliMedicalInfo, SeriesOfANonDicomSourceIsRefused) {
+    const CliRun result = run({"info", "phantom:shepp-logan:8", "--series", "1.2.3"});
+    EXPECT_EQ(result.status, 1);
+    EXPECT_THAT(result.err, HasSubstr("expected a DICOM file or folder for --series 1.2.3, found "
+                                      "a phantom source"));
+}
+
+TEST(CliMedicalInfo, RawFilesSayTheirTypeAndIdentityStorage) {
+    const CliRun result = run({"info", "phantom:marschner-lobb:8"});
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["type"], "uint8");
+    EXPECT_EQ(info["storage"]["offset"], 0.0);
+    EXPECT_FALSE(info.contains("axes"));  // no orientation: section 1's placement
+}
+
+}  // namespace
+}  // namespace voxscope::cli
