@@ -1,5 +1,6 @@
 #include "cli/info_command.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -37,6 +38,13 @@ nlohmann::json dataValue(const core::Volume& volume, std::uint16_t stored) {
         return static_cast<std::int64_t>(value);
     }
     return value;
+}
+
+// The histogram's stored-value domain in data units (an affine map: the bins stay the same).
+nlohmann::json dataDomain(const core::Volume& volume, const core::ValueDomain& domain) {
+    const double low = volume.units().value(domain.low);
+    const double high = volume.units().value(domain.high);
+    return {std::min(low, high), std::max(low, high)};
 }
 
 // The keys of contracts section 5 that a medical file adds: its voxel type, the storage's map
@@ -87,7 +95,7 @@ void runInfo(const std::string& source, std::ostream& out, const std::string& se
         {"voxels", volume.voxelCount()},
         {"min", dataValue(volume, volume.valueRange().min)},
         {"max", dataValue(volume, volume.valueRange().max)},
-        {"histogram_domain", {domain.low, domain.high}},
+        {"histogram_domain", dataDomain(volume, domain)},
         {"histogram", histogram.counts},
     };
     addFileFacts(opened, info);

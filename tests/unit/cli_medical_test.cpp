@@ -40,6 +40,7 @@ TEST(CliMedicalInfo, SignedMetaImageInDataUnits) {
                                                          "scale": 1.0})"));
     EXPECT_EQ(info["min"], -1024);
     EXPECT_EQ(info["max"], 2248);
+    EXPECT_EQ(info["histogram_domain"], nlohmann::json::parse("[-1024.0, 2248.0]"));
     EXPECT_EQ(info["space"], "LPS");
     EXPECT_EQ(info["origin"], nlohmann::json::parse("[0.0, 0.0, 0.0]"));
     EXPECT_EQ(info["axes"], nlohmann::json::parse("[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], "
