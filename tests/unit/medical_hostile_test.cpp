@@ -80,9 +80,24 @@ TEST(MedicalHostile, NrrdCutShort) {
 
 TEST(MedicalHostile, NrrdWithACorruptGzipStream) {
     const ScratchDir dir;
-    const auto path = dir.write("corrupt.nrrd", nrrdHeader("uint8", "4 4 4", "gzip") +
-                                                    "\x1f\x8b\x08\x00garbage, not deflate");
-    EXPECT_THAT(readError(path), HasSubstr("voxel data: expected 64 bytes of voxels, found"));
+    // A gzip header, then a deflate block of type 3, which does not exist.
+    const std::string corrupt("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03\xff\xff\xff\xff", 14);
+    const auto path = dir.write("corrupt.nrrd", nrrdHeader("uint8", "4 4 4", "gzip") + corrupt);
+    EXPECT_THAT(readError(path),
+                HasSubstr("voxel data: expected a valid compressed stream, found a "
+                          "corrupt one after 0 bytes (invalid block type)"));
+}
+
+TEST(MedicalHostile, NrrdWhoseGzipStreamEndsEarly) {
+    const ScratchDir dir;
+    // An empty gzip member (header, empty deflate block, CRC and size): 0 of 64 bytes.
+    const std::string emptyGzip(
+        "\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03\x03\x00\x00\x00\x00\x00"
+        "\x00\x00\x00\x00",
+        20);
+    const auto path = dir.write("short.nrrd", nrrdHeader("uint8", "4 4 4", "gzip") + emptyGzip);
+    EXPECT_THAT(readError(path), HasSubstr("expected 64 bytes once expanded, found 0 (the "
+                                           "compressed stream ends early)"));
 }
 
 TEST(MedicalHostile, NrrdWhoseDataFileIsMissing) {

@@ -84,8 +84,11 @@ VoxelData nrrdVoxelData(const std::filesystem::path& path, const InputErrorSourc
         }
     }
     data.compressed = isCompressedNrrdEncoding(encoding);
-    data.availableBytes = dataFile.empty() ? fileBytes - std::min<std::uint64_t>(pos, fileBytes)
-                                           : detachedBytes(path, dataFile, err);
+    data.gzip = encoding == "gzip" || encoding == "gz";
+    data.file = dataFile.empty() ? path : path.parent_path() / dataFile;
+    data.offset = dataFile.empty() ? std::min<std::uint64_t>(pos, fileBytes) : 0;
+    data.availableBytes =
+        dataFile.empty() ? fileBytes - data.offset : detachedBytes(path, dataFile, err);
     // Text voxels take two characters at least ("0 ") and eight bytes at most once parsed.
     if (encoding == "ascii" || encoding == "text" || encoding == "txt") {
         data.availableBytes *= 4;
@@ -112,6 +115,7 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
             data.compressed = lowerCase(value) == "true";
         } else if (key == "elementdatafile") {  // always the last key of the header
             const bool local = lowerCase(value) == "local";
+            data.gzip = data.compressed;  // MetaIO writes zlib streams
             data.file = local ? path : path.parent_path() / std::string(value);
             data.offset = local ? std::min<std::uint64_t>(pos, fileBytes) : 0;
             data.availableBytes = local ? fileBytes - data.offset : detachedBytes(path, value, err);

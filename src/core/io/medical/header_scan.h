@@ -12,6 +12,7 @@ namespace voxscope::core::medical {
 struct VoxelData {
     std::uint64_t availableBytes = 0;  // bytes of the file (or part of it) that hold the voxels
     bool compressed = false;           // gzip, zlib or bzip2: availableBytes is the stream
+    bool gzip = false;                 // a zlib or gzip stream, which checkDeflateStream reads
     std::filesystem::path file;        // the file holding them (the header's own, or beside it)
     std::uint64_t offset = 0;          // where they start in it
 };

@@ -149,7 +149,9 @@ MedicalVolume readWithItk(const std::filesystem::path& path, const std::string& 
     const Grid grid = gridOf(*io, err);
     const std::uint64_t bytes = claimedBytes(grid.dims, fileVoxelBytes(type), err);
     checkClaimFits(bytes, data.availableBytes, data.compressed, err);
-    if (format == "metaimage" && data.compressed) {
+    // MetaIO reads a corrupt or short stream without complaint, and ITK's NrrdIO leaks its
+    // buffers on one: both are refused before ITK reads them.
+    if (data.gzip) {
         checkDeflateStream(data.file, data.offset, bytes, InputErrorSource(data.file.string()));
     }
 
