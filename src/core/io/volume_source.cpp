@@ -51,15 +51,36 @@ Volume openPhantom(std::string_view spec, std::string_view source) {
 
 }  // namespace
 
-Volume openVolume(std::string_view source) {
-    if (source.starts_with(kPhantomPrefix)) {
-        return openPhantom(source.substr(kPhantomPrefix.size()), source);
+Volume openVolume(std::string_view source, std::string_view seriesUid) {
+    return openVolumeWithFacts(source, seriesUid).volume;
+}
+
+OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid) {
+    const std::string format = volumeSourceFormat(source);
+    if (!seriesUid.empty() && format != "dicom") {
+        throw InputError(std::string(source) + ": expected a DICOM file or folder for --series " +
+                         std::string(seriesUid) + ", found a " + format + " source");
     }
-    return loadRaw(std::filesystem::path(source));
+    if (format != "phantom" && format != "raw") {
+        MedicalReadOptions options;
+        options.seriesUid = seriesUid;
+        MedicalVolume medical = readMedicalVolume(std::filesystem::path(source), options);
+        return {std::move(medical.volume), std::move(medical.facts)};
+    }
+    Volume volume = format == "phantom" ? openPhantom(source.substr(kPhantomPrefix.size()), source)
+                                        : loadRaw(std::filesystem::path(source));
+    MedicalFileFacts facts;
+    facts.format = format;
+    facts.voxelType = volume.type() == VoxelType::UInt8 ? "uint8" : "uint16";
+    return {std::move(volume), std::move(facts)};
 }
 
 std::string volumeSourceFormat(std::string_view source) {
-    return source.starts_with(kPhantomPrefix) ? "phantom" : "raw";
+    if (source.starts_with(kPhantomPrefix)) {
+        return "phantom";
+    }
+    const std::string medical = medicalFormatOf(std::filesystem::path(source));
+    return medical.empty() ? "raw" : medical;
 }
 
 }  // namespace voxscope::core
