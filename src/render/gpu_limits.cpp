@@ -84,4 +84,9 @@ GpuLimits applyLimitOverrides(GpuLimits driver, const char* maxTextureSize,
     return driver;
 }
 
+std::string currentRendererName() {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return name ? std::string(name) : std::string();
+}
+
 }  // namespace voxscope::render

@@ -39,6 +39,10 @@ constexpr double kVolumeMemoryShare = 0.9;
 /// overrides. Needs a current context.
 GpuLimits queryGpuLimits();
 
+/// GL_RENDERER of the current context ("llvmpipe (LLVM 15.0.6, 256 bits)"; empty if it gives
+/// none). Needs a current context.
+std::string currentRendererName();
+
 /// The environment overrides on what the driver said; the variables' values are passed in (null
 /// when unset) so this is testable without a context or an environment.
 GpuLimits applyLimitOverrides(GpuLimits driver, const char* maxTextureSize,

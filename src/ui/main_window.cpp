@@ -190,6 +190,7 @@ void MainWindow::buildMenus() {
     QAction* openVolumeAction =
         file->addAction(tr("Open &volume..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this,
                         &MainWindow::chooseVolume);
+    file->addAction(tr("Open &DICOM folder..."), this, &MainWindow::chooseDicomFolder);
     m_files->setRecentMenu(file->addMenu(tr("Open &recent")));
     file->addAction(tr("&Save"), QKeySequence::Save, m_files, &SceneFiles::save);
     file->addAction(tr("Save &as..."), QKeySequence::SaveAs, m_files, &SceneFiles::saveAs);
@@ -320,9 +321,21 @@ void MainWindow::chooseAndOpen() {
 
 void MainWindow::chooseVolume() {
     const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open volume"), {}, tr("Raw volumes (*.raw *.dat);;All files (*)"));
+        this, tr("Open volume"), {},
+        tr("Volumes (*.raw *.dat *.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.dcm);;"
+           "Raw volumes (*.raw *.dat);;NRRD (*.nrrd *.nhdr);;MetaImage (*.mha *.mhd);;"
+           "NIfTI (*.nii *.nii.gz);;DICOM (*.dcm);;All files (*)"));
     if (!path.isEmpty()) {
         openVolume(path, true);
+    }
+}
+
+// A DICOM series is a folder of files: the folder is what a user picks (core::openVolume reads
+// the series with the most images in it).
+void MainWindow::chooseDicomFolder() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
+    if (!folder.isEmpty()) {
+        openVolume(folder, true);
     }
 }
 

@@ -89,6 +89,7 @@ private:
     void addPrimitive(core::NodeKind kind);
     void chooseAndOpen();
     void chooseVolume();
+    void chooseDicomFolder();
     void chooseScreenshot();
     void updateTitle();
 

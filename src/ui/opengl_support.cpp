@@ -3,8 +3,9 @@
 #include <QObject>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
+
+#include "render/gpu_limits.h"
 
 namespace voxscope::ui {
 
@@ -29,8 +30,7 @@ OpenGlSupport probeOpenGl() {
     }
     // The version of the context made current, which a driver may give lower than asked.
     const QSurfaceFormat format = context.format();
-    const auto* name = context.functions()->glGetString(GL_RENDERER);
-    const QString renderer = name ? QString::fromLatin1(reinterpret_cast<const char*>(name)) : "";
+    const QString renderer = QString::fromStdString(render::currentRendererName());
     context.doneCurrent();
     if (format.version() < qMakePair(3, 3)) {
         return {false,

@@ -17,9 +17,11 @@ constexpr double kReadShare = 0.85;
 // gradients the rest (the pancreas, 512x512x134 at 2x2x1, on a 2-core Xeon: 0.1 to 0.2 s each).
 constexpr double kDownsampleShare = 0.5;
 
+// Raw files report their progress as they are read; the medical readers (ITK, GDCM, libnifti2)
+// read in one call, so their bar moves at the end only.
 core::Volume readVolume(const std::string& source, const core::LoadProgress& progress) {
-    return source.starts_with("phantom:") ? core::openVolume(source)
-                                          : core::loadRaw(source, progress);
+    return core::volumeSourceFormat(source) == "raw" ? core::loadRaw(source, progress)
+                                                     : core::openVolume(source);
 }
 
 // What is computed once from a volume shown: its histogram, its bricks for the CPU views'
