@@ -92,6 +92,11 @@ public:
     static constexpr double kRefineBudgetMs = 4000.0;
     /// Full frames averaged into the picture shown (or being drawn) now.
     unsigned framesAveraged() const { return m_framesAveraged; }
+    /// A frame is on its way, or refinement will ask for one more (once an interaction that
+    /// goes on now pauses, too).
+    bool refining() const {
+        return m_interacting || framePending() || m_refine.isActive() || refinementWanted();
+    }
 
 signals:
     /// Milliseconds the last frame took, GPU work included.

@@ -196,8 +196,9 @@ TEST_F(FirstMinutesTest, TheFileMenuOpensVolumesAndTheStatusBarDescribesTheVolum
 }
 
 // Item 9: once a view is still its picture refines, frame by frame (each jittered on), up to
-// ViewportWidget::kDefaultRefineFrames; a turn of the wheel starts again from one frame. The
-// CPU views keep the average in their picture, which must differ from a single frame's.
+// ViewportWidget::kDefaultRefineFrames or the time budget (under the sanitizers a frame can take
+// a second, so fewer); a turn of the wheel starts again from one frame. The CPU views keep the
+// average in their picture, which must differ from a single frame's.
 TEST(StillViews, RefineUntilTheirFramesAreAveragedAndStartAgainOnInteraction) {
     for (const auto drawing : {MainWindow::ViewDrawing::OpenGl, MainWindow::ViewDrawing::Cpu}) {
         std::unique_ptr<MainWindow> window = test::showMainWindow({900, 700}, drawing);
@@ -205,11 +206,10 @@ TEST(StillViews, RefineUntilTheirFramesAreAveragedAndStartAgainOnInteraction) {
         window->openVolume("phantom:shepp-logan-modified:48", false);
         ASSERT_TRUE(finished.wait(30000));
         ViewportWidget* view = window->viewport(0);
-        const unsigned wanted = ViewportWidget::kDefaultRefineFrames;
-        const auto refined = [&] {
-            return view->framesAveraged() == wanted && !view->framePending();
-        };
+        const auto refined = [&] { return !view->refining(); };
         EXPECT_TRUE(QTest::qWaitFor(refined, 60000)) << "frames " << view->framesAveraged();
+        EXPECT_GE(view->framesAveraged(), 2u);
+        EXPECT_LE(view->framesAveraged(), ViewportWidget::kDefaultRefineFrames);
         QTest::qWait(50);  // the last frame's picture painted
         const QImage averaged = view->grab().toImage();
 
@@ -219,6 +219,7 @@ TEST(StillViews, RefineUntilTheirFramesAreAveragedAndStartAgainOnInteraction) {
         EXPECT_TRUE(view->isInteracting());
         EXPECT_TRUE(QTest::qWaitFor([&] { return view->framesAveraged() <= 1; }, 5000));
         EXPECT_TRUE(QTest::qWaitFor(refined, 60000)) << "frames " << view->framesAveraged();
+        EXPECT_GE(view->framesAveraged(), 2u);
 
         if (drawing == MainWindow::ViewDrawing::Cpu) {
             const QImage single = view->grabFramebuffer();  // one frame, drawn now
