@@ -13,6 +13,7 @@
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast_ray_caster.h"
 #include "core/io/volume_source.h"
+#include "core/scene/patient_placement.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "render/headless_volume_renderer.h"
@@ -60,6 +61,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     std::function<void(const core::OrbitCamera&)> renderFrame;
     std::optional<core::BrickGrid> bricks;
     std::optional<core::GradientVolume> gradients;
+    const glm::mat4 worldFromLocal = core::patientNodeTransform(volume).matrix();
     if (job.renderer != Renderer::Gpu) {
         if (job.settings.emptySpaceSkipping) {
             bricks.emplace(volume);
@@ -67,7 +69,8 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         if (core::readsPrecomputedGradients(job.settings)) {
             gradients.emplace(volume);
         }
-        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume),
+                                worldFromLocal};
         scene.bricks = bricks ? &*bricks : nullptr;
         scene.gradients = gradients ? &*gradients : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
@@ -84,7 +87,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         gpu->finish();
         uploadMs = millisecondsSince(start);
         renderFrame = [&](const core::OrbitCamera& camera) {
-            gpu->draw(camera, job.settings);
+            gpu->draw(camera, job.settings, worldFromLocal);
             gpu->finish();
         };
     }

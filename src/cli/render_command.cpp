@@ -7,6 +7,7 @@
 #include "core/cpu/fast_ray_caster.h"
 #include "core/io/transfer_function_io.h"
 #include "core/io/volume_source.h"
+#include "core/scene/patient_placement.h"
 #include "core/volume/brick_grid.h"
 #include "render/headless_context.h"
 #include "render/headless_volume_renderer.h"
@@ -42,8 +43,11 @@ core::Image averageFrames(
 
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
                         const core::TransferFunction& transferFunction) {
+    // A patient volume stands in section 5's world axes; raw files keep the identity.
+    const glm::mat4 worldFromLocal = core::patientNodeTransform(volume).matrix();
     if (job.renderer != Renderer::Gpu) {
-        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume)};
+        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume),
+                                worldFromLocal};
         const std::optional<core::BrickGrid> bricks =
             job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
@@ -58,7 +62,7 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
     gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
     return averageFrames(job, [&](const core::RenderSettings& settings) {
-        gpu.draw(job.camera, settings);
+        gpu.draw(job.camera, settings, worldFromLocal);
         return gpu.read();
     });
 }

@@ -24,6 +24,7 @@ GlStateScope::GlStateScope()
     glGetIntegerv(GL_BLEND_SRC_ALPHA, &m_blendSrcAlpha);
     glGetIntegerv(GL_BLEND_DST_ALPHA, &m_blendDstAlpha);
     glGetIntegerv(GL_CULL_FACE_MODE, &m_cullFaceMode);
+    glGetIntegerv(GL_FRONT_FACE, &m_frontFace);
 }
 
 GlStateScope::~GlStateScope() {
@@ -34,6 +35,7 @@ GlStateScope::~GlStateScope() {
     glBlendFuncSeparate(GLenum(m_blendSrcRgb), GLenum(m_blendDstRgb), GLenum(m_blendSrcAlpha),
                         GLenum(m_blendDstAlpha));
     glCullFace(GLenum(m_cullFaceMode));
+    glFrontFace(GLenum(m_frontFace));
 }
 
 }  // namespace voxscope::render

@@ -207,6 +207,8 @@ void VolumeRenderer::drawFragment(const VolumeView& view,
     glDepthMask(GL_FALSE);
     glEnable(GL_CULL_FACE);
     glCullFace(nearPlaneCutsBox(view) ? GL_FRONT : GL_BACK);
+    // A mirrored node (a patient volume with one flipped axis) turns the box's winding over.
+    glFrontFace(glm::determinant(glm::mat3(view.worldFromLocal)) < 0.0f ? GL_CW : GL_CCW);
 
     glBindVertexArray(m_boxArray.id());
     glDrawElements(GL_TRIANGLES, GLsizei(kTriangles.size()), GL_UNSIGNED_BYTE, nullptr);

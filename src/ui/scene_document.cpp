@@ -7,6 +7,7 @@
 #include <QUndoCommand>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/scene/patient_placement.h"
 
 namespace voxscope::ui {
 
@@ -228,8 +229,9 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
         return;
     }
     // Another volume, not the scene's: nothing of the last one's placement or function fits
-    // it. One undo step brings both back.
-    after.node(id).transform = {};
+    // it; a patient volume stands in its patient orientation (contracts section 5). One undo
+    // step brings both back.
+    after.node(id).transform = core::patientNodeTransform(*m_loaded.volume);
     m_undoStack.beginMacro(text);
     apply(text, std::move(after));
     setTransferFunction(core::TransferFunction(), text);

@@ -16,7 +16,8 @@ glm::dmat3 worldFromLps();
 /// extent (longest side 1) unchanged. A left-handed direction matrix (one axis flipped) cannot
 /// be a rotation: it becomes a rotation and a mirror of local x (scale.x = -1). Volumes without
 /// patient geometry (raw files, phantoms) keep section 1's placement: the identity.
-/// Not yet applied where volume nodes are made (the UI's scene document, the CLI's camera).
+/// Where volume nodes are made: the UI's scene document (a freshly opened volume), and the
+/// CLI's render and bench.
 Transform patientNodeTransform(const Volume& volume);
 
 }  // namespace voxscope::core

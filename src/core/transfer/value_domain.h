@@ -32,8 +32,9 @@ struct ValueDomain {
     }
 };
 
-/// The default domain of a volume: [0, 255] for 8-bit data, [min, max] for 16-bit data (widened
-/// to [min, min + 1] for a constant volume so that the mapping stays defined).
+/// The default domain of a volume: [0, 255] for 8-bit raw files and phantoms, [min, max] for
+/// 16-bit data and every medical file (widened to [min, min + 1] for a constant volume so that
+/// the mapping stays defined).
 ValueDomain defaultValueDomain(const Volume& volume);
 
 }  // namespace voxscope::core
