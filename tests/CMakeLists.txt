@@ -58,16 +58,18 @@ add_executable(voxscope_gl_tests
     gl/compute_pipeline_test.cpp
     gl/context_test.cpp
     gl/gpu_limits_test.cpp
+    gl/orientation_gpu_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
     gl/view_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )
 target_link_libraries(voxscope_gl_tests PRIVATE
-    voxscope_render voxscope_cli nlohmann_json::nlohmann_json GTest::gtest_main)
+    voxscope_render voxscope_cli voxscope_medical_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(voxscope_gl_tests PRIVATE common)
 target_compile_definitions(voxscope_gl_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     VOXSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_gl_tests)
