@@ -112,6 +112,7 @@ target_link_libraries(voxscope_ui_tests PRIVATE voxscope_ui Qt6::Test GTest::gte
 target_compile_definitions(voxscope_ui_tests PRIVATE
     VOXSCOPE_BINARY="$<TARGET_FILE:voxscope>"
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
+    VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     VOXSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VOXSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 voxscope_warnings(voxscope_ui_tests)

@@ -17,6 +17,7 @@ add_library(voxscope_ui
     views/cpu_frame_drawer.cpp
     views/cpu_surface.cpp
     views/gl_surface.cpp
+    views/orientation_overlay.cpp
     views/view_grid.cpp
     views/view_surface.cpp
     volume_fit.cpp

@@ -50,17 +50,26 @@ constexpr PrimitiveEntry kPrimitives[] = {
 };
 
 // "256x256x256 voxels, spacing 1 x 1 x 1, values 0 to 255 (8-bit)": what the status bar says
-// of the volume shown.
+// of the volume shown. A medical file's adds its size in patient space and gives the values
+// in its data units (after rescale: Hounsfield units for CT), as stored in 8 or 16 bits.
 QString volumeSummary(const core::Volume& volume) {
     const glm::vec3 spacing = volume.spacing();
-    return QObject::tr("%1 voxels, spacing %2 x %3 x %4, values %5 to %6 (%7-bit)")
-        .arg(QString::fromStdString(core::formatDims(volume.dims())))
-        .arg(spacing.x, 0, 'g', 4)
-        .arg(spacing.y, 0, 'g', 4)
-        .arg(spacing.z, 0, 'g', 4)
-        .arg(volume.valueRange().min)
-        .arg(volume.valueRange().max)
-        .arg(core::bitsPerVoxel(volume.type()));
+    const auto number = [](double value) { return QString::number(value, 'g', 6); };
+    const core::DataUnits& units = volume.units();
+    QString text = QObject::tr("%1 voxels, spacing %2 x %3 x %4")
+                       .arg(QString::fromStdString(core::formatDims(volume.dims())))
+                       .arg(spacing.x, 0, 'g', 4)
+                       .arg(spacing.y, 0, 'g', 4)
+                       .arg(spacing.z, 0, 'g', 4);
+    if (volume.patient()) {
+        const glm::vec3 size = glm::vec3(volume.dims()) * spacing;
+        text +=
+            QObject::tr(" mm, %1 x %2 x %3 mm").arg(number(size.x), number(size.y), number(size.z));
+    }
+    return text + QObject::tr(", values %1 to %2 (%3-bit)")
+                      .arg(number(units.value(volume.valueRange().min)),
+                           number(units.value(volume.valueRange().max)))
+                      .arg(core::bitsPerVoxel(volume.type()));
 }
 
 const QString kMouseHint = QObject::tr(
@@ -249,12 +258,28 @@ void MainWindow::buildMenus() {
     view->addAction(tr("&Frame selection"), QKeySequence(Qt::Key_F), m_views,
                     &ViewGrid::frameSelection);
     view->addSeparator();
-    view->addAction(tr("Look from the fr&ont"), QKeySequence(Qt::Key_1), this,
-                    [this] { m_views->lookFrom(0, 0); });
-    view->addAction(tr("Look from the &side"), QKeySequence(Qt::Key_3), this,
-                    [this] { m_views->lookFrom(90, 0); });
-    view->addAction(tr("Look from the &top"), QKeySequence(Qt::Key_7), this,
-                    [this] { m_views->lookFrom(0, 89); });
+    // The six standard views of a scan (contracts section 5's world axes: front is anterior).
+    // Blender's keys (1, 3, 7, with Ctrl the opposite side) and the patient direction's letter.
+    struct StandardView {
+        QString text;
+        QKeySequence key, letter;
+        float azimuth, elevation;
+    };
+    const StandardView views[] = {
+        {tr("&Anterior (front)"), Qt::Key_1, Qt::Key_A, 0, 0},
+        {tr("&Posterior (back)"), Qt::CTRL | Qt::Key_1, Qt::Key_P, 180, 0},
+        {tr("&Left (side)"), Qt::Key_3, Qt::Key_L, 90, 0},
+        {tr("&Right"), Qt::CTRL | Qt::Key_3, Qt::Key_R, -90, 0},
+        {tr("&Superior (top)"), Qt::Key_7, Qt::Key_S, 0, 89},
+        {tr("&Inferior (bottom)"), Qt::CTRL | Qt::Key_7, Qt::Key_I, 0, -89},
+    };
+    QMenu* lookFrom = view->addMenu(tr("Look &from"));
+    for (const StandardView& standard : views) {
+        QAction* action = lookFrom->addAction(standard.text, this, [this, standard] {
+            m_views->lookFrom(standard.azimuth, standard.elevation);
+        });
+        action->setShortcuts({standard.key, standard.letter});
+    }
     // A closed panel comes back from here (as from the toolbar's context menu).
     view->addSeparator();
     QMenu* panels = view->addMenu(tr("&Panels"));

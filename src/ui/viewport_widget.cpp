@@ -12,6 +12,7 @@
 
 #include "core/scene/picking.h"
 #include "ui/scene_document.h"
+#include "ui/views/orientation_overlay.h"
 #include "ui/views/view_surface.h"
 
 namespace voxscope::ui {
@@ -75,7 +76,8 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     m_refine.setSingleShot(true);
     m_refine.setInterval(0);
     connect(&m_refine, &QTimer::timeout, this, &ViewportWidget::refine);
-    m_label = new QLabel(title(), this);  // over the canvas
+    m_overlay = new OrientationOverlay(this);  // over the canvas, under the title
+    m_label = new QLabel(title(), this);
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
     setMinimumSize(120, 90);
@@ -127,6 +129,8 @@ void ViewportWidget::drawFrame() {
     const float scale = frameScale();
     m_framesAveraged = scale == 1.0f ? 1 : 0;
     m_surface->draw(frame(scale));
+    const auto& volume = m_document.loadedVolume().volume;
+    m_overlay->setView(m_camera, volume && volume->patient());
 }
 
 bool ViewportWidget::refinementWanted() const {
@@ -204,6 +208,7 @@ void ViewportWidget::showVolumeMessage(const QString& message) {
 void ViewportWidget::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     m_surface->setGeometry(rect());
+    m_overlay->setGeometry(rect());
     redraw();
     if (!m_drawError.isEmpty()) {
         m_label->setMaximumWidth(std::max(200, width()));

@@ -18,6 +18,7 @@ class QLabel;
 namespace voxscope::ui {
 
 class SceneDocument;
+class OrientationOverlay;
 class ViewSurface;
 
 /// What a left drag on a node does.
@@ -81,6 +82,7 @@ public:
     QString drawError() const { return m_drawError; }
     /// The text in the view's corner: its title, or what went wrong.
     QString labelText() const;
+    const OrientationOverlay& overlay() const { return *m_overlay; }
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
@@ -148,6 +150,7 @@ private:
     ViewSurface* m_surface;
     QTimer m_frameWanted;  // runs while the picture is out of date: drawFrame() on timeout
     QLabel* m_label;
+    OrientationOverlay* m_overlay = nullptr;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;
     std::optional<QPointF> m_cameraDragFrom;

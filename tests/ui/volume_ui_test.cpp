@@ -16,12 +16,15 @@
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
+#include "orientation_scan.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/transfer_function_panel.h"
+#include "ui/viewport_widget.h"
+#include "ui/views/orientation_overlay.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -282,6 +285,36 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
         ADD_FAILURE() << "PSNR " << decibels << " dB; images in "
                       << voxscope::test::writeComparison("viewport-lobster", viewport, expected);
     }
+}
+
+TEST_F(VolumeUiTest, PatientVolumesShowTheirDirectionsAndTheSixStandardViews) {
+    // The orientation scan in LAS (a mirrored storage): its node stands in section 5's axes.
+    const test::ScratchDir dir;
+    openVolume(QString::fromStdString(test::orientation::writeNifti(dir).string()));
+    QTest::qWait(300);  // the views draw their first frames, and their overlays follow
+    const auto letters = [&](int view) {
+        const OrientationOverlay& overlay = m_window->viewport(view)->overlay();
+        return QStringList{overlay.edgeLetters(0), overlay.edgeLetters(1), overlay.edgeLetters(2),
+                           overlay.edgeLetters(3)};
+    };
+    EXPECT_EQ(letters(2), (QStringList{"R", "L", "S", "I"}));  // Front: the anterior view
+    EXPECT_EQ(letters(1), (QStringList{"R", "L", "P", "A"}));  // Top: looking down from above
+    EXPECT_EQ(letters(3), (QStringList{"A", "P", "S", "I"}));  // Side: from the patient's left
+    EXPECT_EQ(letters(0), (QStringList{"", "", "", ""}));      // the 3D view has its marker
+
+    // Keys a user presses: P turns the 3D view to the posterior view, Ctrl+7 to the inferior.
+    m_window->activateWindow();
+    QTest::keyClick(m_window.get(), Qt::Key_P);
+    EXPECT_EQ(m_window->viewport(0)->camera().orbit.azimuthDeg, 180.0f);
+    QTest::keyClick(m_window.get(), Qt::Key_7, Qt::ControlModifier);
+    EXPECT_EQ(m_window->viewport(0)->camera().orbit.elevationDeg, -89.0f);
+    EXPECT_EQ(m_window->viewport(0)->camera().orbit.azimuthDeg, 0.0f);
+}
+
+TEST_F(VolumeUiTest, RawVolumesHaveNoPatientLetters) {
+    openVolume("phantom:marschner-lobb:16");
+    QTest::qWait(300);
+    EXPECT_EQ(m_window->viewport(2)->overlay().edgeLetters(0), "");
 }
 
 }  // namespace

@@ -56,5 +56,20 @@ TEST(PatientPlacement, AFlippedAxisBecomesAMirror) {
     expectNear(worldAxis(t, {0, 0, 1}), {0, -1, 0});
 }
 
+TEST(PatientPlacement, DirectionLettersFollowSectionFivesWorldAxes) {
+    EXPECT_EQ(patientDirectionLetters({1, 0, 0}), "L");
+    EXPECT_EQ(patientDirectionLetters({-1, 0, 0}), "R");
+    EXPECT_EQ(patientDirectionLetters({0, 2, 0}), "S");
+    EXPECT_EQ(patientDirectionLetters({0, -1, 0}), "I");
+    EXPECT_EQ(patientDirectionLetters({0, 0, 1}), "A");
+    EXPECT_EQ(patientDirectionLetters({0, 0, -1}), "P");
+    // 30 degrees from Left towards Anterior: sin 30 = 0.5 of the length, past a quarter.
+    EXPECT_EQ(patientDirectionLetters({0.866f, 0, 0.5f}), "LA");
+    // 10 degrees: sin 10 = 0.17, so the view still says only L.
+    EXPECT_EQ(patientDirectionLetters({0.985f, 0, -0.174f}), "L");
+    EXPECT_EQ(patientDirectionLetters({-0.5f, 0.6f, -0.62f}), "PSR");
+    EXPECT_EQ(patientDirectionLetters({0, 0, 0}), "");
+}
+
 }  // namespace
 }  // namespace voxscope::core

@@ -1,5 +1,8 @@
 #include "core/scene/patient_placement.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
@@ -36,6 +39,25 @@ Transform patientNodeTransform(const Volume& volume) {
     }
     transform.rotation = glm::quat_cast(glm::mat3(worldFromLocal));
     return transform;
+}
+
+std::string patientDirectionLetters(glm::vec3 worldDirection) {
+    const float length = glm::length(worldDirection);
+    if (!(length > 0.0f)) {
+        return {};
+    }
+    constexpr std::array<std::array<char, 2>, 3> kLetters{{{'L', 'R'}, {'S', 'I'}, {'A', 'P'}}};
+    std::array<int, 3> axes{0, 1, 2};
+    std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) {
+        return std::abs(worldDirection[a]) > std::abs(worldDirection[b]);
+    });
+    std::string letters;
+    for (int axis : axes) {
+        if (std::abs(worldDirection[axis]) >= 0.25f * length) {
+            letters += kLetters[axis][worldDirection[axis] > 0.0f ? 0 : 1];
+        }
+    }
+    return letters;
 }
 
 }  // namespace voxscope::core

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <string>
 
 #include "core/scene/transform.h"
 #include "core/volume/volume.h"
@@ -19,5 +21,11 @@ glm::dmat3 worldFromLps();
 /// Where volume nodes are made: the UI's scene document (a freshly opened volume), and the
 /// CLI's render and bench.
 Transform patientNodeTransform(const Volume& volume);
+
+/// The patient directions a world direction points to, as the letters at a 2D view's edges
+/// show them: L/R for world +-X, S/I for +-Y, A/P for +-Z (section 5's world axes), the
+/// largest component first, and only components of at least a quarter of the direction's
+/// length (so an axis-aligned view says "L", one turned 30 degrees "LA"). Empty for zero.
+std::string patientDirectionLetters(glm::vec3 worldDirection);
 
 }  // namespace voxscope::core
