@@ -4,6 +4,7 @@ include(GoogleTest)
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
 add_executable(voxscope_unit_tests
     unit/accumulation_test.cpp
+    unit/axis_ticks_test.cpp
     unit/atomic_file_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp

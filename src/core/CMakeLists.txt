@@ -8,6 +8,7 @@
 #   cpu/       the CPU reference ray marcher (the oracle), the fast CPU ray caster (tested
 #              against it), the primitives' rasteriser, and a view's frame drawn with them
 add_library(voxscope_core
+    base/axis_ticks.cpp
     base/image.cpp
     base/input_error.cpp
     cpu/cpu_rasterizer.cpp

@@ -13,6 +13,7 @@ add_library(voxscope_ui
     transfer_function_editor.cpp
     transfer_function_panel.cpp
     user_messages.cpp
+    value_axis.cpp
     viewport_widget.cpp
     views/cpu_frame_drawer.cpp
     views/cpu_surface.cpp
@@ -20,6 +21,7 @@ add_library(voxscope_ui
     views/orientation_overlay.cpp
     views/view_grid.cpp
     views/view_surface.cpp
+    volume_facts.cpp
     volume_fit.cpp
     volume_loader.cpp
 )

@@ -29,6 +29,7 @@
 #include "ui/transfer_function_panel.h"
 #include "ui/views/view_grid.h"
 #include "ui/views/view_surface.h"
+#include "ui/volume_facts.h"
 #include "ui/volume_fit.h"
 #include "ui/volume_loader.h"
 
@@ -48,29 +49,6 @@ constexpr PrimitiveEntry kPrimitives[] = {
     {core::NodeKind::Torus, QT_TRANSLATE_NOOP("MainWindow", "Torus")},
     {core::NodeKind::Plane, QT_TRANSLATE_NOOP("MainWindow", "Plane")},
 };
-
-// "256x256x256 voxels, spacing 1 x 1 x 1, values 0 to 255 (8-bit)": what the status bar says
-// of the volume shown. A medical file's adds its size in patient space and gives the values
-// in its data units (after rescale: Hounsfield units for CT), as stored in 8 or 16 bits.
-QString volumeSummary(const core::Volume& volume) {
-    const glm::vec3 spacing = volume.spacing();
-    const auto number = [](double value) { return QString::number(value, 'g', 6); };
-    const core::DataUnits& units = volume.units();
-    QString text = QObject::tr("%1 voxels, spacing %2 x %3 x %4")
-                       .arg(QString::fromStdString(core::formatDims(volume.dims())))
-                       .arg(spacing.x, 0, 'g', 4)
-                       .arg(spacing.y, 0, 'g', 4)
-                       .arg(spacing.z, 0, 'g', 4);
-    if (volume.patient()) {
-        const glm::vec3 size = glm::vec3(volume.dims()) * spacing;
-        text +=
-            QObject::tr(" mm, %1 x %2 x %3 mm").arg(number(size.x), number(size.y), number(size.z));
-    }
-    return text + QObject::tr(", values %1 to %2 (%3-bit)")
-                      .arg(number(units.value(volume.valueRange().min)),
-                           number(units.value(volume.valueRange().max)))
-                      .arg(core::bitsPerVoxel(volume.type()));
-}
 
 const QString kMouseHint = QObject::tr(
     "Left: select, drag to move or turn (W / E) | Right: orbit (pan in 2D views) | "

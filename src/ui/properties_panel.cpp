@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "ui/scene_document.h"
+#include "ui/volume_facts.h"
 
 namespace voxscope::ui {
 
@@ -82,6 +83,15 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
     connect(m_name, &QLineEdit::editingFinished, this,
             [this] { m_document.rename(m_document.selected(), m_name->text()); });
     connect(m_colour, &QPushButton::clicked, this, &PropertiesPanel::chooseColour);
+    // A volume node's data: what it holds, how large it is, its values in data units.
+    const char* volumeRows[3] = {QT_TR_NOOP("Voxels"), QT_TR_NOOP("Size"), QT_TR_NOOP("Values")};
+    for (int row = 0; row < 3; ++row) {
+        m_volumeFacts[row] = new QLabel;
+        m_volumeFacts[row]->setWordWrap(true);
+        m_volumeFacts[row]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        form->addRow(tr(volumeRows[row]), m_volumeFacts[row]);
+    }
+    connect(&m_document, &SceneDocument::volumeChanged, this, &PropertiesPanel::refresh);
     connect(&m_document, &SceneDocument::sceneChanged, this, &PropertiesPanel::refresh);
     connect(&m_document, &SceneDocument::selectionChanged, this, &PropertiesPanel::refresh);
     refresh();
@@ -108,6 +118,8 @@ void PropertiesPanel::refresh() {
     const bool primitive =
         node.kind != core::NodeKind::Volume && node.kind != core::NodeKind::Group;
     m_form->setRowVisible(m_colour, primitive);
+    showVolumeFacts(node.kind == core::NodeKind::Volume ? m_document.loadedVolume().volume.get()
+                                                        : nullptr);
     for (QDoubleSpinBox* box : m_phong) {
         m_form->setRowVisible(box, primitive);
     }
@@ -118,6 +130,21 @@ void PropertiesPanel::refresh() {
         m_phong[i]->setValue(phong[i]);
     }
     m_refreshing = false;
+}
+
+QString PropertiesPanel::volumeFact(int row) const {
+    return m_volumeFacts[std::size_t(row)]->isVisibleTo(this)
+               ? m_volumeFacts[std::size_t(row)]->text()
+               : QString();
+}
+
+void PropertiesPanel::showVolumeFacts(const core::Volume* volume) {
+    const VolumeFacts facts = volume ? volumeFacts(*volume) : VolumeFacts{};
+    const QString texts[3] = {facts.voxels, facts.size, facts.values};
+    for (int row = 0; row < 3; ++row) {
+        m_volumeFacts[row]->setText(texts[row]);
+        m_form->setRowVisible(m_volumeFacts[row], volume != nullptr);
+    }
 }
 
 void PropertiesPanel::applyTransform(int group) {

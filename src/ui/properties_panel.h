@@ -4,6 +4,7 @@
 #include <array>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 class QDoubleSpinBox;
 class QFormLayout;
@@ -28,8 +29,12 @@ public:
     /// group 0 translation, 1 rotation, 2 scale; axis 0..2.
     QDoubleSpinBox* transformBox(int group, int axis) const { return m_transform[group][axis]; }
 
+    /// The volume rows' texts (voxels, size, values); empty while hidden.
+    QString volumeFact(int row) const;
+
 private:
     void refresh();
+    void showVolumeFacts(const core::Volume* volume);  // null: hides the volume rows
     void applyTransform(int group);
     void applyMaterial();
     void chooseColour();
@@ -38,6 +43,7 @@ private:
     QLabel* m_hint;     // shown while nothing is selected
     QWidget* m_fields;  // shown while a node is
     QFormLayout* m_form;
+    std::array<QLabel*, 3> m_volumeFacts{};  // voxels, size, values of a volume node
     QLineEdit* m_name;
     std::array<std::array<QDoubleSpinBox*, 3>, 3> m_transform;
     QPushButton* m_colour;

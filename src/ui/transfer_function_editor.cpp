@@ -20,6 +20,7 @@ TransferFunctionEditor::TransferFunctionEditor(SceneDocument& document, QWidget*
     : QWidget(parent), m_document(document) {
     setFixedSize(kSize, kSize);
     setCursor(Qt::CrossCursor);
+    setMouseTracking(true);  // the panel's readout follows the mouse
     connect(&m_document, &SceneDocument::transferFunctionChanged, this,
             qOverload<>(&TransferFunctionEditor::update));
     connect(&m_document, &SceneDocument::volumeChanged, this,
@@ -144,7 +145,13 @@ void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
     }
 }
 
+void TransferFunctionEditor::leaveEvent(QEvent* event) {
+    QWidget::leaveEvent(event);
+    emit hovered(-1);
+}
+
 void TransferFunctionEditor::mouseMoveEvent(QMouseEvent* event) {
+    emit hovered(entryAt(event->position().toPoint()));
     if ((event->buttons() & Qt::LeftButton) && m_lastPosition) {
         drawTo(event->position().toPoint());
     }

@@ -47,8 +47,13 @@ public:
     QSize sizeHint() const override { return {kSize, kSize}; }
     QSize minimumSizeHint() const override { return {kSize, kSize}; }
 
+signals:
+    /// The entry under the mouse as it moves over the editor; -1 when it leaves.
+    void hovered(int entry);
+
 protected:
     void paintEvent(QPaintEvent* event) override;
+    void leaveEvent(QEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -13,6 +14,7 @@
 #include "core/io/transfer_function_io.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
+#include "ui/value_axis.h"
 
 namespace voxscope::ui {
 
@@ -28,6 +30,12 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
       m_logarithmic(new QCheckBox(tr("Log histogram"))) {
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_editor, 0, Qt::AlignHCenter);
+    m_axis = new ValueAxis(document);
+    layout->addWidget(m_axis, 0, Qt::AlignHCenter);
+    // What the function says at the mouse, in the volume's data units.
+    m_readout = new QLabel;
+    layout->addWidget(m_readout, 0, Qt::AlignHCenter);
+    connect(m_editor, &TransferFunctionEditor::hovered, this, &TransferFunctionPanel::showEntry);
 
     auto* channels = new QHBoxLayout;
     const char* names[4] = {"R", "G", "B", "A"};
@@ -72,6 +80,22 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
             loadFrom(path);
         }
     });
+}
+
+void TransferFunctionPanel::showEntry(int entry) {
+    const std::optional<double> value =
+        entry < 0 ? std::nullopt : entryDataValue(m_document, entry);
+    if (!value) {
+        m_readout->clear();
+        return;
+    }
+    const glm::vec4 rgba = m_document.transferFunction().entry(entry);
+    m_readout->setText(tr("value %1: opacity %2, colour %3 %4 %5")
+                           .arg(QString::number(*value, 'g', 6))
+                           .arg(rgba.a, 0, 'f', 3)
+                           .arg(rgba.r, 0, 'f', 2)
+                           .arg(rgba.g, 0, 'f', 2)
+                           .arg(rgba.b, 0, 'f', 2));
 }
 
 core::Channels TransferFunctionPanel::checkedChannels() const {

@@ -6,16 +6,19 @@
 #include "core/transfer/transfer_function.h"
 
 class QCheckBox;
+class QLabel;
 class QPushButton;
 
 namespace voxscope::ui {
 
 class SceneDocument;
 class TransferFunctionEditor;
+class ValueAxis;
 
 /// The editor with its controls: the R, G, B, A check boxes that choose the curves an edit
 /// touches, a logarithmic histogram switch, and Save, Load, Smooth and Reset (Smooth and Reset
-/// touch only the checked curves). Undo and redo are the Edit menu's.
+/// touch only the checked curves), and under the editor the value axis in the volume's data
+/// units with a readout of the entry under the mouse. Undo and redo are the Edit menu's.
 class TransferFunctionPanel : public QWidget {
     Q_OBJECT
 
@@ -25,6 +28,8 @@ public:
     TransferFunctionEditor* editor() const { return m_editor; }
     QCheckBox* channelBox(int channel) const { return m_channelBoxes[channel]; }
     QCheckBox* logarithmicBox() const { return m_logarithmic; }
+    const ValueAxis* valueAxis() const { return m_axis; }
+    QLabel* readout() const { return m_readout; }
     core::Channels checkedChannels() const;
 
     void smooth();
@@ -35,10 +40,14 @@ public:
     bool loadFrom(const QString& path);
 
 private:
+    void showEntry(int entry);
+
     SceneDocument& m_document;
     TransferFunctionEditor* m_editor;
     std::array<QCheckBox*, 4> m_channelBoxes{};
     QCheckBox* m_logarithmic;
+    ValueAxis* m_axis = nullptr;
+    QLabel* m_readout = nullptr;
 };
 
 }  // namespace voxscope::ui

@@ -19,10 +19,12 @@
 #include "orientation_scan.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
+#include "ui/properties_panel.h"
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/transfer_function_panel.h"
+#include "ui/value_axis.h"
 #include "ui/viewport_widget.h"
 #include "ui/views/orientation_overlay.h"
 #include "ui/volume_loader.h"
@@ -302,6 +304,14 @@ TEST_F(VolumeUiTest, PatientVolumesShowTheirDirectionsAndTheSixStandardViews) {
     EXPECT_EQ(letters(3), (QStringList{"A", "P", "S", "I"}));  // Side: from the patient's left
     EXPECT_EQ(letters(0), (QStringList{"", "", "", ""}));      // the 3D view has its marker
 
+    // Its size in patient space and its values in data units, in the properties dock, and
+    // the transfer function's axis over the values 50 to 250.
+    PropertiesPanel* properties = m_window->properties();
+    EXPECT_EQ(properties->volumeFact(0), "8x6x5 voxels");
+    EXPECT_EQ(properties->volumeFact(1), "8 x 9 x 10 mm (spacing 1 x 1.5 x 2 mm)");
+    EXPECT_EQ(properties->volumeFact(2), "50 to 250 (8-bit)");
+    EXPECT_EQ(panel()->valueAxis()->ticks(), (std::vector<double>{50, 100, 150, 200, 250}));
+
     // Keys a user presses: P turns the 3D view to the posterior view, Ctrl+7 to the inferior.
     m_window->activateWindow();
     QTest::keyClick(m_window.get(), Qt::Key_P);
@@ -315,6 +325,7 @@ TEST_F(VolumeUiTest, RawVolumesHaveNoPatientLetters) {
     openVolume("phantom:marschner-lobb:16");
     QTest::qWait(300);
     EXPECT_EQ(m_window->viewport(2)->overlay().edgeLetters(0), "");
+    EXPECT_EQ(m_window->properties()->volumeFact(1), "spacing 1 x 1 x 1");  // no unit
 }
 
 }  // namespace

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <QString>
+
+#include "core/volume/volume.h"
+
+namespace voxscope::ui {
+
+/// What the properties dock and the status bar say of a volume, in words a person reads.
+struct VolumeFacts {
+    QString voxels;  // "256x256x113 voxels"
+    QString size;    // "spacing 1 x 1 x 2" (raw), "256 x 256 x 226 mm (spacing 1 x 1 x 2 mm)"
+    QString values;  // "-1024 to 2248 (16-bit)": in data units, after the file's rescale
+};
+
+VolumeFacts volumeFacts(const core::Volume& volume);
+
+/// The three joined, for the status bar.
+QString volumeSummary(const core::Volume& volume);
+
+}  // namespace voxscope::ui
