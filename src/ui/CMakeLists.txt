@@ -10,6 +10,7 @@ add_library(voxscope_ui
     render_settings_panel.cpp
     scene_document.cpp
     scene_files.cpp
+    series_chooser.cpp
     transfer_function_editor.cpp
     transfer_function_panel.cpp
     user_messages.cpp

@@ -4,7 +4,11 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QTimer>
+#include <algorithm>
 
+#include "core/base/input_error.h"
+#include "core/io/volume_source.h"
+#include "ui/series_chooser.h"
 #include "ui/user_messages.h"
 #include "ui/volume_fit.h"
 #include "ui/volume_loader.h"
@@ -38,7 +42,35 @@ void LoadWorkflow::openVolume(const QString& source, bool askFirst) {
     // Asked once the file has been read: a file that is no volume gets its error alone, not a
     // question about replacing first.
     m_askToReplace = askFirst;
-    start(source, QString());
+    const std::optional<SeriesPick> series = pickSeries(source);
+    if (series) {
+        start(source, QString(), *series);
+    }
+}
+
+std::optional<SeriesPick> LoadWorkflow::pickSeries(const QString& source) {
+    if (core::volumeSourceFormat(source.toStdString()) != "dicom") {
+        return SeriesPick{};
+    }
+    std::vector<core::SeriesSummary> series;
+    try {
+        series = core::findDicomSeries(source.toStdString());
+    } catch (const core::InputError&) {
+        return SeriesPick{};  // the load itself says what is wrong, as for any other file
+    }
+    const bool folder = QFileInfo(source).isDir();
+    if (series.size() == 1 || !folder || m_messages.unattended()) {
+        // A file names its own series; one series, or no one to ask: the one with most images.
+        return SeriesPick{{}, series.front().images};
+    }
+    m_asking = true;  // no other load may start while the question is up
+    SeriesChooser chooser(source, series, m_messages.parent());
+    const bool chosen = chooser.exec() == QDialog::Accepted;
+    m_asking = false;
+    if (!chosen) {
+        return std::nullopt;
+    }
+    return SeriesPick{QString::fromStdString(chooser.chosen().uid), chooser.chosen().images};
 }
 
 void LoadWorkflow::openStartupVolume(const QString& source) {
@@ -54,13 +86,15 @@ void LoadWorkflow::openSceneVolume(const QString& source, const QString& scene) 
     start(source, scene);
 }
 
-void LoadWorkflow::start(const QString& source, const QString& scene) {
+void LoadWorkflow::start(const QString& source, const QString& scene, const SeriesPick& series) {
     m_scene = scene;
+    m_images = series.images;
     // Asked before the load, so that the loader's thread knows at once whether the volume
     // fits: one that does not gets no histogram or gradients of its own (a copy replaces it).
     m_limits = m_gpuLimits();
     showProgress(tr("Loading %1...").arg(QFileInfo(source).fileName()));
-    m_loader->start(source, m_limits ? std::optional(m_limits->volumeBudget()) : std::nullopt);
+    m_loader->start(source, m_limits ? std::optional(m_limits->volumeBudget()) : std::nullopt,
+                    series.uid);
 }
 
 void LoadWorkflow::showProgress(const QString& label) {
@@ -72,6 +106,11 @@ void LoadWorkflow::showProgress(const QString& label) {
     connect(poll, &QTimer::timeout, this, [this] {
         if (m_progress) {
             m_progress->setValue(int(1000 * m_loader->progress()));
+            if (m_images > 0 && !m_loader->isDownsampling()) {
+                const int read = std::min(m_images, int(m_loader->readFraction() * m_images));
+                m_progress->setLabelText(
+                    tr("Reading DICOM images: %1 of %2").arg(read).arg(m_images));
+            }
         }
     });
     poll->start(50);

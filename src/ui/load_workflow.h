@@ -15,6 +15,12 @@ namespace voxscope::ui {
 class UserMessages;
 class VolumeLoader;
 
+/// The DICOM series a load reads.
+struct SeriesPick {
+    QString uid;     // empty: not DICOM, or the only series (or the one a file belongs to)
+    int images = 0;  // the series' image files (0 when not DICOM)
+};
+
 /// Opening a volume, from the file to the document: the read on the loader's thread with a
 /// progress dialog that can cancel, the question about a volume too large for the GPU and its
 /// downsampled copy, the warning when it fails (the document keeps what it had), and the
@@ -53,7 +59,9 @@ signals:
     void volumeShown(bool fresh);
 
 private:
-    void start(const QString& source, const QString& scene);
+    /// For a DICOM folder holding several series, asks which one; none when the user cancels.
+    std::optional<SeriesPick> pickSeries(const QString& source);
+    void start(const QString& source, const QString& scene, const SeriesPick& series = {});
     void tooLarge(const LoadedVolume& volume, glm::ivec3 factors);
     bool takeDownsampledCopy(const LoadedVolume& volume, glm::ivec3 factors);
     void loaded(const LoadedVolume& loaded);
@@ -75,6 +83,7 @@ private:
     // large quotes them), and the scene it is for (empty for a volume opened alone).
     std::optional<render::GpuLimits> m_limits;
     QString m_scene;
+    int m_images = 0;  // the DICOM series being read has this many image files
 };
 
 }  // namespace voxscope::ui

@@ -73,9 +73,19 @@ MainWindow::MainWindow(ViewDrawing drawing)
     connect(m_load, &LoadWorkflow::volumeShown, this, [this](bool fresh) {
         if (fresh) {
             m_views->frameSelection();  // the new volume, selected
+            const QString source = m_document->loadedVolume().source;
+            if (QFileInfo::exists(source)) {
+                m_files->rememberRecent(source);  // volume files and DICOM folders too
+            }
         }
     });
-    connect(m_files, &SceneFiles::recentChosen, this, &MainWindow::openScene);
+    connect(m_files, &SceneFiles::recentChosen, this, [this](const QString& path) {
+        if (SceneFiles::isSceneFile(path)) {
+            openScene(path);
+        } else {
+            openVolume(path, true);
+        }
+    });
     buildStatusBar();
     buildDocks();
     buildMenus();

@@ -87,6 +87,10 @@ void SceneFiles::rememberRecent(const QString& path) {
     rebuildRecentMenu();
 }
 
+bool SceneFiles::isSceneFile(const QString& path) {
+    return path.endsWith(".json", Qt::CaseInsensitive);
+}
+
 void SceneFiles::rebuildRecentMenu() {
     if (!m_recentMenu) {
         return;
@@ -94,8 +98,12 @@ void SceneFiles::rebuildRecentMenu() {
     m_recentMenu->clear();
     const QStringList recent = QSettings().value("recentFiles").toStringList();
     for (const QString& path : recent) {
-        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave()) {
+        // A folder (a DICOM series) shows as one; opening a volume keeps the scene, so only a
+        // scene asks about unsaved changes first.
+        const QFileInfo file(path);
+        const QString name = file.isDir() ? file.fileName() + "/" : file.fileName();
+        m_recentMenu->addAction(name, this, [this, path] {
+            if (!isSceneFile(path) || maybeSave()) {
                 emit recentChosen(path);
             }
         });

@@ -24,6 +24,8 @@ public:
     using CameraQuery = std::function<std::vector<core::ViewCamera>()>;
     /// The file dialogs' filter for scene files.
     static const char* const kFilter;
+    /// A scene file (.json), as opposed to a volume file or a DICOM folder.
+    static bool isSceneFile(const QString& path);
 
     SceneFiles(SceneDocument& document, const UserMessages& messages, CameraQuery cameras,
                QObject* parent = nullptr);

@@ -4,7 +4,6 @@
 #include <new>
 #include <utility>
 
-#include "core/io/raw_loader.h"
 #include "core/io/volume_source.h"
 
 namespace voxscope::ui {
@@ -16,13 +15,6 @@ constexpr double kReadShare = 0.85;
 // Of the downsampling phase's bar, the box filter takes this share and the copy's histogram and
 // gradients the rest (the pancreas, 512x512x134 at 2x2x1, on a 2-core Xeon: 0.1 to 0.2 s each).
 constexpr double kDownsampleShare = 0.5;
-
-// Raw files report their progress as they are read; the medical readers (ITK, GDCM, libnifti2)
-// read in one call, so their bar moves at the end only.
-core::Volume readVolume(const std::string& source, const core::LoadProgress& progress) {
-    return core::volumeSourceFormat(source) == "raw" ? core::loadRaw(source, progress)
-                                                     : core::openVolume(source);
-}
 
 // What is computed once from a volume shown: its histogram, its bricks for the CPU views'
 // empty-space skipping and, if not too many voxels, its precomputed gradients (so that the
@@ -50,11 +42,12 @@ VolumeLoader::~VolumeLoader() {
     }
 }
 
-void VolumeLoader::start(const QString& source, std::optional<core::TextureBudget> budget) {
+void VolumeLoader::start(const QString& source, std::optional<core::TextureBudget> budget,
+                         const QString& seriesUid) {
     m_running = true;
     m_downsampling = false;
     runOnWorker(tr("%1: not enough memory to load it").arg(source),
-                [this, source, budget] { read(source, budget); });
+                [this, source, seriesUid, budget] { read(source, seriesUid, budget); });
 }
 
 void VolumeLoader::downsample() {
@@ -77,6 +70,7 @@ void VolumeLoader::runOnWorker(const QString& outOfMemory, std::function<void()>
     }
     m_cancel = false;
     m_progress = 0.0;
+    m_readFraction = 0.0;
     m_worker = std::thread([this, outOfMemory, phase = std::move(phase)] {
         try {
             phase();
@@ -104,11 +98,16 @@ void VolumeLoader::finish(std::function<void()> emitOutcome) {
         Qt::QueuedConnection);
 }
 
-void VolumeLoader::read(const QString& source, std::optional<core::TextureBudget> budget) {
-    core::Volume volume = readVolume(source.toStdString(), [this](double fraction) {
-        m_progress = kReadShare * fraction;
-        return !m_cancel.load();
-    });
+void VolumeLoader::read(const QString& source, const QString& seriesUid,
+                        std::optional<core::TextureBudget> budget) {
+    // Raw files and DICOM series report as they are read (a series after each file); NRRD,
+    // MetaImage and NIfTI are read in one library call, so their bar moves at the end only.
+    core::Volume volume =
+        core::openVolume(source.toStdString(), seriesUid.toStdString(), [this](double fraction) {
+            m_readFraction = fraction;
+            m_progress = kReadShare * fraction;
+            return !m_cancel.load();
+        });
     if (!budget || core::fitsBudget(volume.dims(), volume.type(), *budget)) {
         LoadedVolume loaded = withDerivedData(std::move(volume), source);
         m_progress = 1.0;

@@ -27,7 +27,9 @@ public:
 
     /// source: a raw file's path or phantom:NAME[:N]. budget: what the GPU holds of one volume
     /// (render::GpuLimits::volumeBudget()); nullopt, where no GL context could tell, takes any.
-    void start(const QString& source, std::optional<core::TextureBudget> budget = std::nullopt);
+    /// seriesUid: the DICOM series to read (empty: the one with the most images).
+    void start(const QString& source, std::optional<core::TextureBudget> budget = std::nullopt,
+               const QString& seriesUid = {});
     /// The answers to tooLarge. downsample: makes the copy with the factors tooLarge gave, then
     /// loaded(copy) (factors and sourceDims set), or failed or cancelled.
     void downsample();
@@ -40,6 +42,8 @@ public:
     bool isDownsampling() const { return m_downsampling; }
     /// Of the phase running, 0 to 1.
     double progress() const { return m_progress; }
+    /// Of the reading phase alone, the fraction read (a DICOM series: images read / images).
+    double readFraction() const { return m_readFraction; }
 
 signals:
     /// The volume read does not fit the budget. factors: the smallest with which a copy fits,
@@ -54,7 +58,8 @@ signals:
     void finished();
 
 private:
-    void read(const QString& source, std::optional<core::TextureBudget> budget);
+    void read(const QString& source, const QString& seriesUid,
+              std::optional<core::TextureBudget> budget);
     void makeCopy(LoadedVolume volume, glm::ivec3 factors);
     /// Runs `phase` on the worker thread; an exception it throws ends the load as failed (with
     /// outOfMemory for std::bad_alloc) or cancelled.
@@ -64,6 +69,7 @@ private:
 
     std::thread m_worker;
     std::atomic<double> m_progress{0.0};
+    std::atomic<double> m_readFraction{0.0};
     std::atomic<bool> m_cancel{false};
     std::atomic<bool> m_running{false};
     bool m_downsampling = false;  // GUI thread only

@@ -101,7 +101,7 @@ inline std::filesystem::path writeDicomSeries(const ScratchDir& dir) {
     std::filesystem::create_directory(folder);
     for (int a = 0; a < kLeft; ++a) {
         DicomImage image;
-        image.instanceUid += "." + std::to_string(a + 1);
+        image.instanceUid.append(".").append(std::to_string(a + 1));
         image.rowDirection = {0.0, 1.0, 0.0};
         image.columnDirection = {0.0, 0.0, -1.0};
         image.position = kOrigin + glm::dvec3(a * kSpacing.x, 0.0, (kSuperior - 1) * kSpacing.z);
@@ -118,7 +118,10 @@ inline std::filesystem::path writeDicomSeries(const ScratchDir& dir) {
             }
         }
         // Names in another order than the positions: the reader must sort by position.
-        writeDicomFile(folder / ("image" + std::to_string((a * 5 + 3) % kLeft) + ".dcm"), image);
+        // append, not "a" + b: GCC 12 warns wrongly (-Wrestrict) of the operator+ that inserts.
+        std::string name = "image";
+        writeDicomFile(folder / name.append(std::to_string((a * 5 + 3) % kLeft)).append(".dcm"),
+                       image);
     }
     return folder;
 }

@@ -12,6 +12,8 @@
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
+#include <QTreeWidget>
 
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
@@ -22,6 +24,7 @@
 #include "ui/properties_panel.h"
 #include "ui/render_settings_panel.h"
 #include "ui/scene_document.h"
+#include "ui/series_chooser.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/transfer_function_panel.h"
 #include "ui/value_axis.h"
@@ -326,6 +329,45 @@ TEST_F(VolumeUiTest, RawVolumesHaveNoPatientLetters) {
     QTest::qWait(300);
     EXPECT_EQ(m_window->viewport(2)->overlay().edgeLetters(0), "");
     EXPECT_EQ(m_window->properties()->volumeFact(1), "spacing 1 x 1 x 1");  // no unit
+}
+
+TEST_F(VolumeUiTest, AFolderOfTwoSeriesAsksWhichToOpenAndOpensThatOne) {
+    // The orientation scan's sagittal series (8 images of 6 x 5) and a scout of 3 images of
+    // 4 x 4 in the same folder.
+    const test::ScratchDir dir;
+    const std::filesystem::path folder = test::orientation::writeDicomSeries(dir);
+    for (int i = 0; i < 3; ++i) {
+        test::DicomImage scout;
+        scout.seriesUid = "1.2.826.0.1.3680043.2.1125.2";
+        scout.instanceUid = scout.seriesUid;
+        scout.instanceUid.append(".").append(std::to_string(i + 1));
+        scout.description = "scout";
+        scout.position = {0.0, 0.0, 5.0 * i};
+        scout.columns = scout.rows = 4;
+        scout.pixels.assign(16, std::uint16_t(100 * (i + 1)));
+        std::string name = "scout";
+        test::writeDicomFile(folder / name.append(std::to_string(i)).append(".dcm"), scout);
+    }
+    // A person reads the list and picks the second row.
+    QStringList rows;
+    QTimer answer;
+    QObject::connect(&answer, &QTimer::timeout, [&] {
+        auto* chooser = qobject_cast<SeriesChooser*>(QApplication::activeModalWidget());
+        if (!chooser) {
+            return;
+        }
+        for (int row = 0; row < chooser->list()->topLevelItemCount(); ++row) {
+            const QTreeWidgetItem* item = chooser->list()->topLevelItem(row);
+            rows << QStringList{item->text(0), item->text(1), item->text(2), item->text(3)}.join(
+                "|");
+        }
+        chooser->list()->setCurrentItem(chooser->list()->topLevelItem(1));
+        chooser->accept();
+    });
+    answer.start(20);
+    openVolume(QString::fromStdString(folder.string()));
+    EXPECT_EQ(rows, (QStringList{"test series|CT|8|6 x 5", "scout|CT|3|4 x 4"}));
+    EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(4, 4, 3));
 }
 
 }  // namespace

@@ -51,11 +51,13 @@ Volume openPhantom(std::string_view spec, std::string_view source) {
 
 }  // namespace
 
-Volume openVolume(std::string_view source, std::string_view seriesUid) {
-    return openVolumeWithFacts(source, seriesUid).volume;
+Volume openVolume(std::string_view source, std::string_view seriesUid,
+                  const LoadProgress& progress) {
+    return openVolumeWithFacts(source, seriesUid, progress).volume;
 }
 
-OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid) {
+OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid,
+                                 const LoadProgress& progress) {
     const std::string format = volumeSourceFormat(source);
     if (!seriesUid.empty() && format != "dicom") {
         throw InputError(std::string(source) + ": expected a DICOM file or folder for --series " +
@@ -64,11 +66,12 @@ OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view serie
     if (format != "phantom" && format != "raw") {
         MedicalReadOptions options;
         options.seriesUid = seriesUid;
+        options.progress = progress;
         MedicalVolume medical = readMedicalVolume(std::filesystem::path(source), options);
         return {std::move(medical.volume), std::move(medical.facts)};
     }
     Volume volume = format == "phantom" ? openPhantom(source.substr(kPhantomPrefix.size()), source)
-                                        : loadRaw(std::filesystem::path(source));
+                                        : loadRaw(std::filesystem::path(source), progress);
     MedicalFileFacts facts;
     facts.format = format;
     facts.voxelType = volume.type() == VoxelType::UInt8 ? "uint8" : "uint16";

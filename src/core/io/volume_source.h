@@ -16,14 +16,18 @@ namespace voxscope::core {
 /// seriesUid picks a DICOM series (contracts section 5's --series); empty: the one with the most
 /// images. Throws InputError for an unknown phantom, a bad size, a file its reader refuses, or
 /// a series named for a source that is not DICOM.
-Volume openVolume(std::string_view source, std::string_view seriesUid = {});
+/// progress: as loadRaw's (a DICOM series reports after each file; the other medical formats
+/// and the phantoms once at the end).
+Volume openVolume(std::string_view source, std::string_view seriesUid = {},
+                  const LoadProgress& progress = {});
 
 /// A volume with what its source says about it beyond the Volume (for `info`).
 struct OpenedVolume {
     Volume volume;
     MedicalFileFacts facts;  // for raw files and phantoms: format and voxel type only
 };
-OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid = {});
+OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view seriesUid = {},
+                                 const LoadProgress& progress = {});
 
 /// "phantom" for the built-in phantoms; "nrrd", "metaimage", "nifti" or "dicom" for medical
 /// files and folders; "raw" for other files.

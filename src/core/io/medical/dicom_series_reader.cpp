@@ -8,6 +8,7 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -103,6 +104,14 @@ FolderScan scanFolder(const std::vector<std::string>& files) {
         }
         DicomSlice slice = sliceOf(scanner, file);
         SeriesSummary& summary = summaries[slice.seriesUid];
+        if (summary.images == 0) {
+            const auto number = [&](const gdcm::Tag& tag) {
+                const char* value = scanner.GetValue(file.c_str(), tag);
+                return value ? std::atoi(value) : 0;
+            };
+            summary.columns = number(kColumns);
+            summary.rows = number(kRows);
+        }
         summary.uid = slice.seriesUid;
         summary.description = trimmedValue(scanner.GetValue(file.c_str(), kDescription));
         summary.modality = trimmedValue(scanner.GetValue(file.c_str(), kModality));
@@ -328,9 +337,13 @@ bool readHeaderAndPixels(UpToPixelDataReader& reader, const std::string& file) {
     return reader.readUpToPixelData();
 }
 
-std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format) {
+std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format,
+                                 const LoadProgress& progress) {
     std::vector<std::byte> voxels;
     for (std::size_t i = 0; i < stack.slices.size(); ++i) {
+        if (progress && !progress(double(i) / double(stack.slices.size()))) {
+            throw LoadCancelled();
+        }
         const std::string& file = stack.slices[i].file;
         UpToPixelDataReader reader;
         if (!readHeaderAndPixels(reader, file)) {
@@ -352,6 +365,19 @@ std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format) {
 }
 
 }  // namespace
+
+std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
+    const InputErrorSource err(path.string());
+    gdcm::Trace::SetWarning(false);
+    gdcm::Trace::SetError(false);
+    const bool folder = std::filesystem::is_directory(path);
+    const std::vector<std::string> files = filesIn(folder ? path : path.parent_path(), err);
+    FolderScan scan = scanFolder(files);
+    if (scan.series.empty()) {
+        err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
+    }
+    return std::move(scan.summaries);
+}
 
 MedicalVolume readDicomSeries(const std::filesystem::path& path,
                               const MedicalReadOptions& options) {
@@ -380,7 +406,7 @@ MedicalVolume readDicomSeries(const std::filesystem::path& path,
     }
     const SliceStack stack = stackSlices(std::move(slices), err);
     ImageFormat format;
-    const std::vector<std::byte> voxels = readStack(stack, format);
+    const std::vector<std::byte> voxels = readStack(stack, format, options.progress);
     const glm::ivec3 dims(int(format.dims.x), int(format.dims.y),
                           int(format.dims.z * stack.slices.size()));
     StoredVoxels stored =

@@ -14,5 +14,6 @@ MedicalVolume readItkFile(const std::filesystem::path& path, const std::string& 
 MedicalVolume readNiftiFile(const std::filesystem::path& path);
 /// A DICOM series through GDCM: path is a folder, or one file of the series.
 MedicalVolume readDicomSeries(const std::filesystem::path& path, const MedicalReadOptions& options);
+std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path);
 
 }  // namespace voxscope::core::medical

@@ -54,15 +54,21 @@ MedicalVolume readMedicalVolume(const std::filesystem::path& path,
     if (format == "dicom") {
         return medical::readDicomSeries(path, options);
     }
-    if (format == "nifti") {
-        return medical::readNiftiFile(path);
+    if (format != "nifti" && format != "nrrd" && format != "metaimage") {
+        InputErrorSource(path.string())
+            .fail("", "a .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or DICOM file or folder",
+                  "another kind of file");
     }
-    if (format == "nrrd" || format == "metaimage") {
-        return medical::readItkFile(path, format);
+    MedicalVolume read =
+        format == "nifti" ? medical::readNiftiFile(path) : medical::readItkFile(path, format);
+    if (options.progress && !options.progress(1.0)) {
+        throw LoadCancelled();
     }
-    InputErrorSource(path.string())
-        .fail("", "a .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or DICOM file or folder",
-              "another kind of file");
+    return read;
+}
+
+std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
+    return medical::findDicomSeries(path);
 }
 
 }  // namespace voxscope::core

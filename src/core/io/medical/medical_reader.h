@@ -5,6 +5,7 @@
 // header: their headers are heavy and stay inside the voxscope_medical_io library.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/io/medical/medical_volume.h"
 
@@ -19,5 +20,10 @@ std::string medicalFormatOf(const std::filesystem::path& path);
 /// file can hold.
 MedicalVolume readMedicalVolume(const std::filesystem::path& path,
                                 const MedicalReadOptions& options = {});
+
+/// The DICOM series in a folder (or beside a file), most images first, from their headers
+/// alone (for a chooser before anything is read). Throws InputError for a folder it cannot
+/// list or one without DICOM images.
+std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path);
 
 }  // namespace voxscope::core

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/raw_loader.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {
@@ -14,6 +15,8 @@ struct SeriesSummary {
     std::string description;
     std::string modality;
     int images = 0;
+    int columns = 0;  // the first image's size, pixels
+    int rows = 0;
 };
 
 /// What a medical file says beyond its Volume, for `info` (contracts section 5).
@@ -32,6 +35,10 @@ struct MedicalVolume {
 
 struct MedicalReadOptions {
     std::string seriesUid;  // DICOM: the series to read; empty: the one with the most images
+    /// Told the fraction read: a DICOM series after each image file, other formats once at the
+    /// end (their libraries read in one call). When it returns false the read stops and throws
+    /// LoadCancelled.
+    LoadProgress progress;
 };
 
 }  // namespace voxscope::core
