@@ -4,3 +4,19 @@ add_executable(voxscope_core_bench load_bench.cpp)
 target_link_libraries(voxscope_core_bench PRIVATE voxscope_core benchmark::benchmark)
 target_compile_definitions(voxscope_core_bench PRIVATE VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}")
 voxscope_warnings(voxscope_core_bench)
+
+# Voxscope's DICOM series reader against ITK's ImageSeriesReader (scripts/dicom_load_compare.sh).
+# A tool, not the application, so it may link ITK's GDCM IO itself; not a test, so ctest never
+# runs it.
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKIOGDCM ITKIOImageBase)
+add_executable(voxscope_dicom_load_compare dicom_load_compare.cpp)
+target_include_directories(voxscope_dicom_load_compare PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_include_directories(voxscope_dicom_load_compare SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(voxscope_dicom_load_compare PRIVATE voxscope_core voxscope_medical_io
+    ${ITK_LIBRARIES})
+voxscope_warnings(voxscope_dicom_load_compare)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Debian's ITK headers accept only GCC: cmake/itk_clang_prelude.h says why and how.
+    set_source_files_properties(dicom_load_compare.cpp PROPERTIES COMPILE_OPTIONS
+        "-include;${PROJECT_SOURCE_DIR}/cmake/itk_clang_prelude.h;-Wno-builtin-macro-redefined")
+endif()
