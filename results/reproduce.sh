@@ -17,3 +17,4 @@ render head head.raw --tf head.json --mode dvr --azimuth 100 --elevation 10 --si
 render tooth tooth.raw --tf tooth.json --mode dvr --azimuth 120 --elevation 15 --size 512x512
 render cthead16 cthead16.raw --tf cthead16.json --mode dvr --azimuth 30 --elevation 20 --size 512x512
 render aneurism aneurism.raw --tf aneurism.json --mode mip --azimuth 30 --elevation 20 --size 512x512
+render mr-b0dwi formats/dicom/mr-b0dwi --tf mr-b0dwi.json --mode dvr --azimuth 30 --elevation 20 --distance 2.2 --size 512x512

@@ -76,7 +76,8 @@ TEST_P(ResultsPicture, RerendersAsCommitted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Results, ResultsPicture,
-                         testing::Values("lobster", "head", "tooth", "cthead16", "aneurism"));
+                         testing::Values("lobster", "head", "tooth", "cthead16", "aneurism",
+                                         "mr-b0dwi"));
 
 TEST(ResultsManifest, ListsEveryCommittedPicture) {
     std::vector<std::string> names;
@@ -88,7 +89,8 @@ TEST(ResultsManifest, ListsEveryCommittedPicture) {
         }
     }
     EXPECT_EQ(names,
-              (std::vector<std::string>{"lobster", "head", "tooth", "cthead16", "aneurism"}));
+              (std::vector<std::string>{"lobster", "head", "tooth", "cthead16", "aneurism",
+                                        "mr-b0dwi"}));
 }
 
 }  // namespace
