@@ -21,6 +21,10 @@ uniform sampler3D brickMaxTexture;   // per brick: the largest raw value a sampl
 uniform ivec3 brickCount;
 uniform sampler3D gradientTexture;   // RGBA8 per voxel, core::GradientVolume's encoding
 uniform float gradientScale;         // the volume's value range / the domain's
+uniform vec3 cropLow;                // the crop box in local space (core::croppedBox)
+uniform vec3 cropHigh;
+uniform bool clipEnabled;
+uniform vec4 clipPlane;              // keep normal . p >= distance: (normal, distance), local
 
 // Compile-time switches: render::VolumeRenderer builds one program per combination, defining
 // each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
@@ -37,14 +41,27 @@ struct Ray {
     vec3 direction;
 };
 
-// Slab test against [-extent / 2, extent / 2]: entry and exit parameters, entry > exit on a miss.
+// Slab test against the crop box, then the clip plane's half-space (core::cutSpan): entry and
+// exit parameters, entry >= exit where nothing on the ray is rendered.
 vec2 intersectBox(Ray ray) {
     vec3 inverse = 1.0 / ray.direction;
-    vec3 t0 = (-0.5 * extent - ray.origin) * inverse;
-    vec3 t1 = (0.5 * extent - ray.origin) * inverse;
+    vec3 t0 = (cropLow - ray.origin) * inverse;
+    vec3 t1 = (cropHigh - ray.origin) * inverse;
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
-    return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
+    vec2 span = vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
+    if (clipEnabled) {
+        float along = dot(clipPlane.xyz, ray.direction);
+        float margin = dot(clipPlane.xyz, ray.origin) - clipPlane.w;
+        if (along > 0.0) {
+            span.x = max(span.x, -margin / along);
+        } else if (along < 0.0) {
+            span.y = min(span.y, -margin / along);
+        } else if (margin < 0.0) {
+            span.y = span.x;  // parallel, on the cut side
+        }
+    }
+    return span;
 }
 
 // Texture coordinate local / extent + 0.5 spans whole voxels: voxel i's centre is (i + 0.5) / X.

@@ -38,6 +38,7 @@ add_executable(voxscope_unit_tests
     unit/transfer_function_test.cpp
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
+    unit/volume_cut_test.cpp
     unit/volume_test.cpp
     unit/voxel_storage_test.cpp
 )

@@ -1,7 +1,9 @@
 #include "cli/render_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -53,20 +55,58 @@ void parseSize(const std::string& text, int& width, int& height) {
     }
 }
 
-glm::vec3 parseBackground(const std::string& text) {
-    glm::vec3 colour;
+// count comma-separated numbers, or none when the text is not exactly that.
+std::optional<std::vector<float>> commaNumbers(const std::string& text, std::size_t count) {
+    std::vector<float> numbers;
     std::string_view rest(text);
-    for (int c = 0; c < 3; ++c) {
-        const std::size_t comma = c < 2 ? rest.find(',') : rest.size();
-        const std::string_view part = rest.substr(0, comma);
-        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), colour[c]);
-        if (comma == std::string_view::npos || ec != std::errc() ||
-            end != part.data() + part.size() || !(colour[c] >= 0.0f && colour[c] <= 1.0f)) {
-            failOption("background", "R,G,B with each in [0, 1]", text);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t comma = i + 1 < count ? rest.find(',') : rest.size();
+        if (comma == std::string_view::npos) {
+            return std::nullopt;
         }
-        rest = c < 2 ? rest.substr(comma + 1) : rest;
+        const std::string_view part = rest.substr(0, comma);
+        float value = 0.0f;
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (ec != std::errc() || end != part.data() + part.size() || !std::isfinite(value)) {
+            return std::nullopt;
+        }
+        numbers.push_back(value);
+        rest = i + 1 < count ? rest.substr(comma + 1) : rest;
     }
-    return colour;
+    return numbers;
+}
+
+glm::vec3 parseBackground(const std::string& text) {
+    const auto numbers = commaNumbers(text, 3);
+    if (!numbers || std::any_of(numbers->begin(), numbers->end(),
+                                [](float c) { return !(c >= 0.0f && c <= 1.0f); })) {
+        failOption("background", "R,G,B with each in [0, 1]", text);
+    }
+    return {(*numbers)[0], (*numbers)[1], (*numbers)[2]};
+}
+
+core::CropBox parseCrop(const std::string& text) {
+    const auto numbers = commaNumbers(text, 6);
+    core::CropBox crop;
+    if (numbers) {
+        const std::vector<float>& n = *numbers;
+        crop = {{n[0], n[2], n[4]}, {n[1], n[3], n[5]}};
+    }
+    if (!numbers || !crop.isValid()) {
+        failOption("crop", "x0,x1,y0,y1,z0,z1 with 0 <= low < high <= 1 on each axis", text);
+    }
+    return crop;
+}
+
+core::ClipPlane parseClip(const std::string& text) {
+    if (text.empty()) {
+        return {};
+    }
+    const auto numbers = commaNumbers(text, 4);
+    if (!numbers || glm::vec3((*numbers)[0], (*numbers)[1], (*numbers)[2]) == glm::vec3(0.0f)) {
+        failOption("clip", "nx,ny,nz,d with a non-zero normal", text);
+    }
+    return {true, {(*numbers)[0], (*numbers)[1], (*numbers)[2]}, (*numbers)[3]};
 }
 
 }  // namespace
@@ -93,6 +133,11 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--ortho-height", options.orthoHeight,
                        "Visible height in longest sides (orthographic)");
     command.add_option("--background", options.background, "Background R,G,B in [0, 1]");
+    command.add_option("--crop", options.crop,
+                       "Keep the box between these fractions (0..1) of the volume along its "
+                       "voxel axes: x0,x1,y0,y1,z0,z1");
+    command.add_option("--clip", options.clip,
+                       "Keep the half-space n.p >= d, p in node-local coordinates: nx,ny,nz,d");
     command.add_option("--renderer", options.renderer,
                        "gpu, cpu (the fast CPU ray caster) or reference (the CPU reference)");
     command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
@@ -140,6 +185,8 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     s.stepVoxels = options.step;
     s.gradientStepVoxels = options.gradientStep;
     s.background = parseBackground(options.background);
+    s.crop = parseCrop(options.crop);
+    s.clip = parseClip(options.clip);
     parseSize(options.size, job.width, job.height);
 
     core::OrbitCamera& camera = job.camera;

@@ -26,6 +26,8 @@ struct RenderOptions {
     float fov = 30.0f;
     float orthoHeight = 1.5f;
     std::string background = "0,0,0";
+    std::string crop = "0,1,0,1,0,1";
+    std::string clip;  // empty: none
     std::string renderer = "gpu";
     std::string jitter = "off";
     int threads = 0;

@@ -33,6 +33,7 @@ add_library(voxscope_core
     scene/transform.cpp
     scene/view_camera.cpp
     scene/view_frame.cpp
+    scene/volume_cut.cpp
     transfer/transfer_function.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp

@@ -126,6 +126,11 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     // A hair below the largest value, so that the texture's rounding of it still counts.
     setUniform(p, "mipStopValue", m_textures->valueMax() * (1.0f - 1.0f / 65536.0f));
     setUniform(p, "extent", geometry.extent);
+    const core::LocalBox crop = core::croppedBox(geometry.extent, settings.crop);
+    setUniform(p, "cropLow", crop.low);
+    setUniform(p, "cropHigh", crop.high);
+    setUniform(p, "clipEnabled", settings.clip.enabled ? 1 : 0);
+    setUniform(p, "clipPlane", glm::vec4(settings.clip.normal, settings.clip.distance));
     setUniform(p, "dims", geometry.dims);
     setUniform(p, "spacingInMinSpacings", geometry.spacingInMinSpacings);
     setUniform(p, "stepLocal", settings.stepVoxels * geometry.voxelLocal);

@@ -4,6 +4,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <vector>
 
 #include "ui/scene_document.h"
 
@@ -34,7 +37,9 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
       m_shininess(makeBox(1, 256, 2, 0)),
       m_gradientStep(makeBox(0.25, 8, 0.25, 2)),
       m_step(makeBox(0.05, 4, 0.05, 2)),
-      m_jitter(new QCheckBox(tr("Jitter ray starts"))) {
+      m_jitter(new QCheckBox(tr("Jitter ray starts"))),
+      m_clip(new QCheckBox(tr("Clip plane (keep n . p >= d, node-local)"))),
+      m_clipDistance(makeBox(-1, 1, 0.02, 3)) {
     m_compositing->addItems({tr("Front to back"), tr("Back to front")});
     // In RenderMode's order. The assignment's MIP checkbox stays, as a shortcut to the second.
     m_mode->addItems({tr("Direct volume rendering"), tr("Maximum intensity"),
@@ -52,12 +57,44 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     form->addRow(tr("Gradient step h (voxels)"), m_gradientStep);
     form->addRow(tr("Sample step (voxels)"), m_step);
     form->addRow(m_jitter);
+    // The crop box: what part of the volume's box is rendered, per voxel axis.
+    const char* axes[3] = {QT_TR_NOOP("Crop x"), QT_TR_NOOP("Crop y"), QT_TR_NOOP("Crop z")};
+    for (int axis = 0; axis < 3; ++axis) {
+        auto* row = new QHBoxLayout;
+        for (int end = 0; end < 2; ++end) {
+            m_crop[std::size_t(2 * axis + end)] = makeBox(0, 1, 0.05, 2);
+            row->addWidget(m_crop[std::size_t(2 * axis + end)]);
+        }
+        form->addRow(tr(axes[axis]), row);
+    }
+    form->addRow(m_clip);
+    auto* normalRow = new QHBoxLayout;
+    for (QDoubleSpinBox*& box : m_clipNormal) {
+        box = makeBox(-1, 1, 0.1, 2);
+        normalRow->addWidget(box);
+    }
+    form->addRow(tr("Normal n"), normalRow);
+    auto* distanceRow = new QHBoxLayout;
+    distanceRow->addWidget(m_clipDistance);
+    auto* flip = new QPushButton(tr("Flip side"));
+    distanceRow->addWidget(flip);
+    form->addRow(tr("Distance d"), distanceRow);
+    connect(flip, &QPushButton::clicked, this, &RenderSettingsPanel::flipClip);
+    // A cut is applied when its number is entered, not at each key: on the way to 0.55 a face
+    // would pass "0", behind its opposite face, and be refused.
+    for (QDoubleSpinBox* box : m_crop) {
+        box->setKeyboardTracking(false);
+    }
+    for (QDoubleSpinBox* box : m_clipNormal) {
+        box->setKeyboardTracking(false);
+    }
+    m_clipDistance->setKeyboardTracking(false);
     const auto changed = [this](MergeKey mergeKey) {
         if (!m_refreshing) {
             apply(mergeKey);
         }
     };
-    for (QCheckBox* box : {m_lighting, m_jitter}) {
+    for (QCheckBox* box : {m_lighting, m_jitter, m_clip}) {
         connect(box, &QCheckBox::toggled, this, [changed] { changed({}); });
     }
     // The checkbox picks MIP or DVR in the mode box, whose change applies it.
@@ -72,8 +109,12 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
     // another field starts a new one.
     int field = 0;
-    for (QDoubleSpinBox* box :
-         {m_ambient, m_diffuse, m_specular, m_shininess, m_gradientStep, m_step}) {
+    std::vector<QDoubleSpinBox*> boxes{m_ambient,   m_diffuse,      m_specular,
+                                       m_shininess, m_gradientStep, m_step};
+    boxes.insert(boxes.end(), m_crop.begin(), m_crop.end());
+    boxes.insert(boxes.end(), m_clipNormal.begin(), m_clipNormal.end());
+    boxes.push_back(m_clipDistance);
+    for (QDoubleSpinBox* box : boxes) {
         connect(box, &QDoubleSpinBox::valueChanged, this,
                 [changed, key = MergeKey::renderSetting(field++)] { changed(key); });
     }
@@ -96,6 +137,15 @@ void RenderSettingsPanel::refresh() {
     m_gradientStep->setValue(s.gradientStepVoxels);
     m_step->setValue(s.stepVoxels);
     m_jitter->setChecked(s.jitter);
+    for (int axis = 0; axis < 3; ++axis) {
+        m_crop[std::size_t(2 * axis)]->setValue(s.crop.low[axis]);
+        m_crop[std::size_t(2 * axis + 1)]->setValue(s.crop.high[axis]);
+        m_clipNormal[std::size_t(axis)]->setValue(s.clip.normal[axis]);
+        m_clipNormal[std::size_t(axis)]->setEnabled(s.clip.enabled);
+    }
+    m_clip->setChecked(s.clip.enabled);
+    m_clipDistance->setValue(s.clip.distance);
+    m_clipDistance->setEnabled(s.clip.enabled);
     // What does not apply is greyed out: the projections have no compositing order and no
     // lighting.
     const bool dvr = s.mode == core::RenderMode::DirectVolumeRendering;
@@ -118,7 +168,26 @@ void RenderSettingsPanel::apply(MergeKey mergeKey) {
     s.gradientStepVoxels = float(m_gradientStep->value());
     s.stepVoxels = float(m_step->value());
     s.jitter = m_jitter->isChecked();
+    core::CropBox crop;
+    core::ClipPlane clip{m_clip->isChecked(), {}, float(m_clipDistance->value())};
+    for (int axis = 0; axis < 3; ++axis) {
+        crop.low[axis] = float(m_crop[std::size_t(2 * axis)]->value());
+        crop.high[axis] = float(m_crop[std::size_t(2 * axis + 1)]->value());
+        clip.normal[axis] = float(m_clipNormal[std::size_t(axis)]->value());
+    }
+    if (!crop.isValid() || clip.normal == glm::vec3(0.0f)) {
+        refresh();  // a face past its opposite one, or no normal: the last valid cut stays
+        return;
+    }
+    s.crop = crop;
+    s.clip = clip;
     m_document.setRenderSettings(s, mergeKey);
+}
+
+void RenderSettingsPanel::flipClip() {
+    core::RenderSettings s = m_document.renderSettings();
+    s.clip = s.clip.flipped();
+    m_document.setRenderSettings(s, {});
 }
 
 }  // namespace voxscope::ui

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QWidget>
+#include <array>
 
 #include "ui/merge_key.h"
 
@@ -23,6 +24,11 @@ public:
 
     QCheckBox* mipBox() const { return m_mip; }
     QComboBox* modeBox() const { return m_mode; }
+    QDoubleSpinBox* cropBox(int index) const { return m_crop[std::size_t(index)]; }
+    QCheckBox* clipBox() const { return m_clip; }
+    QDoubleSpinBox* clipDistanceBox() const { return m_clipDistance; }
+    /// Keeps the other side of the clip plane (one undo step).
+    void flipClip();
 
 private:
     void refresh();
@@ -37,6 +43,10 @@ private:
     QDoubleSpinBox *m_ambient, *m_diffuse, *m_specular, *m_shininess;
     QDoubleSpinBox *m_gradientStep, *m_step;
     QCheckBox* m_jitter;
+    std::array<QDoubleSpinBox*, 6> m_crop{};  // x0, x1, y0, y1, z0, z1: fractions of the box
+    QCheckBox* m_clip;
+    std::array<QDoubleSpinBox*, 3> m_clipNormal{};
+    QDoubleSpinBox* m_clipDistance;
     bool m_refreshing = false;
 };
 

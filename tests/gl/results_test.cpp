@@ -88,9 +88,8 @@ TEST(ResultsManifest, ListsEveryCommittedPicture) {
                 << e["name"] << suffix;
         }
     }
-    EXPECT_EQ(names,
-              (std::vector<std::string>{"lobster", "head", "tooth", "cthead16", "aneurism",
-                                        "mr-b0dwi"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"lobster", "head", "tooth", "cthead16", "aneurism",
+                                               "mr-b0dwi"}));
 }
 
 }  // namespace

@@ -305,6 +305,56 @@ TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
     }
 }
 
+// The crop box and the clip plane (issue 18) on the GPU: the same picture as the CPU reference
+// in every mode and both compositing orders, under a node transform, and skipping on equal to
+// skipping off on the thin planes.
+TEST(GpuRayMarcher, CutsMatchTheCpuReferenceInEveryMode) {
+    const Volume volume = core::makeSheppLogan(48, core::SheppLoganContrast::Modified);
+    const TransferFunction ramp = faintRamp();
+    const glm::mat4 worldFromLocal =
+        glm::rotate(glm::mat4(1.0f), glm::radians(25.0f), glm::vec3(0.3f, 1.0f, 0.0f));
+    RenderSettings settings;
+    settings.crop = {{0.1f, 0.0f, 0.2f}, {0.9f, 0.7f, 1.0f}};
+    settings.clip = {true, glm::normalize(glm::vec3(1.0f, -0.5f, 0.3f)), -0.05f};
+    for (const core::RenderMode mode :
+         {core::RenderMode::DirectVolumeRendering, core::RenderMode::MaximumIntensityProjection,
+          core::RenderMode::MinimumIntensityProjection,
+          core::RenderMode::AverageIntensityProjection}) {
+        for (const core::Compositing order :
+             {core::Compositing::FrontToBack, core::Compositing::BackToFront}) {
+            settings.mode = mode;
+            settings.compositing = order;
+            HeadlessVolumeRenderer gpu(64, 64);
+            gpu.upload(volume, ramp);
+            gpu.draw(core::OrbitCamera(), settings, worldFromLocal);
+            const Image cpu =
+                core::renderCpu({volume, ramp, core::defaultValueDomain(volume), worldFromLocal},
+                                core::OrbitCamera(), settings, 64, 64);
+            EXPECT_GT(psnr(gpu.read(), cpu), 40.0) << core::renderModeName(mode);
+            if (mode == core::RenderMode::DirectVolumeRendering) {
+                // And the cut is really there: without it the picture differs. (The faint ramp
+                // leaves the projections of the cut and the whole phantom alike: its minimum
+                // is the air either way; the CPU tests check their silhouettes.)
+                RenderSettings whole = settings;
+                whole.crop = {};
+                whole.clip.enabled = false;
+                gpu.draw(core::OrbitCamera(), whole, worldFromLocal);
+                EXPECT_LT(psnr(gpu.read(), cpu), 30.0);
+            }
+        }
+    }
+    const Volume planes = thinPlanesVolume({64, 40, 40});
+    RenderSettings cut;
+    cut.crop = {{0.2f, 0.1f, 0.0f}, {0.8f, 1.0f, 0.6f}};
+    cut.clip = {true, {0.0f, 1.0f, 0.0f}, -0.1f};
+    cut.emptySpaceSkipping = false;
+    const Image plain = renderGpu(planes, thinPlanesFunction(), core::OrbitCamera(), cut, 64, 64);
+    cut.emptySpaceSkipping = true;
+    EXPECT_EQ(maxByteDifference(
+                  plain, renderGpu(planes, thinPlanesFunction(), core::OrbitCamera(), cut, 64, 64)),
+              0);
+}
+
 struct RealSkippingCase {
     const char* volume;
     const char* transferFunction;  // relative to the source tree

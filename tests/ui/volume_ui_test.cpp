@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLWidget>
@@ -210,6 +211,34 @@ TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
     panel->mipBox()->click();  // off: back to DVR
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
     EXPECT_EQ(mode->currentIndex(), 0);
+}
+
+TEST_F(VolumeUiTest, TheCropAndClipNumbersCutTheVolumeUndoably) {
+    openVolume("phantom:marschner-lobb:16");
+    RenderSettingsPanel* panel = m_window->renderSettingsPanel();
+    // As a person types: a number, then Enter.
+    const auto enter = [](QDoubleSpinBox* box, const QString& text) {
+        box->selectAll();
+        QTest::keyClicks(box, text);
+        QTest::keyClick(box, Qt::Key_Return);
+    };
+    enter(panel->cropBox(1), "0.55");  // x high
+    EXPECT_EQ(document().renderSettings().crop.high.x, 0.55f);
+    enter(panel->cropBox(1), "0");  // behind x low: refused, the last cut stays
+    EXPECT_EQ(document().renderSettings().crop.high.x, 0.55f);
+    EXPECT_DOUBLE_EQ(panel->cropBox(1)->value(), 0.55);
+    panel->clipBox()->click();
+    enter(panel->clipDistanceBox(), "0.1");
+    EXPECT_EQ(document().renderSettings().clip, (core::ClipPlane{true, {0.0f, 0.0f, 1.0f}, 0.1f}));
+    panel->flipClip();
+    EXPECT_EQ(document().renderSettings().clip,
+              (core::ClipPlane{true, {0.0f, 0.0f, -1.0f}, -0.1f}));
+    for (int step = 0; step < 4; ++step) {
+        document().undoStack().undo();
+    }
+    EXPECT_EQ(document().renderSettings().crop, core::CropBox{});
+    EXPECT_FALSE(document().renderSettings().clip.enabled);
+    EXPECT_DOUBLE_EQ(panel->cropBox(1)->value(), 1.0);
 }
 
 // While the user interacts, slow frames drop to a lower resolution; a full frame follows as soon

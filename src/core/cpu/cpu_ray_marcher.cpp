@@ -91,9 +91,10 @@ float brickEntry(const MarchContext& context, const Ray& ray, glm::ivec3 brick) 
     return std::max({t.x, t.y, t.z});
 }
 
-// The ray against the box [-extent / 2, extent / 2]: where it enters and leaves.
-glm::vec2 intersectBox(const Ray& ray, glm::vec3 extent) {
-    return intersectSlabs(ray, -0.5f * extent, 0.5f * extent);
+// The ray against the box [-extent / 2, extent / 2], cropped and clipped: where it enters and
+// leaves what is rendered.
+glm::vec2 intersectBox(const Ray& ray, const MarchContext& context) {
+    return cutSpan(ray, context.geometry.extent, context.settings.crop, context.settings.clip);
 }
 
 // The raw voxel value at a voxel coordinate (voxel i's centre at i), trilinear with clamping at
@@ -291,7 +292,7 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     const glm::vec3 direction =
         glm::normalize(glm::mat3(context.localFromWorld) * worldRay.direction);
     const Ray ray{origin, direction};
-    glm::vec2 span = intersectBox(ray, context.geometry.extent);
+    glm::vec2 span = intersectBox(ray, context);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
     if (under) {
         span.y = std::min(span.y, sceneDepthLimit(worldFromClip, context.localFromWorld, ray,
@@ -365,7 +366,7 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
     const float localPerWorld = glm::length(directionLocal);
     const Ray ray{glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f)),
                   directionLocal / localPerWorld};
-    glm::vec2 span = intersectBox(ray, context.geometry.extent);
+    glm::vec2 span = intersectBox(ray, context);
     span.x = std::max(span.x, 0.0f);
     const int count = span.x < span.y ? sampleCount(span, context.stepLocal) : 0;
     const auto tOf = [&](int k) { return span.x + (float(k) + 0.5f) * context.stepLocal; };

@@ -66,8 +66,7 @@ glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
     const glm::vec3 direction =
         glm::normalize(glm::mat3(frame.localFromWorld) * worldRay.direction);
     const Ray ray{origin, direction};
-    const glm::vec3 halfExtent = 0.5f * march.geometry().extent;
-    glm::vec2 span = intersectSlabs(ray, -halfExtent, halfExtent);
+    glm::vec2 span = cutSpan(ray, march.geometry().extent, settings.crop, settings.clip);
     span.x = std::max(span.x, 0.0f);  // a camera inside the box starts at the near plane
     if (frame.under) {
         span.y = std::min(

@@ -148,7 +148,38 @@ Json settingsToJson(const RenderSettings& s) {
             {"step", s.stepVoxels},
             {"gradient_step", s.gradientStepVoxels},
             {"jitter", s.jitter},
-            {"background", toJson(s.background)}};
+            {"background", toJson(s.background)},
+            {"crop", Json::array({s.crop.low.x, s.crop.high.x, s.crop.low.y, s.crop.high.y,
+                                  s.crop.low.z, s.crop.high.z})},
+            {"clip",
+             {{"enabled", s.clip.enabled},
+              {"normal", toJson(s.clip.normal)},
+              {"distance", s.clip.distance}}}};
+}
+
+// Scenes written before the crop box and the clip plane have neither: the whole volume.
+void cutFromJson(const Json& json, RenderSettings& s, const InputErrorSource& err) {
+    if (json.contains("crop")) {
+        const Json& c = json.at("crop");
+        if (!c.is_array() || c.size() != 6) {
+            err.fail("volume settings crop", "6 fractions x0, x1, y0, y1, z0, z1",
+                     std::to_string(c.is_array() ? c.size() : 1) + " values");
+        }
+        s.crop.low = {c[0].get<float>(), c[2].get<float>(), c[4].get<float>()};
+        s.crop.high = {c[1].get<float>(), c[3].get<float>(), c[5].get<float>()};
+        if (!s.crop.isValid()) {
+            err.fail("volume settings crop", "0 <= low < high <= 1 on every axis", c.dump());
+        }
+    }
+    if (json.contains("clip")) {
+        const Json& c = json.at("clip");
+        s.clip.enabled = c.at("enabled").get<bool>();
+        s.clip.normal = vec3From(c.at("normal"));
+        s.clip.distance = c.at("distance").get<float>();
+        if (s.clip.normal == glm::vec3(0.0f)) {
+            err.fail("volume settings clip normal", "a non-zero vector", "0, 0, 0");
+        }
+    }
 }
 
 RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
@@ -169,6 +200,7 @@ RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
     s.gradientStepVoxels = json.at("gradient_step").get<float>();
     s.jitter = json.at("jitter").get<bool>();
     s.background = vec3From(json.at("background"));
+    cutFromJson(json, s, err);
     if (!(s.stepVoxels > 0.0f) || !(s.gradientStepVoxels > 0.0f)) {
         throw Json::other_error::create(501, "step and gradient_step must be positive", &json);
     }

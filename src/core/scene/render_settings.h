@@ -4,6 +4,8 @@
 #include <optional>
 #include <string_view>
 
+#include "core/scene/volume_cut.h"
+
 namespace voxscope::core {
 
 /// DVR composites classified samples; the projections take one value per ray (the largest,
@@ -57,6 +59,8 @@ struct RenderSettings {
     // ms), for 4 bytes a voxel of memory. Used only where h is the texture's 1 voxel.
     Gradients gradients = Gradients::Precomputed;
     glm::vec3 background{0.0f};
+    CropBox crop;    // what part of the volume's box is rendered
+    ClipPlane clip;  // and on which side of a plane
 
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/scene/camera.h"
+
+namespace voxscope::core {
+
+/// The part of the volume kept, as fractions (0..1) of its box along each voxel axis (contracts
+/// section 5's --crop x0,x1,y0,y1,z0,z1): VTK's cropping region, Slicer's ROI.
+struct CropBox {
+    glm::vec3 low{0.0f};
+    glm::vec3 high{1.0f};
+
+    bool isWhole() const { return low == glm::vec3(0.0f) && high == glm::vec3(1.0f); }
+    /// Every low below its high, all within [0, 1].
+    bool isValid() const;
+    friend bool operator==(const CropBox&, const CropBox&) = default;
+};
+
+/// A clip plane in node-local coordinates (section 1's box, so it moves with the volume): what
+/// is kept is the half-space normal . p >= distance (section 5's --clip nx,ny,nz,d).
+struct ClipPlane {
+    bool enabled = false;
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    float distance = 0.0f;
+
+    /// The other half-space.
+    ClipPlane flipped() const { return {enabled, -normal, -distance}; }
+    friend bool operator==(const ClipPlane&, const ClipPlane&) = default;
+};
+
+/// The crop box in node-local coordinates, for a box of this extent centred on the origin:
+/// (low corner, high corner).
+struct LocalBox {
+    glm::vec3 low;
+    glm::vec3 high;
+};
+LocalBox croppedBox(glm::vec3 extent, const CropBox& crop);
+
+/// Where a ray in node-local coordinates enters and leaves what is rendered: the box of this
+/// extent, cropped, and on the kept side of the clip plane. Entry >= exit: nothing on the ray.
+/// Every renderer marches this span (the GLSL's cutSpan in ray_march.glsl is the same
+/// arithmetic), so a cut face is where the first sample is taken from, jitter or not.
+glm::vec2 cutSpan(const Ray& ray, glm::vec3 extent, const CropBox& crop, const ClipPlane& clip);
+
+}  // namespace voxscope::core
