@@ -4,10 +4,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
+#include <span>
+#include <vector>
 
 #include "core/base/input_error.h"
 #include "core/io/medical/medical_reader.h"
+#include "core/io/medical/voxel_storage.h"
+#include "dicom_writer.h"
 #include "test_files.h"
 
 namespace voxscope::core {
@@ -228,6 +233,127 @@ TEST(MedicalHandWritten, NrrdInRasSpaceComesOutInLps) {
     EXPECT_EQ(read.volume.patient()->origin, glm::dvec3(-10, -20, 30));
     EXPECT_EQ(read.volume.patient()->axes[0], glm::dvec3(-1, 0, 0));
     EXPECT_EQ(read.volume.at(1, 0, 0), 7);
+}
+
+// Three 2x2 images of 16-bit values (as stored, signed ones in two's complement), one file
+// each, named against their order along z: b.dcm lies at z = 0, c.dcm at 2.5, a.dcm at 5.
+// Returns the values in z order.
+using Images = std::vector<std::vector<std::uint16_t>>;
+std::vector<std::uint16_t> writeSixteenBitSeries(const ScratchDir& dir, const Images& byZ,
+                                                 bool isSigned, double intercept = 0.0,
+                                                 double slope = 1.0) {
+    const char* names[] = {"b.dcm", "c.dcm", "a.dcm"};
+    std::vector<std::uint16_t> values;
+    for (int z = 0; z < 3; ++z) {
+        voxscope::test::DicomImage image;
+        image.instanceUid += "." + std::to_string(z);
+        image.position = {0.0, 0.0, 2.5 * z};
+        image.intercept = intercept;
+        image.slope = slope;
+        image.isSigned = isSigned;
+        image.columns = 2;
+        image.rows = 2;
+        image.pixels = byZ[std::size_t(z)];
+        voxscope::test::writeDicomFile(dir.file(names[z]), image);
+        values.insert(values.end(), image.pixels.begin(), image.pixels.end());
+    }
+    return values;
+}
+
+// -32768, -32767, -1, 0 / 1, 1000, 32766, 32767 / -1024, 1024, -32768, 32767
+const Images kSigned{
+    {0x8000, 0x8001, 0xffff, 0}, {1, 1000, 0x7ffe, 0x7fff}, {0xfc00, 0x0400, 0x8000, 0x7fff}};
+
+// The series read as storeVoxels maps the same values held in one buffer of the file's type.
+void expectTheSameAsStoreVoxels(const MedicalVolume& read, const std::vector<std::uint16_t>& values,
+                                medical::FileVoxelType type, DataUnits fileUnits) {
+    const medical::StoredVoxels expected = medical::storeVoxels(
+        std::as_bytes(std::span(values)), type, glm::ivec3(2, 2, 3), glm::vec3(1.0f), fileUnits);
+    ASSERT_EQ(read.volume.dims(), glm::ivec3(2, 2, 3));
+    EXPECT_EQ(read.volume.type(), VoxelType::UInt16);
+    EXPECT_EQ(read.volume.units(), expected.volume.units());
+    EXPECT_EQ(read.volume.valueRange().min, expected.volume.valueRange().min);
+    EXPECT_EQ(read.volume.valueRange().max, expected.volume.valueRange().max);
+    EXPECT_EQ(read.facts.precision, expected.precision);
+    for (int z = 0; z < 3; ++z) {
+        for (int y = 0; y < 2; ++y) {
+            for (int x = 0; x < 2; ++x) {
+                EXPECT_EQ(read.volume.at(x, y, z), expected.volume.at(x, y, z)) << x << y << z;
+            }
+        }
+    }
+}
+
+TEST(MedicalHandWritten, SignedSixteenBitDicomSeriesKeepsEveryValue) {
+    const ScratchDir dir;
+    const std::vector<std::uint16_t> values = writeSixteenBitSeries(dir, kSigned, true);
+    const MedicalVolume read = readMedicalVolume(dir.file(""));
+    EXPECT_EQ(read.facts.voxelType, "int16");
+    EXPECT_TRUE(read.facts.precision.empty());
+    // Shifted by the minimum -32768: stored 0 .. 65535, every value exact.
+    EXPECT_EQ(read.volume.units(), (DataUnits{-32768.0, 1.0}));
+    EXPECT_EQ(read.volume.valueRange().min, 0);
+    EXPECT_EQ(read.volume.valueRange().max, 65535);
+    const auto value = [&](int x, int y, int z) {
+        return read.volume.units().value(read.volume.at(x, y, z));
+    };
+    EXPECT_EQ(value(0, 0, 0), -32768.0);
+    EXPECT_EQ(value(1, 0, 0), -32767.0);
+    EXPECT_EQ(value(0, 1, 0), -1.0);
+    EXPECT_EQ(value(1, 1, 0), 0.0);
+    EXPECT_EQ(value(1, 1, 1), 32767.0);
+    EXPECT_EQ(value(0, 0, 2), -1024.0);
+    EXPECT_EQ(value(1, 0, 2), 1024.0);
+    expectTheSameAsStoreVoxels(read, values, medical::FileVoxelType::Int16, {});
+}
+
+TEST(MedicalHandWritten, SignedDicomSeriesIsShiftedByItsOwnMinimumThenRescaled) {
+    const ScratchDir dir;
+    const std::vector<std::uint16_t> values = writeSixteenBitSeries(
+        dir, {{0xfc18, 0xfc19, 0, 1}, {5, 6, 7, 8}, {0x7fff, 0x7ffe, 0xfc18, 3}}, true, -1024.0,
+        2.0);
+    const MedicalVolume read = readMedicalVolume(dir.file(""));
+    // Minimum -1000: stored value - (-1000), data units -1024 + 2 * value.
+    EXPECT_EQ(read.volume.units(), (DataUnits{-1024.0 + 2.0 * -1000.0, 2.0}));
+    EXPECT_EQ(read.volume.at(0, 0, 0), 0);
+    EXPECT_EQ(read.volume.at(0, 0, 2), 33767);
+    EXPECT_EQ(read.volume.valueRange().max, 33767);
+    EXPECT_EQ(read.volume.units().value(read.volume.at(0, 0, 2)), -1024.0 + 2.0 * 32767.0);
+    expectTheSameAsStoreVoxels(read, values, medical::FileVoxelType::Int16, {-1024.0, 2.0});
+}
+
+TEST(MedicalHandWritten, UnsignedSixteenBitDicomSeriesIsStoredAsItIs) {
+    const ScratchDir dir;
+    const std::vector<std::uint16_t> values = writeSixteenBitSeries(
+        dir, {{0, 1, 0xfffe, 0xffff}, {1000, 0x7fff, 0x8000, 2}, {0xffff, 0, 42, 0x8001}}, false,
+        5.0, 0.5);
+    const MedicalVolume read = readMedicalVolume(dir.file(""));
+    EXPECT_EQ(read.facts.voxelType, "uint16");
+    EXPECT_EQ(read.volume.units(), (DataUnits{5.0, 0.5}));
+    EXPECT_EQ(read.volume.at(1, 0, 0), 1);
+    EXPECT_EQ(read.volume.at(1, 1, 0), 65535);
+    EXPECT_EQ(read.volume.at(0, 0, 2), 65535);
+    expectTheSameAsStoreVoxels(read, values, medical::FileVoxelType::UInt16, {5.0, 0.5});
+}
+
+TEST(MedicalHandWritten, DicomProgressComesBeforeEachFileAndCanCancel) {
+    const ScratchDir dir;
+    writeSixteenBitSeries(dir, kSigned, true);
+    std::vector<double> fractions;
+    MedicalReadOptions options;
+    options.progress = [&](double fraction) {
+        fractions.push_back(fraction);
+        return true;
+    };
+    readMedicalVolume(dir.file(""), options);
+    EXPECT_EQ(fractions, (std::vector<double>{0.0, 1.0 / 3.0, 2.0 / 3.0}));
+    fractions.clear();
+    options.progress = [&](double fraction) {
+        fractions.push_back(fraction);
+        return fractions.size() < 2;
+    };
+    EXPECT_THROW(readMedicalVolume(dir.file(""), options), LoadCancelled);
+    EXPECT_EQ(fractions.size(), 2u);
 }
 
 }  // namespace

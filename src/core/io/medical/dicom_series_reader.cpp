@@ -1,6 +1,7 @@
 // DICOM series through GDCM (the only file that includes it): GDCM's scanner reads the headers
 // of every file in the folder, dicom_series.cpp orders them, GDCM decodes each image (native,
-// RLE, JPEG, JPEG-LS, JPEG 2000) into one buffer of the file's voxel type.
+// RLE, JPEG, JPEG-LS, JPEG 2000): 8- and 16-bit images straight into the volume, others into one
+// buffer of the file's voxel type.
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
@@ -11,9 +12,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "core/base/check.h"
 #include "core/io/medical/dicom_series.h"
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/regular_file.h"
@@ -337,9 +341,11 @@ bool readHeaderAndPixels(UpToPixelDataReader& reader, const std::string& file) {
     return reader.readUpToPixelData();
 }
 
-std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format,
-                                 const LoadProgress& progress) {
-    std::vector<std::byte> voxels;
+// Reads every image of the stack into one buffer for the whole series (format.bytes an image,
+// in stack order), which destinationFor gives once the first image's format is known.
+void readStack(const SliceStack& stack, ImageFormat& format, const LoadProgress& progress,
+               const std::function<std::span<std::byte>(const ImageFormat&)>& destinationFor) {
+    std::span<std::byte> voxels;
     for (std::size_t i = 0; i < stack.slices.size(); ++i) {
         if (progress && !progress(double(i) / double(stack.slices.size()))) {
             throw LoadCancelled();
@@ -352,16 +358,16 @@ std::vector<std::byte> readStack(const SliceStack& stack, ImageFormat& format,
         const ImageFormat mine = formatOf(reader.GetImage(), file);
         if (i == 0) {
             format = mine;
-            voxels.resize(format.bytes * stack.slices.size());
+            voxels = destinationFor(format);
+            VOXSCOPE_CHECK(voxels.size() == format.bytes * stack.slices.size());
         } else if (mine.type != format.type || mine.bytes != format.bytes ||
                    !(mine.units == format.units)) {
             InputErrorSource(file).fail(
                 "", "the voxel type, size and rescale of the series' first image",
                 "different ones");
         }
-        readImage(reader, format, std::span(voxels).subspan(i * format.bytes, format.bytes), file);
+        readImage(reader, format, voxels.subspan(i * format.bytes, format.bytes), file);
     }
-    return voxels;
 }
 
 }  // namespace
@@ -405,12 +411,25 @@ MedicalVolume readDicomSeries(const std::filesystem::path& path,
         });
     }
     const SliceStack stack = stackSlices(std::move(slices), err);
+    // 8- and 16-bit images are decoded straight into the volume and shifted there; wider or
+    // float ones into a buffer of their own type, which storeVoxels maps onto 16 bits.
     ImageFormat format;
-    const std::vector<std::byte> voxels = readStack(stack, format, options.progress);
-    const glm::ivec3 dims(int(format.dims.x), int(format.dims.y),
-                          int(format.dims.z * stack.slices.size()));
+    glm::ivec3 dims{0};
+    std::optional<Volume> direct;
+    std::vector<std::byte> voxels;
+    readStack(stack, format, options.progress, [&](const ImageFormat& first) {
+        dims = glm::ivec3(int(first.dims.x), int(first.dims.y),
+                          int(first.dims.z * stack.slices.size()));
+        if (storesInPlace(first.type)) {
+            direct.emplace(dims, glm::vec3(stack.spacing), inPlaceStorage(first.type));
+            return direct->bytes();
+        }
+        voxels.resize(first.bytes * stack.slices.size());
+        return std::span<std::byte>(voxels);
+    });
     StoredVoxels stored =
-        storeVoxels(voxels, format.type, dims, glm::vec3(stack.spacing), format.units);
+        direct ? storeInPlace(std::move(*direct), format.type, format.units)
+               : storeVoxels(voxels, format.type, dims, glm::vec3(stack.spacing), format.units);
     stored.volume.setPatient(stack.placement);
     MedicalVolume result{std::move(stored.volume), {}};
     result.facts.format = "dicom";

@@ -1,6 +1,7 @@
 #include "core/io/medical/voxel_storage.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -57,12 +58,47 @@ Span spanOf(std::span<const std::byte> bytes, std::size_t count) {
 }
 
 // stored = round((value - base) * factor), for both the exact shift (factor 1) and rounding.
+// Integers of up to 32 bits are exact in a double, and so is their difference from the whole
+// base: with factor 1 the shift is done in integers, to the same result as lround.
 template <class T, class S>
 void storeAs(std::span<const std::byte> bytes, double base, double factor, std::span<S> out) {
+    if constexpr (std::is_integral_v<T> && sizeof(T) <= 4) {
+        if (factor == 1.0) {
+            const auto whole = std::int64_t(base);
+            for (std::size_t i = 0; i < out.size(); ++i) {
+                out[i] = static_cast<S>(std::int64_t(valueAt<T>(bytes, i)) - whole);
+            }
+            return;
+        }
+    }
     for (std::size_t i = 0; i < out.size(); ++i) {
         const double v = finiteOr(valueAt<T>(bytes, i), base);
         out[i] = static_cast<S>(std::lround((v - base) * factor));
     }
+}
+
+// The in-place form of storeTyped for 8- and 16-bit integers (factor 1): the buffer holds the
+// file's values bit for bit; unsigned ones stay, signed ones are shifted by their minimum.
+template <class T, class S>
+DataUnits storeInPlaceAs(std::span<S> voxels, DataUnits fileUnits) {
+    static_assert(sizeof(T) == sizeof(S) && std::is_unsigned_v<S>);
+    double base = 0.0;
+    if constexpr (std::is_signed_v<T>) {
+        T low = std::numeric_limits<T>::max();
+        for (const S bits : voxels) {
+            low = std::min(low, std::bit_cast<T>(bits));
+        }
+        if (voxels.empty()) {
+            low = 0;  // spanOf's empty span
+        }
+        // value - low lies in 0 .. 2^bits - 1: the difference modulo 2^bits is exact.
+        const auto lowBits = std::bit_cast<S>(low);
+        for (S& bits : voxels) {
+            bits = static_cast<S>(bits - lowBits);
+        }
+        base = double(low);
+    }
+    return {fileUnits.value(base), fileUnits.scale * 1.0};
 }
 
 template <class T>
@@ -141,6 +177,41 @@ int fileVoxelBytes(FileVoxelType type) {
             return 8;
     }
     return 1;
+}
+
+bool storesInPlace(FileVoxelType type) {
+    return type == FileVoxelType::UInt8 || type == FileVoxelType::Int8 ||
+           type == FileVoxelType::UInt16 || type == FileVoxelType::Int16;
+}
+
+VoxelType inPlaceStorage(FileVoxelType type) {
+    VOXSCOPE_CHECK(storesInPlace(type));
+    return fileVoxelBytes(type) == 1 ? VoxelType::UInt8 : VoxelType::UInt16;
+}
+
+StoredVoxels storeInPlace(Volume volume, FileVoxelType type, DataUnits fileUnits) {
+    VOXSCOPE_CHECK(volume.type() == inPlaceStorage(type));
+    DataUnits units;
+    switch (type) {
+        case FileVoxelType::UInt8:
+            units = storeInPlaceAs<std::uint8_t>(volume.voxels8(), fileUnits);
+            break;
+        case FileVoxelType::Int8:
+            units = storeInPlaceAs<std::int8_t>(volume.voxels8(), fileUnits);
+            break;
+        case FileVoxelType::UInt16:
+            units = storeInPlaceAs<std::uint16_t>(volume.voxels16(), fileUnits);
+            break;
+        case FileVoxelType::Int16:
+            units = storeInPlaceAs<std::int16_t>(volume.voxels16(), fileUnits);
+            break;
+        default:
+            VOXSCOPE_CHECK(false);
+    }
+    StoredVoxels stored{std::move(volume), {}};
+    stored.volume.setUnits(units);
+    stored.volume.updateValueRange();
+    return stored;
 }
 
 StoredVoxels storeVoxels(std::span<const std::byte> fileVoxels, FileVoxelType type, glm::ivec3 dims,

@@ -42,4 +42,14 @@ struct StoredVoxels {
 StoredVoxels storeVoxels(std::span<const std::byte> fileVoxels, FileVoxelType type, glm::ivec3 dims,
                          glm::vec3 spacing, DataUnits fileUnits);
 
+/// Whether storeInPlace takes the type: 8- and 16-bit integers, whose storage is their size.
+bool storesInPlace(FileVoxelType type);
+/// The storage storeInPlace wants for such a type: UInt8 for 8 bits, UInt16 for 16.
+VoxelType inPlaceStorage(FileVoxelType type);
+
+/// storeVoxels without the copy, for a reader that decodes the file's voxels of a type
+/// storesInPlace takes (native byte order, bit for bit) straight into a volume of
+/// inPlaceStorage(type): the same stored values, data units and value range storeVoxels gives.
+StoredVoxels storeInPlace(Volume volume, FileVoxelType type, DataUnits fileUnits);
+
 }  // namespace voxscope::core::medical
