@@ -78,12 +78,13 @@ void LoadWorkflow::openStartupVolume(const QString& source) {
     openVolume(source);
 }
 
-void LoadWorkflow::openSceneVolume(const QString& source, const QString& scene) {
+void LoadWorkflow::openSceneVolume(const QString& source, const QString& scene,
+                                   const QString& series) {
     if (isRunning()) {
         return;
     }
     m_startupLoad = m_startupLoad || !m_document.isModified();
-    start(source, scene);
+    start(source, scene, SeriesPick{series, 0});
 }
 
 void LoadWorkflow::start(const QString& source, const QString& scene, const SeriesPick& series) {

@@ -51,7 +51,7 @@ public:
     /// The volume of the scene file `scene`, just opened: a failure names the scene, and while
     /// the document is unmodified the loaded volume leaves no undo step. Ignored while a load
     /// runs.
-    void openSceneVolume(const QString& source, const QString& scene);
+    void openSceneVolume(const QString& source, const QString& scene, const QString& series = {});
 
 signals:
     /// The volume is in the document; fresh: opened alone (not a scene's own volume), so it

@@ -315,7 +315,8 @@ bool MainWindow::openScene(const QString& path) {
     // The document has let go of the previous volume: until this one loads, the volume node
     // shows nothing rather than another scene's data.
     if (volume) {
-        m_load->openSceneVolume(QString::fromStdString(volume->source), path);
+        m_load->openSceneVolume(QString::fromStdString(volume->source), path,
+                                QString::fromStdString(volume->series));
     }
     m_files->rememberRecent(path);
     return true;

@@ -206,6 +206,7 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     const glm::vec3 extent = loaded.volume->normalizedExtent();
     const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();
     m_volumeSource = loaded.source;
+    m_volumeSeries = loaded.series;
     m_loaded = std::move(loaded);
     ++m_volumeVersion;
     emit volumeChanged();
@@ -276,6 +277,7 @@ void SceneDocument::clear() {
     // with it, at the next frame, the GPU copy).
     dropVolumeData();
     m_volumeSource.clear();
+    m_volumeSeries.clear();
     // A new scene starts as the application does: the ramp and the default settings.
     if (m_transferFunction != core::TransferFunction()) {
         restoreTransferFunction(core::TransferFunction());
@@ -301,6 +303,7 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
     // data, neither while its own volume loads nor after that load failed.
     dropVolumeData();
     m_volumeSource.clear();
+    m_volumeSeries.clear();
     m_undoStack.clear();
     restore(loaded.scene);
     if (loaded.volume) {
@@ -310,6 +313,7 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
             source = QFileInfo(path).absoluteDir().filePath(source);
         }
         m_volumeSource = source;
+        m_volumeSeries = QString::fromStdString(loaded.volume->series);
         loaded.volume->source = source.toStdString();
         restoreTransferFunction(loaded.volume->transferFunction);
         restoreRenderSettings(loaded.volume->settings);
@@ -335,8 +339,8 @@ void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera
             source = QFileInfo(path).absoluteDir().relativeFilePath(
                 QFileInfo(source).absoluteFilePath());
         }
-        document.volume =
-            core::VolumeState{source.toStdString(), m_transferFunction, m_renderSettings};
+        document.volume = core::VolumeState{source.toStdString(), m_transferFunction,
+                                            m_renderSettings, m_volumeSeries.toStdString()};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

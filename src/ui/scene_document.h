@@ -30,6 +30,7 @@ struct LoadedVolume {
     /// For empty-space skipping on the CPU, made on the loader's thread too; null: no leaps.
     std::shared_ptr<const core::BrickGrid> bricks;
     QString source;  // the file's path, or phantom:NAME[:N]
+    QString series;  // the DICOM series read from a folder of several; empty: the largest
     /// A copy the GPU can hold (ui/volume_fit.h) has the box-filter factors it was made with
     /// and the source's dims; a volume as loaded has factors (1, 1, 1).
     glm::ivec3 factors{1};
@@ -74,6 +75,7 @@ public:
     /// or still loading), the one its file names. Saving writes it, so that a re-save does not
     /// drop a volume that could not be read this time. Empty for none.
     const QString& volumeSource() const { return m_volumeSource; }
+    const QString& volumeSeries() const { return m_volumeSeries; }
     /// The scene's volume node, or kNoNode.
     core::NodeId volumeNode() const;
     /// How a loaded volume enters the document.
@@ -148,6 +150,7 @@ private:
     core::NodeId m_selected = core::kNoNode;
     LoadedVolume m_loaded;
     QString m_volumeSource;
+    QString m_volumeSeries;  // with m_volumeSource: the DICOM series, when one was chosen
     quint64 m_volumeVersion = 0;
     core::TransferFunction m_transferFunction;
     quint64 m_transferVersion = 1;

@@ -110,6 +110,7 @@ void VolumeLoader::read(const QString& source, const QString& seriesUid,
         });
     if (!budget || core::fitsBudget(volume.dims(), volume.type(), *budget)) {
         LoadedVolume loaded = withDerivedData(std::move(volume), source);
+        loaded.series = seriesUid;
         m_progress = 1.0;
         finish([this, loaded = std::move(loaded)] { emit this->loaded(loaded); });
         return;
@@ -121,6 +122,7 @@ void VolumeLoader::read(const QString& source, const QString& seriesUid,
     LoadedVolume tooLarge;
     tooLarge.volume = std::make_shared<const core::Volume>(std::move(volume));
     tooLarge.source = source;
+    tooLarge.series = seriesUid;
     m_progress = 1.0;
     QMetaObject::invokeMethod(
         this,
@@ -142,6 +144,7 @@ void VolumeLoader::makeCopy(LoadedVolume volume, glm::ivec3 factors) {
     // peak is the larger of the two steps, not their sum.
     volume.volume.reset();
     LoadedVolume loaded = withDerivedData(std::move(copy), volume.source);
+    loaded.series = volume.series;
     loaded.factors = factors;
     loaded.sourceDims = sourceDims;
     m_progress = 1.0;

@@ -16,6 +16,7 @@
 #include <QTimer>
 #include <QTreeWidget>
 
+#include "core/io/scene_io.h"
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
@@ -397,6 +398,12 @@ TEST_F(VolumeUiTest, AFolderOfTwoSeriesAsksWhichToOpenAndOpensThatOne) {
     openVolume(QString::fromStdString(folder.string()));
     EXPECT_EQ(rows, (QStringList{"test series|CT|8|6 x 5", "scout|CT|3|4 x 4"}));
     EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(4, 4, 3));
+    // The scene keeps the series chosen (reopening it is left to the scene file test: a
+    // scene reopened over a shown volume can crash in glXSwapBuffers under Xvfb, see the note).
+    answer.stop();
+    const QString scene = QString::fromStdString(dir.file("two-series.scene.json").string());
+    document().save(scene, {});
+    EXPECT_EQ(core::readScene(scene.toStdString()).volume->series, "1.2.826.0.1.3680043.2.1125.2");
 }
 
 }  // namespace

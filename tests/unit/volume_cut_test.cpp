@@ -132,18 +132,24 @@ TEST(VolumeCut, SkippingOnIsSkippingOffWithCutsInEveryMode) {
     }
 }
 
-TEST(VolumeCut, SceneFilesKeepTheCuts) {
+TEST(VolumeCut, SceneFilesKeepTheCutsAndTheSeries) {
     SceneDocument document;
     document.scene.add(NodeKind::Volume, "v");
     VolumeState state;
     state.source = "phantom:shepp-logan:16";
     state.settings.crop = {{0.1f, 0.2f, 0.3f}, {0.9f, 0.8f, 0.7f}};
     state.settings.clip = {true, {0.0f, 0.6f, 0.8f}, -0.125f};
+    state.series = "1.2.826.0.1.3680043.2.1125.2";  // and the DICOM series chosen (issue 15)
     document.volume = state;
     const SceneDocument read = parseScene(formatScene(document), "cut.scene.json");
     ASSERT_TRUE(read.volume);
     EXPECT_EQ(read.volume->settings.crop, state.settings.crop);
     EXPECT_EQ(read.volume->settings.clip, state.settings.clip);
+    EXPECT_EQ(read.volume->series, state.series);
+    // A scene without a series (every scene before it) reads as the largest series.
+    state.series.clear();
+    document.volume = state;
+    EXPECT_EQ(formatScene(document).find("series"), std::string::npos);
 }
 
 TEST(VolumeCut, TheCommandLineTakesCropAndClip) {

@@ -225,6 +225,9 @@ std::string formatScene(const SceneDocument& document) {
                           {"transfer_function", Json::parse(formatTransferFunction(
                                                     document.volume->transferFunction, "scene"))},
                           {"settings", settingsToJson(document.volume->settings)}};
+        if (!document.volume->series.empty()) {
+            json["volume"]["series"] = document.volume->series;
+        }
     }
     return json.dump(2) + "\n";
 }
@@ -258,6 +261,7 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
             state.transferFunction =
                 parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
             state.settings = settingsFromJson(volume.at("settings"), err);
+            state.series = volume.value("series", std::string());
             document.volume = std::move(state);
         }
     } catch (const Json::exception& e) {

@@ -18,6 +18,7 @@ struct VolumeState {
     std::string source;  // a raw file's path or phantom:NAME[:N] (volume_source.h)
     TransferFunction transferFunction;
     RenderSettings settings;
+    std::string series;  // a DICOM folder's series UID; empty: the one with the most images
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
