@@ -118,8 +118,7 @@ void PropertiesPanel::refresh() {
     const bool primitive =
         node.kind != core::NodeKind::Volume && node.kind != core::NodeKind::Group;
     m_form->setRowVisible(m_colour, primitive);
-    showVolumeFacts(node.kind == core::NodeKind::Volume ? m_document.loadedVolume().volume.get()
-                                                        : nullptr);
+    showVolumeFacts(node.kind == core::NodeKind::Volume, m_document.loadedVolume().volume.get());
     for (QDoubleSpinBox* box : m_phong) {
         m_form->setRowVisible(box, primitive);
     }
@@ -138,12 +137,16 @@ QString PropertiesPanel::volumeFact(int row) const {
                : QString();
 }
 
-void PropertiesPanel::showVolumeFacts(const core::Volume* volume) {
-    const VolumeFacts facts = volume ? volumeFacts(*volume) : VolumeFacts{};
+void PropertiesPanel::showVolumeFacts(bool volumeNode, const core::Volume* volume) {
+    const VolumeFacts facts =
+        volume ? volumeFacts(*volume) : VolumeFacts{tr("(not loaded)"), {}, {}};
     const QString texts[3] = {facts.voxels, facts.size, facts.values};
     for (int row = 0; row < 3; ++row) {
         m_volumeFacts[row]->setText(texts[row]);
-        m_form->setRowVisible(m_volumeFacts[row], volume != nullptr);
+        // By the node's kind only, never by whether its data is there: the rows appearing and
+        // going while a scene reopens over a shown volume resized the views at a moment that
+        // crashed Mesa's glXSwapBuffers under Xvfb (in 5 of 8 runs; none with this).
+        m_form->setRowVisible(m_volumeFacts[row], volumeNode);
     }
 }
 

@@ -34,7 +34,8 @@ public:
 
 private:
     void refresh();
-    void showVolumeFacts(const core::Volume* volume);  // null: hides the volume rows
+    /// The volume rows, shown for a volume node (volume null: its data is not loaded).
+    void showVolumeFacts(bool volumeNode, const core::Volume* volume);
     void applyTransform(int group);
     void applyMaterial();
     void chooseColour();

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QMouseEvent>
@@ -398,12 +399,30 @@ TEST_F(VolumeUiTest, AFolderOfTwoSeriesAsksWhichToOpenAndOpensThatOne) {
     openVolume(QString::fromStdString(folder.string()));
     EXPECT_EQ(rows, (QStringList{"test series|CT|8|6 x 5", "scout|CT|3|4 x 4"}));
     EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(4, 4, 3));
-    // The scene keeps the series chosen (reopening it is left to the scene file test: a
-    // scene reopened over a shown volume can crash in glXSwapBuffers under Xvfb, see the note).
+    // The scene keeps the series chosen: reopened, it shows the scout again, unasked.
     answer.stop();
     const QString scene = QString::fromStdString(dir.file("two-series.scene.json").string());
     document().save(scene, {});
     EXPECT_EQ(core::readScene(scene.toStdString()).volume->series, "1.2.826.0.1.3680043.2.1125.2");
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    ASSERT_TRUE(m_window->openScene(scene));
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_TRUE(document().loadedVolume().volume);
+    EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(4, 4, 3));
+}
+
+// A scene reopened over the volume it shows: its volume comes back. (It crashed in Mesa's
+// glXSwapBuffers in 5 of 8 runs while the properties dock's volume rows came and went.)
+TEST_F(VolumeUiTest, ASceneReopenedOverItsShownVolumeShowsItAgain) {
+    openVolume("phantom:marschner-lobb:16");
+    const test::ScratchDir dir;
+    const QString scene = QString::fromStdString(dir.file("reopened.scene.json").string());
+    document().save(scene, {});
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    ASSERT_TRUE(m_window->openScene(scene));
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_TRUE(document().loadedVolume().volume);
+    EXPECT_EQ(document().loadedVolume().volume->dims(), glm::ivec3(16));
 }
 
 }  // namespace
