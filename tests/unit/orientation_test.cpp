@@ -92,5 +92,17 @@ TEST(Orientation, TheMarkedCornerIsWhereSectionFiveSaysOnEveryStorage) {
     }
 }
 
+// `voxscope info image3.dcm` in the series' own folder: a bare file name has an empty
+// parent_path, which is the current folder (it was refused as an unlistable folder).
+TEST(Orientation, ADicomFileNamedWithoutItsFolderOpensItsSeries) {
+    const ScratchDir dir;
+    const std::filesystem::path folder = test::orientation::writeDicomSeries(dir);
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(folder);
+    const core::Volume volume = core::openVolume("image3.dcm");
+    std::filesystem::current_path(before);
+    EXPECT_EQ(volume.dims(), glm::ivec3(6, 5, 8));
+}
+
 }  // namespace
 }  // namespace voxscope::cli

@@ -131,6 +131,11 @@ FolderScan scanFolder(const std::vector<std::string>& files) {
     return scan;
 }
 
+// The folder a file lies in: "." for a bare file name (whose parent_path is empty).
+std::filesystem::path folderOf(const std::filesystem::path& file) {
+    return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
 std::vector<std::string> filesIn(const std::filesystem::path& folder, const InputErrorSource& err) {
     std::vector<std::string> files;
     std::error_code ec;
@@ -377,7 +382,7 @@ std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
     gdcm::Trace::SetWarning(false);
     gdcm::Trace::SetError(false);
     const bool folder = std::filesystem::is_directory(path);
-    const std::vector<std::string> files = filesIn(folder ? path : path.parent_path(), err);
+    const std::vector<std::string> files = filesIn(folder ? path : folderOf(path), err);
     FolderScan scan = scanFolder(files);
     if (scan.series.empty()) {
         err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
@@ -394,7 +399,7 @@ MedicalVolume readDicomSeries(const std::filesystem::path& path,
     if (!folder) {
         regularFileBytes(path, err);
     }
-    const std::vector<std::string> files = filesIn(folder ? path : path.parent_path(), err);
+    const std::vector<std::string> files = filesIn(folder ? path : folderOf(path), err);
     const FolderScan scan = scanFolder(files);
     if (scan.series.empty()) {
         err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
