@@ -356,5 +356,17 @@ TEST(MedicalHandWritten, DicomProgressComesBeforeEachFileAndCanCancel) {
     EXPECT_EQ(fractions.size(), 2u);
 }
 
+// MetaIO trusts NDims for the length of every later array (NDims^2 for TransformMatrix): a
+// huge count kept it reading for minutes. Refused before ITK sees the header.
+TEST(MedicalHostile, MetaImageWithAHugeDimensionCountIsRefusedAtOnce) {
+    const ScratchDir dir;
+    const auto path = dir.write("ndims.mha",
+                                "ObjectType = Image\nNDims = 100000\nTransformMatrix = 1 0 0\n"
+                                "DimSize = 2 2 2\nElementType = MET_UCHAR\n"
+                                "ElementDataFile = LOCAL\n" +
+                                    std::string(8, '\0'));
+    EXPECT_THAT(readError(path), HasSubstr("NDims: expected 1 to 4 dimensions, found '100000'"));
+}
+
 }  // namespace
 }  // namespace voxscope::core

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -47,6 +48,17 @@ std::uint64_t detachedBytes(const std::filesystem::path& header, std::string_vie
     }
     const std::filesystem::path data = header.parent_path() / std::string(name);
     return regularFileBytes(data, InputErrorSource(data.string()));
+}
+
+// MetaIO reads NDims values for each later array key and NDims x NDims for TransformMatrix,
+// trusting the count: "NDims = 100000" kept it reading for minutes (found by
+// fuzz_metaimage_reader). An image has 1 to 4 dimensions.
+void checkDimensionCount(std::string_view value, const InputErrorSource& err) {
+    int count = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), count);
+    if (ec == std::errc::result_out_of_range || (ec == std::errc() && (count < 1 || count > 4))) {
+        err.fail("NDims", "1 to 4 dimensions", quoteFound(value));
+    }
 }
 
 bool isCompressedNrrdEncoding(std::string_view encoding) {
@@ -113,6 +125,8 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
         const std::string_view value = trimmed(line.substr(equals + 1));
         if (key == "compresseddata") {
             data.compressed = lowerCase(value) == "true";
+        } else if (key == "ndims") {
+            checkDimensionCount(value, err);
         } else if (key == "elementdatafile") {  // always the last key of the header
             const bool local = lowerCase(value) == "local";
             data.gzip = data.compressed;  // MetaIO writes zlib streams
