@@ -377,9 +377,12 @@ void readStack(const SliceStack& stack, ImageFormat& format, const LoadProgress&
 
 }  // namespace
 
-std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
-    const InputErrorSource err(path.string());
-    gdcm::Trace::SetWarning(false);
+namespace {
+
+// Every series in the folder, or beside the file, from their headers; refuses a folder without
+// DICOM images. What the chooser and the reader both start from.
+FolderScan scanSeriesAt(const std::filesystem::path& path, const InputErrorSource& err) {
+    gdcm::Trace::SetWarning(false);  // GDCM's notes go to stderr; ours is the one line
     gdcm::Trace::SetError(false);
     const bool folder = std::filesystem::is_directory(path);
     const std::vector<std::string> files = filesIn(folder ? path : folderOf(path), err);
@@ -387,23 +390,23 @@ std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
     if (scan.series.empty()) {
         err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
     }
-    return std::move(scan.summaries);
+    return scan;
+}
+
+}  // namespace
+
+std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
+    return scanSeriesAt(path, InputErrorSource(path.string())).summaries;
 }
 
 MedicalVolume readDicomSeries(const std::filesystem::path& path,
                               const MedicalReadOptions& options) {
     const InputErrorSource err(path.string());
-    gdcm::Trace::SetWarning(false);  // GDCM's notes go to stderr; ours is the one line
-    gdcm::Trace::SetError(false);
     const bool folder = std::filesystem::is_directory(path);
     if (!folder) {
         regularFileBytes(path, err);
     }
-    const std::vector<std::string> files = filesIn(folder ? path : folderOf(path), err);
-    const FolderScan scan = scanFolder(files);
-    if (scan.series.empty()) {
-        err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
-    }
+    const FolderScan scan = scanSeriesAt(path, err);
     const std::string uid = chosenUid(scan, path, options, err);
     std::vector<DicomSlice> slices = scan.series.at(uid);
     std::vector<std::string> notes;
