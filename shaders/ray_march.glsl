@@ -17,7 +17,8 @@ uniform float gradientStepVoxels;    // h of the central differences, voxels per
 uniform vec4 phong;                  // ambient, diffuse, specular, shininess
 uniform usampler3D occupancyTexture; // per brick: 0 where the transfer function shows something,
                                      // else how many bricks away the nearest such brick is
-uniform sampler3D brickMaxTexture;   // per brick: the largest raw value a sample can read
+uniform sampler3D brickRangeTexture; // per brick: the smallest and largest raw value a sample
+                                     // can read
 uniform ivec3 brickCount;
 uniform sampler3D gradientTexture;   // RGBA8 per voxel, core::GradientVolume's encoding
 uniform float gradientScale;         // the volume's value range / the domain's
@@ -25,13 +26,14 @@ uniform vec3 cropLow;                // the crop box in local space (core::cropp
 uniform vec3 cropHigh;
 uniform bool clipEnabled;
 uniform vec4 clipPlane;              // keep normal . p >= distance: (normal, distance), local
+uniform float isoValue;              // the isosurface's raw value
 
 // Compile-time switches: render::VolumeRenderer builds one program per combination, defining
 // each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
 // for every pixel whichever way it goes: a uniform `shading` that is off still paid for six
 // gradient fetches per sample (foot.raw, unshaded DVR: 2930 -> 700 CPU ms per frame).
 const bool shading = VOXSCOPE_SHADING != 0;
-const int mode = VOXSCOPE_MODE;                // kModeDvr, kModeMip, kModeMinip, kModeAverage
+const int mode = VOXSCOPE_MODE;  // kModeDvr, kModeMip, kModeMinip, kModeAverage, kModeIso
 const int compositing = VOXSCOPE_COMPOSITING;  // kCompositingFrontToBack or ...BackToFront
 const bool skipping = VOXSCOPE_SKIPPING != 0;  // leap over bricks that cannot change the picture
 const bool gradientsPrecomputed = VOXSCOPE_PRECOMPUTED_GRADIENTS != 0;
@@ -258,7 +260,7 @@ vec4 marchMip(Ray ray, vec2 span, float offset) {
             vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
             ivec3 brick = brickAt(local);
             int beyond = min(count, max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset)));
-            if (texelFetch(brickMaxTexture, brick, 0).r <= maximum) {
+            if (texelFetch(brickRangeTexture, brick, 0).g <= maximum) {
                 k = beyond;
                 continue;
             }
@@ -304,7 +306,79 @@ vec4 marchAverage(Ray ray, vec2 span, float offset) {
     return vec4(rgba.rgb * rgba.a, rgba.a);
 }
 
+// core::crossesIso, isoFraction and brickHoldsIso.
+bool crossesIso(float before, float after) { return (before >= isoValue) != (after >= isoValue); }
+
+float isoFraction(float before, float after) { return (isoValue - before) / (after - before); }
+
+bool brickHoldsIso(vec2 range) { return range.x < isoValue && range.y >= isoValue; }
+
+float sampleAt(Ray ray, vec2 span, float offset, int k) {
+    return sampleVolume(ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction);
+}
+
+// Whether the ray crosses the iso value, and the ray parameter t of the first crossing (the
+// reference's isoCrossing). Skipping walks brick by brick: a brick that holds no crossing is leapt over
+// after testing the step into it; the sample before a brick that holds one is read again.
+bool isoCrossing(Ray ray, vec2 span, float offset, out float t) {
+    int count = sampleCount(span);
+    bool known = false;  // whether `previous` is sample k - 1's value
+    float previous = 0.0;
+    for (int k = 0; k < count;) {
+        int beyond = count;
+        if (skipping) {
+            vec3 local = ray.origin + (span.x + (float(k) + offset) * stepLocal) * ray.direction;
+            ivec3 brick = brickAt(local);
+            beyond = min(count, max(k + 1, firstSampleFrom(brickExit(ray, brick), span, offset)));
+            if (!brickHoldsIso(texelFetch(brickRangeTexture, brick, 0).rg)) {
+                if (known) {
+                    float value = sampleVolume(local);
+                    if (crossesIso(previous, value)) {
+                        t = span.x + (float(k - 1) + offset + isoFraction(previous, value)) *
+                                         stepLocal;
+                        return true;
+                    }
+                    known = false;
+                }
+                k = beyond;
+                continue;
+            }
+            if (!known && k > 0) {
+                previous = sampleAt(ray, span, offset, k - 1);
+                known = true;
+            }
+        }
+        for (; k < beyond; ++k) {
+            float value = sampleAt(ray, span, offset, k);
+            if (known && crossesIso(previous, value)) {
+                t = span.x + (float(k - 1) + offset + isoFraction(previous, value)) * stepLocal;
+                return true;
+            }
+            previous = value;
+            known = true;
+        }
+    }
+    t = 0.0;
+    return false;
+}
+
+// Opaque, in the transfer function's colour at the iso value, shaded at the crossing.
+vec4 marchIso(Ray ray, vec2 span, float offset) {
+    float t;
+    if (!isoCrossing(ray, span, offset, t)) {
+        return vec4(0.0);
+    }
+    vec3 colour = classify(isoValue).rgb;
+    if (shading) {
+        colour = shade(colour, gradientAt(ray.origin + t * ray.direction), ray.direction);
+    }
+    return vec4(colour, 1.0);
+}
+
 vec4 march(Ray ray, vec2 span, float offset) {
+    if (mode == kModeIso) {
+        return marchIso(ray, span, offset);
+    }
     if (mode == kModeMip) {
         return marchMip(ray, span, offset);
     }

@@ -30,6 +30,7 @@ const int kModeDvr = 0;
 const int kModeMip = 1;
 const int kModeMinip = 2;
 const int kModeAverage = 3;
+const int kModeIso = 4;
 const int kCompositingFrontToBack = 0;
 const int kCompositingBackToFront = 1;
 
@@ -40,7 +41,7 @@ const int kVolumeTextureUnit = 0;
 const int kTransferTextureUnit = 1;
 const int kSceneDepthUnit = 2;
 const int kOccupancyTextureUnit = 3;
-const int kBrickMaxTextureUnit = 4;
+const int kBrickRangeTextureUnit = 4;
 const int kGradientTextureUnit = 5;
 const int kTargetImageUnit = 0;
 

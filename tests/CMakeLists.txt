@@ -28,6 +28,7 @@ add_executable(voxscope_unit_tests
     unit/phantom_test.cpp
     unit/picking_test.cpp
     unit/projection_modes_test.cpp
+    unit/isosurface_test.cpp
     unit/visible_picking_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp

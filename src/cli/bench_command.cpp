@@ -104,7 +104,6 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         times.push_back(millisecondsSince(start));
     }
 
-    const bool dvr = job.settings.mode == core::RenderMode::DirectVolumeRendering;
     const std::uint64_t samples =
         core::samplesWithoutLeaps(volume, job.camera, job.settings, job.width, job.height);
     const nlohmann::json result = {
@@ -116,7 +115,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"gl_renderer", gpu ? gpu->glRenderer() : "none"},
         {"size", {job.width, job.height}},
         {"mode", core::renderModeName(job.settings.mode)},
-        {"shading", dvr && job.settings.shading},
+        {"shading", core::shades(job.settings)},
         {"step", job.settings.stepVoxels},
         {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},
         {"frames", frames},

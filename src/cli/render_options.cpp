@@ -118,9 +118,12 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
     command.add_option("--tf", options.transferFunctionFile, "Transfer function (ParaView preset)");
     command.add_option("--mode", options.mode,
-                       "dvr, mip, minip (minimum intensity) or average (mean intensity)");
+                       "dvr, mip, minip (minimum intensity), average (mean intensity) or iso "
+                       "(shaded isosurface)");
+    command.add_option("--iso", options.iso,
+                       "Isosurface value in data units (default: the middle of [min, max])");
     command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
-    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr)");
+    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr, iso)");
     command.add_option("--step", options.step, "Sample distance in voxels");
     command.add_option("--gradient-step", options.gradientStep,
                        "Central-difference step h in voxels");
@@ -171,7 +174,12 @@ const char* rendererName(Renderer renderer) {
 RenderJob makeRenderJob(const RenderOptions& options) {
     RenderJob job;
     core::RenderSettings& s = job.settings;
-    s.mode = core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average"}));
+    s.mode =
+        core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average", "iso"}));
+    if (options.iso && !std::isfinite(*options.iso)) {
+        failOption("iso", "a finite number (data units)", std::to_string(*options.iso));
+    }
+    s.isoValue = options.iso;
     s.compositing =
         choice("compositing", options.compositing, {"front-to-back", "back-to-front"}) == 0
             ? core::Compositing::FrontToBack

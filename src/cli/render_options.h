@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "core/scene/camera.h"
@@ -27,7 +28,8 @@ struct RenderOptions {
     float orthoHeight = 1.5f;
     std::string background = "0,0,0";
     std::string crop = "0,1,0,1,0,1";
-    std::string clip;  // empty: none
+    std::string clip;          // empty: none
+    std::optional<float> iso;  // data units; none: the middle of the volume's [min, max]
     std::string renderer = "gpu";
     std::string jitter = "off";
     int threads = 0;

@@ -92,13 +92,14 @@ bool VolumeRenderer::nearPlaneCutsBox(const VolumeView& view) const {
 // about half as much again where nothing is empty (foot.raw with the default ramp, unshaded:
 // 610-680 -> 920-990 CPU ms a frame) and wins several times when a transfer function leaves
 // space empty, so DVR skips only when at least kMinEmptyBricks of the bricks are empty. MIP
-// always gains.
+// and the isosurface always gain (most bricks of a scan lie on one side of an iso value).
 bool VolumeRenderer::useSkipping(const core::RenderSettings& settings) const {
     constexpr float kMinEmptyBricks = 0.2f;
     if (!settings.emptySpaceSkipping) {
         return false;
     }
     return settings.mode == core::RenderMode::MaximumIntensityProjection ||
+           settings.mode == core::RenderMode::Isosurface ||
            m_textures->emptyBrickFraction() >= kMinEmptyBricks;
 }
 
@@ -125,6 +126,8 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     setUniform(p, "valueDomain", glm::vec2(domain.low, domain.high));
     // A hair below the largest value, so that the texture's rounding of it still counts.
     setUniform(p, "mipStopValue", m_textures->valueMax() * (1.0f - 1.0f / 65536.0f));
+    setUniform(p, "isoValue",
+               core::isoStoredValue(settings, m_textures->valueRange(), m_textures->units()));
     setUniform(p, "extent", geometry.extent);
     const core::LocalBox crop = core::croppedBox(geometry.extent, settings.crop);
     setUniform(p, "cropLow", crop.low);
@@ -141,7 +144,7 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     setUniform(p, "jitter", settings.jitter ? 1 : 0);
     setUniform(p, "jitterFrame", settings.jitterFrame);
     setUniform(p, "occupancyTexture", shader::kOccupancyTextureUnit);
-    setUniform(p, "brickMaxTexture", shader::kBrickMaxTextureUnit);
+    setUniform(p, "brickRangeTexture", shader::kBrickRangeTextureUnit);
     setUniform(p, "gradientTexture", shader::kGradientTextureUnit);
     setUniform(p, "gradientScale", m_textures->gradientValueRange() / (domain.high - domain.low));
     glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
@@ -149,7 +152,6 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
 }
 
 GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
-    const bool dvr = settings.mode == core::RenderMode::DirectVolumeRendering;
     const bool compute = settings.pipeline == core::Pipeline::Compute;
     const auto define = [](const char* name, int value) {
         return "#define " + std::string(name) + " " + std::to_string(value) + "\n";
@@ -160,7 +162,7 @@ GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
         define("VOXSCOPE_COMPOSITING", settings.compositing == core::Compositing::BackToFront
                                            ? shader::kCompositingBackToFront
                                            : shader::kCompositingFrontToBack) +
-        define("VOXSCOPE_SHADING", dvr && settings.shading ? 1 : 0) +
+        define("VOXSCOPE_SHADING", core::shades(settings) ? 1 : 0) +
         define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
         define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
         define("VOXSCOPE_COMPUTE", compute ? 1 : 0);
@@ -193,7 +195,7 @@ void VolumeRenderer::bindTextures(const VolumeView& view) const {
     bindTexture(shader::kTransferTextureUnit, GL_TEXTURE_1D, m_textures->transferTexture());
     bindTexture(shader::kSceneDepthUnit, GL_TEXTURE_2D, view.sceneDepthTexture);
     bindTexture(shader::kOccupancyTextureUnit, GL_TEXTURE_3D, m_textures->occupancyTexture());
-    bindTexture(shader::kBrickMaxTextureUnit, GL_TEXTURE_3D, m_textures->brickMaxTexture());
+    bindTexture(shader::kBrickRangeTextureUnit, GL_TEXTURE_3D, m_textures->brickRangeTexture());
     bindTexture(shader::kGradientTextureUnit, GL_TEXTURE_3D, m_textures->gradientTexture());
     glActiveTexture(GL_TEXTURE0);
 }

@@ -79,15 +79,18 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
     m_geometry = core::VolumeGeometry(volume);
     m_valueScale = eightBit ? 255.0f : 65535.0f;
     m_domain = core::defaultValueDomain(volume);
+    m_valueRange = volume.valueRange();
+    m_units = volume.units();
 
     m_bricks.emplace(volume);
-    std::vector<float> maxima;
+    std::vector<glm::vec2> ranges;
     m_valueMax = 0.0f;
     for (const core::ValueRange& range : m_bricks->ranges()) {
-        maxima.push_back(float(range.max));
+        ranges.emplace_back(float(range.min), float(range.max));
         m_valueMax = std::max(m_valueMax, float(range.max));
     }
-    m_brickMax = makeBrickTexture(GL_R32F, GL_RED, GL_FLOAT, m_bricks->brickCount(), maxima.data());
+    m_brickRange =
+        makeBrickTexture(GL_RG32F, GL_RG, GL_FLOAT, m_bricks->brickCount(), ranges.data());
     uploadOccupancy();
     m_gradients = Texture();
     m_gradientsPrepared = false;

@@ -40,8 +40,9 @@ public:
     /// Per brick (core::BrickGrid): R8UI, 0 where the transfer function can show something,
     /// else the Chebyshev distance to the nearest such brick (BrickGrid::emptyDistance).
     GLuint occupancyTexture() const { return m_occupancy.id(); }
-    /// Per brick: R32F, the largest raw value a sample in it can read (for MIP).
-    GLuint brickMaxTexture() const { return m_brickMax.id(); }
+    /// Per brick: RG32F, the smallest and largest raw value a sample in it can read (MIP and
+    /// the isosurface leap by them).
+    GLuint brickRangeTexture() const { return m_brickRange.id(); }
     glm::ivec3 brickCount() const { return m_bricks->brickCount(); }
     /// Uploads the precomputed gradients of the volume last given to setVolume (which it must
     /// be), once per volume: 4 bytes a voxel, so only when a render reads them
@@ -57,6 +58,9 @@ public:
     float gradientValueRange() const { return m_gradientValueRange; }
     /// The share of bricks the current transfer function makes fully transparent.
     float emptyBrickFraction() const { return m_emptyFraction; }
+    /// The volume's stored [min, max] and its data units (for the iso value).
+    core::ValueRange valueRange() const { return m_valueRange; }
+    const core::DataUnits& units() const { return m_units; }
     /// The largest raw value in the volume: no sample can read more.
     float valueMax() const { return m_valueMax; }
     const core::VolumeGeometry& geometry() const { return m_geometry; }
@@ -66,7 +70,7 @@ public:
 private:
     void uploadOccupancy();
 
-    Texture m_volume, m_transfer, m_occupancy, m_brickMax, m_gradients;
+    Texture m_volume, m_transfer, m_occupancy, m_brickRange, m_gradients;
     float m_gradientValueRange = 1.0f;
     bool m_gradientsPrepared = false;  // for the current volume
     std::optional<core::BrickGrid> m_bricks;
@@ -75,6 +79,8 @@ private:
     core::VolumeGeometry m_geometry;
     float m_valueScale = 255.0f;
     float m_valueMax = 0.0f;
+    core::ValueRange m_valueRange;
+    core::DataUnits m_units;
     core::ValueDomain m_domain;
 };
 

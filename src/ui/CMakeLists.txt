@@ -8,6 +8,7 @@ add_library(voxscope_ui
     outliner_panel.cpp
     properties_panel.cpp
     render_settings_panel.cpp
+    iso_value_slider.cpp
     scene_document.cpp
     scene_files.cpp
     series_chooser.cpp

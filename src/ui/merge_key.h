@@ -35,6 +35,10 @@ public:
     static MergeKey renderSetting(int field) {
         return {Source::RenderSetting, core::kNoNode, field, 0};
     }
+    /// One drag of a render setting's handle (the iso value's line); call it at the press.
+    static MergeKey renderSettingDrag() {
+        return {Source::RenderSetting, core::kNoNode, -1, nextSerial()};
+    }
     /// One stroke in the transfer-function editor; call it at the press.
     static MergeKey transferStroke() {
         return {Source::TransferStroke, core::kNoNode, 0, nextSerial()};

@@ -6,8 +6,12 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QPushButton>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "core/base/shader_constants.h"
+#include "ui/iso_value_slider.h"
 #include "ui/scene_document.h"
 
 namespace voxscope::ui {
@@ -39,15 +43,21 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
       m_step(makeBox(0.05, 4, 0.05, 2)),
       m_jitter(new QCheckBox(tr("Jitter ray starts"))),
       m_clip(new QCheckBox(tr("Clip plane (keep n . p >= d, node-local)"))),
-      m_clipDistance(makeBox(-1, 1, 0.02, 3)) {
+      m_clipDistance(makeBox(-1, 1, 0.02, 3)),
+      m_isoSlider(new IsoValueSlider),
+      m_isoBox(makeBox(0, 255, 1, 1)) {
     m_compositing->addItems({tr("Front to back"), tr("Back to front")});
     // In RenderMode's order. The assignment's MIP checkbox stays, as a shortcut to the second.
     m_mode->addItems({tr("Direct volume rendering"), tr("Maximum intensity"),
-                      tr("Minimum intensity"), tr("Average intensity")});
+                      tr("Minimum intensity"), tr("Average intensity"), tr("Isosurface")});
     m_mode->setObjectName("renderModeBox");
+    m_isoBox->setObjectName("isoValueBox");
+    m_isoBox->setKeyboardTracking(false);
     auto* form = new QFormLayout(this);
     form->addRow(m_mip);
     form->addRow(tr("Mode"), m_mode);
+    form->addRow(tr("Iso value"), m_isoSlider);
+    form->addRow(QString(), m_isoBox);
     form->addRow(tr("Compositing"), m_compositing);
     form->addRow(m_lighting);
     form->addRow(tr("Ambient"), m_ambient);
@@ -118,9 +128,22 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
         connect(box, &QDoubleSpinBox::valueChanged, this,
                 [changed, key = MergeKey::renderSetting(field++)] { changed(key); });
     }
+    constexpr int kIsoBoxField = 100;  // after the boxes numbered above
+    connect(m_isoBox, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+        if (!m_refreshing) {
+            applyIso(value, MergeKey::renderSetting(kIsoBoxField));
+        }
+    });
+    connect(m_isoSlider, &IsoValueSlider::valueDragged, this, [this](double value, bool pressed) {
+        if (pressed) {
+            m_isoDrag = MergeKey::renderSettingDrag();
+        }
+        applyIso(value, m_isoDrag);
+    });
     connect(&m_document, &SceneDocument::renderSettingsChanged, this,
             &RenderSettingsPanel::refresh);
-    refresh();
+    connect(&m_document, &SceneDocument::volumeChanged, this, &RenderSettingsPanel::refreshVolume);
+    refreshVolume();
 }
 
 void RenderSettingsPanel::refresh() {
@@ -146,13 +169,22 @@ void RenderSettingsPanel::refresh() {
     m_clip->setChecked(s.clip.enabled);
     m_clipDistance->setValue(s.clip.distance);
     m_clipDistance->setEnabled(s.clip.enabled);
+    const core::Volume* volume = m_document.loadedVolume().volume.get();
+    const bool iso = s.mode == core::RenderMode::Isosurface;
+    if (volume) {
+        const double isoValue = core::isoDataValue(s, *volume);
+        m_isoBox->setValue(isoValue);
+        m_isoSlider->setValue(isoValue);
+    }
+    m_isoBox->setEnabled(iso && volume);
+    m_isoSlider->setEnabled(iso && volume);
     // What does not apply is greyed out: the projections have no compositing order and no
-    // lighting.
+    // lighting, the isosurface has lighting but no order (one point a ray).
     const bool dvr = s.mode == core::RenderMode::DirectVolumeRendering;
     m_compositing->setEnabled(dvr);
-    m_lighting->setEnabled(dvr);
+    m_lighting->setEnabled(dvr || iso);
     for (QDoubleSpinBox* box : {m_ambient, m_diffuse, m_specular, m_shininess, m_gradientStep}) {
-        box->setEnabled(dvr && s.shading);
+        box->setEnabled(core::shades(s));
     }
     m_refreshing = false;
 }
@@ -181,6 +213,31 @@ void RenderSettingsPanel::apply(MergeKey mergeKey) {
     }
     s.crop = crop;
     s.clip = clip;
+    m_document.setRenderSettings(s, mergeKey);
+}
+
+void RenderSettingsPanel::refreshVolume() {
+    const LoadedVolume& loaded = m_document.loadedVolume();
+    if (loaded.volume) {
+        const core::DataUnits& units = loaded.volume->units();
+        const double low = units.value(loaded.histogram.domain.low);
+        const double high = units.value(loaded.histogram.domain.high);
+        m_isoSlider->setHistogram(loaded.histogram, std::min(low, high), std::max(low, high));
+        m_refreshing = true;
+        m_isoBox->setRange(std::min(low, high), std::max(low, high));
+        // Whole numbers where the stored steps are whole in data units (8-bit, HU), else 3.
+        const bool whole =
+            units.scale == std::round(units.scale) && units.offset == std::round(units.offset);
+        m_isoBox->setDecimals(whole ? 0 : 3);
+        m_isoBox->setSingleStep(whole ? 1.0 : (high - low) / 255.0);
+        m_refreshing = false;
+    }
+    refresh();
+}
+
+void RenderSettingsPanel::applyIso(double value, MergeKey mergeKey) {
+    core::RenderSettings s = m_document.renderSettings();
+    s.isoValue = float(value);
     m_document.setRenderSettings(s, mergeKey);
 }
 

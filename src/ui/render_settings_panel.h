@@ -11,6 +11,7 @@ class QDoubleSpinBox;
 
 namespace voxscope::ui {
 
+class IsoValueSlider;
 class SceneDocument;
 
 /// How the volume is drawn: maximum intensity projection, the compositing direction, Phong
@@ -27,11 +28,17 @@ public:
     QDoubleSpinBox* cropBox(int index) const { return m_crop[std::size_t(index)]; }
     QCheckBox* clipBox() const { return m_clip; }
     QDoubleSpinBox* clipDistanceBox() const { return m_clipDistance; }
+    IsoValueSlider* isoSlider() const { return m_isoSlider; }
+    QDoubleSpinBox* isoBox() const { return m_isoBox; }
     /// Keeps the other side of the clip plane (one undo step).
     void flipClip();
 
 private:
     void refresh();
+    /// The volume's histogram and range behind the iso value's slider and box.
+    void refreshVolume();
+    /// Sets the iso value (data units), merging with the edit before it under mergeKey.
+    void applyIso(double value, MergeKey mergeKey);
     /// mergeKey: a spin box's, whose successive steps are one undo step; none for the others.
     void apply(MergeKey mergeKey);
 
@@ -47,6 +54,9 @@ private:
     QCheckBox* m_clip;
     std::array<QDoubleSpinBox*, 3> m_clipNormal{};
     QDoubleSpinBox* m_clipDistance;
+    IsoValueSlider* m_isoSlider;
+    QDoubleSpinBox* m_isoBox;  // data units
+    MergeKey m_isoDrag;        // the slider's current drag
     bool m_refreshing = false;
 };
 

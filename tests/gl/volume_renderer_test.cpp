@@ -223,10 +223,11 @@ std::vector<ReferenceCase> allReferenceCases() {
     for (const char* file : {"lobster.raw", "head.raw", "cthead16.raw"}) {
         for (const auto projection :
              {core::Projection::Perspective, core::Projection::Orthographic}) {
-            for (const auto mode : {core::RenderMode::DirectVolumeRendering,
-                                    core::RenderMode::MaximumIntensityProjection,
-                                    core::RenderMode::MinimumIntensityProjection,
-                                    core::RenderMode::AverageIntensityProjection}) {
+            for (const auto mode :
+                 {core::RenderMode::DirectVolumeRendering,
+                  core::RenderMode::MaximumIntensityProjection,
+                  core::RenderMode::MinimumIntensityProjection,
+                  core::RenderMode::AverageIntensityProjection, core::RenderMode::Isosurface}) {
                 cases.push_back({file, projection, mode});
             }
         }
@@ -289,10 +290,11 @@ TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
     // that shows even the planes' blurred edges.
     const Volume volume = thinPlanesVolume({64, 40, 40});
     const TransferFunction function = thinPlanesFunction();
-    RenderSettings frontToBack, backToFront, mip;
+    RenderSettings frontToBack, backToFront, mip, iso;
     backToFront.compositing = core::Compositing::BackToFront;
     mip.mode = core::RenderMode::MaximumIntensityProjection;
-    for (RenderSettings settings : {frontToBack, backToFront, mip}) {
+    iso.mode = core::RenderMode::Isosurface;
+    for (RenderSettings settings : {frontToBack, backToFront, mip, iso}) {
         for (const float azimuth : {0.0f, 37.0f, 90.0f}) {
             core::OrbitCamera camera;
             camera.azimuthDeg = azimuth;
@@ -319,7 +321,7 @@ TEST(GpuRayMarcher, CutsMatchTheCpuReferenceInEveryMode) {
     for (const core::RenderMode mode :
          {core::RenderMode::DirectVolumeRendering, core::RenderMode::MaximumIntensityProjection,
           core::RenderMode::MinimumIntensityProjection,
-          core::RenderMode::AverageIntensityProjection}) {
+          core::RenderMode::AverageIntensityProjection, core::RenderMode::Isosurface}) {
         for (const core::Compositing order :
              {core::Compositing::FrontToBack, core::Compositing::BackToFront}) {
             settings.mode = mode;
@@ -374,10 +376,11 @@ TEST_P(SkippingOnRealData, LeavesThePictureExactlyTheSame) {
     const TransferFunction function =
         core::readTransferFunction(std::filesystem::path(VOXSCOPE_SOURCE_DIR) / c.transferFunction)
             .function;
-    RenderSettings frontToBack, backToFront, mip;
+    RenderSettings frontToBack, backToFront, mip, iso;
     backToFront.compositing = core::Compositing::BackToFront;
     mip.mode = core::RenderMode::MaximumIntensityProjection;
-    for (RenderSettings settings : {frontToBack, backToFront, mip}) {
+    iso.mode = core::RenderMode::Isosurface;
+    for (RenderSettings settings : {frontToBack, backToFront, mip, iso}) {
         core::OrbitCamera camera;
         camera.azimuthDeg = 57.0f;
         settings.emptySpaceSkipping = false;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -23,6 +25,7 @@
 #include "image_compare.h"
 #include "orientation_scan.h"
 #include "shown_window.h"
+#include "ui/iso_value_slider.h"
 #include "ui/main_window.h"
 #include "ui/properties_panel.h"
 #include "ui/render_settings_panel.h"
@@ -192,13 +195,13 @@ TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
 }
 
-// The mode box picks any of the four; the MIP checkbox follows it, lighting and compositing
+// The mode box picks any of the five; the MIP checkbox follows it, lighting and compositing
 // grey out for the projections, and one undo brings the previous mode back.
 TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
     openVolume("phantom:marschner-lobb:16");
     RenderSettingsPanel* panel = m_window->renderSettingsPanel();
     QComboBox* mode = panel->modeBox();
-    ASSERT_EQ(mode->count(), 4);
+    ASSERT_EQ(mode->count(), 5);
     mode->setCurrentIndex(int(core::RenderMode::MinimumIntensityProjection));
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MinimumIntensityProjection);
     EXPECT_FALSE(panel->mipBox()->isChecked());
@@ -213,6 +216,43 @@ TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
     panel->mipBox()->click();  // off: back to DVR
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
     EXPECT_EQ(mode->currentIndex(), 0);
+}
+
+// The iso value: greyed out until the isosurface is chosen, then set by its number (data
+// units) or by a click and drag over the histogram, which is one undo step.
+TEST_F(VolumeUiTest, TheIsoValueIsSetByItsNumberOrByDraggingOverTheHistogram) {
+    openVolume("phantom:marschner-lobb:32");
+    RenderSettingsPanel* panel = m_window->renderSettingsPanel();
+    IsoValueSlider* slider = panel->isoSlider();
+    QDoubleSpinBox* box = panel->isoBox();
+    EXPECT_FALSE(slider->isEnabled());
+    panel->modeBox()->setCurrentIndex(int(core::RenderMode::Isosurface));
+    ASSERT_TRUE(slider->isEnabled());
+    const core::ValueRange range = document().loadedVolume().volume->valueRange();
+    // No value chosen yet: the middle of the volume's range shows.
+    EXPECT_DOUBLE_EQ(box->value(), std::round(0.5 * (range.min + range.max)));
+    EXPECT_FALSE(document().renderSettings().isoValue.has_value());
+    box->selectAll();
+    QTest::keyClicks(box, "40");
+    QTest::keyClick(box, Qt::Key_Return);
+    EXPECT_EQ(document().renderSettings().isoValue, 40.0f);
+    const int undoSteps = document().undoStack().count();
+    // Press at a quarter of the width, drag to three quarters: the value under the mouse.
+    const int y = slider->height() / 2;
+    QTest::mousePress(slider, Qt::LeftButton, {}, QPoint(slider->width() / 4, y));
+    QMouseEvent move(QEvent::MouseMove, QPointF(3 * slider->width() / 4, y),
+                     slider->mapToGlobal(QPointF(3 * slider->width() / 4, y)), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(slider, &move);
+    QTest::mouseRelease(slider, Qt::LeftButton, {}, QPoint(3 * slider->width() / 4, y));
+    const double dragged = slider->valueAt(3 * slider->width() / 4);
+    EXPECT_GT(dragged, slider->low() + 0.7 * (slider->high() - slider->low()));
+    EXPECT_LT(dragged, slider->low() + 0.8 * (slider->high() - slider->low()));
+    EXPECT_EQ(document().renderSettings().isoValue, float(dragged));
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);
+    document().undoStack().undo();
+    EXPECT_EQ(document().renderSettings().isoValue, 40.0f);
+    EXPECT_DOUBLE_EQ(box->value(), 40.0);
 }
 
 TEST_F(VolumeUiTest, TheCropAndClipNumbersCutTheVolumeUndoably) {

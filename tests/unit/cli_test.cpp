@@ -106,6 +106,32 @@ TEST(CliRender, CpuRendererWritesThePngAtTheRequestedSize) {
     EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
+// --mode iso --iso V: the Shepp-Logan phantom's skull (1000 of 1000, blurred to at most 599
+// at 32^3) is crossed by the centre ray at 300 (an opaque pixel, lit grey: the ramp's colour
+// at 300 of 599 is 0.5), by no ray at 600 (above the largest value: the background everywhere).
+TEST(CliRender, TheIsoValueOptionChoosesTheSurface) {
+    voxscope::test::ScratchDir dir;
+    const auto render = [&](const std::string& iso) {
+        const auto png = dir.file("iso" + iso + ".png");
+        const CliRun result =
+            run({"render", "phantom:shepp-logan-modified:32", "-o", png.string(), "--renderer",
+                 "cpu", "--size", "40x30", "--mode", "iso", "--iso", iso});
+        EXPECT_EQ(result.status, 0) << result.err;
+        return core::readPng(png);
+    };
+    const core::Image skull = render("300");
+    EXPECT_GT(skull.at(20, 15).r, 0.3f);
+    EXPECT_EQ(skull.at(20, 15).g, skull.at(20, 15).r);
+    const core::Image none = render("600");
+    for (const glm::vec4& pixel : none.pixels) {
+        ASSERT_EQ(pixel, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    }
+    const CliRun bad = run({"render", "phantom:marschner-lobb:8", "-o", dir.file("x.png").string(),
+                            "--mode", "iso", "--iso", "nan"});
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_THAT(bad.err, HasSubstr("iso")) << bad.err;
+}
+
 TEST(CliRender, FastCpuAndReferenceRenderersAgreeWithin40Db) {
     voxscope::test::ScratchDir dir;
     std::vector<core::Image> images;

@@ -97,12 +97,13 @@ TEST(ProjectionModes, TheFastCasterMatchesTheReferenceOnThePhantom) {
 TEST(ProjectionModes, HaveNamesTheSceneFileAndTheCommandLineShare) {
     for (const RenderMode mode :
          {RenderMode::DirectVolumeRendering, RenderMode::MaximumIntensityProjection,
-          RenderMode::MinimumIntensityProjection, RenderMode::AverageIntensityProjection}) {
+          RenderMode::MinimumIntensityProjection, RenderMode::AverageIntensityProjection,
+          RenderMode::Isosurface}) {
         EXPECT_EQ(renderModeNamed(renderModeName(mode)), mode);
     }
     EXPECT_EQ(std::string(renderModeName(RenderMode::MinimumIntensityProjection)), "minip");
     EXPECT_EQ(std::string(renderModeName(RenderMode::AverageIntensityProjection)), "average");
-    EXPECT_EQ(renderModeNamed("iso"), std::nullopt);
+    EXPECT_EQ(renderModeNamed("xray"), std::nullopt);
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ SceneDocument sampleDocument() {
     volumeState.settings.mode = RenderMode::AverageIntensityProjection;
     volumeState.settings.stepVoxels = 0.25f;
     volumeState.settings.background = {0.1f, 0.2f, 0.3f};
+    volumeState.settings.isoValue = -512.5f;
     document.volume = volumeState;
     return document;
 }
@@ -68,6 +69,8 @@ TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     EXPECT_EQ(loaded.volume->settings.stepVoxels, 0.25f);
     EXPECT_EQ(loaded.volume->settings.background, glm::vec3(0.1f, 0.2f, 0.3f));
     EXPECT_EQ(loaded.volume->settings.shading, saved.volume->settings.shading);
+    EXPECT_EQ(loaded.volume->settings.isoValue, -512.5f);
+    EXPECT_TRUE(loaded.volume->settings == saved.volume->settings);
 }
 
 std::string refusal(std::string_view json) {
@@ -114,7 +117,7 @@ TEST(SceneFile, RefusesAnUnknownRenderMode) {
     const std::size_t at = json.find("\"average\"");
     ASSERT_NE(at, std::string::npos);
     json.replace(at, 9, "\"teapot\"");
-    EXPECT_THAT(refusal(json), HasSubstr("mode: expected dvr, mip, minip or average, found"));
+    EXPECT_THAT(refusal(json), HasSubstr("mode: expected dvr, mip, minip, average or iso, found"));
 }
 
 }  // namespace

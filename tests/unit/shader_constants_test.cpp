@@ -27,6 +27,7 @@ static_assert(core::shader::kModeDvr == int(core::RenderMode::DirectVolumeRender
 static_assert(core::shader::kModeMip == int(core::RenderMode::MaximumIntensityProjection));
 static_assert(core::shader::kModeMinip == int(core::RenderMode::MinimumIntensityProjection));
 static_assert(core::shader::kModeAverage == int(core::RenderMode::AverageIntensityProjection));
+static_assert(core::shader::kModeIso == int(core::RenderMode::Isosurface));
 static_assert(core::shader::kCompositingFrontToBack != core::shader::kCompositingBackToFront);
 
 TEST(ShaderConstants, FloatFormsMatchTheCounts) {
@@ -36,9 +37,9 @@ TEST(ShaderConstants, FloatFormsMatchTheCounts) {
 }
 
 TEST(ShaderConstants, EachSamplerHasItsOwnTextureUnit) {
-    const int units[] = {core::shader::kVolumeTextureUnit,   core::shader::kTransferTextureUnit,
-                         core::shader::kSceneDepthUnit,      core::shader::kOccupancyTextureUnit,
-                         core::shader::kBrickMaxTextureUnit, core::shader::kGradientTextureUnit};
+    const int units[] = {core::shader::kVolumeTextureUnit,     core::shader::kTransferTextureUnit,
+                         core::shader::kSceneDepthUnit,        core::shader::kOccupancyTextureUnit,
+                         core::shader::kBrickRangeTextureUnit, core::shader::kGradientTextureUnit};
     for (std::size_t i = 0; i < std::size(units); ++i) {
         EXPECT_GE(units[i], 0);
         EXPECT_LT(units[i], 16);  // GL_MAX_TEXTURE_IMAGE_UNITS is at least 16

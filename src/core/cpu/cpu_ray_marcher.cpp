@@ -37,6 +37,7 @@ struct MarchContext {
     const BrickGrid* bricks;             // null: no empty-space skipping
     std::vector<std::uint8_t> occupied;  // per brick, for DVR (BrickGrid::occupancy)
     const GradientVolume* gradients;     // null: central differences on the fly
+    float isoValue;                      // raw units (isoStoredValue)
 };
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
@@ -50,7 +51,8 @@ MarchContext makeContext(const VolumeScene& scene, const RenderSettings& setting
                          glm::inverse(scene.worldFromLocal),
                          scene.bricks,
                          {},
-                         readsPrecomputedGradients(settings) ? scene.gradients : nullptr};
+                         readsPrecomputedGradients(settings) ? scene.gradients : nullptr,
+                         isoStoredValue(settings, scene.volume)};
     if (scene.bricks) {
         context.occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
     }
@@ -272,6 +274,70 @@ glm::vec4 marchProjection(const MarchContext& context, const Ray& ray, glm::vec2
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
+// The ray parameter of the first crossing of the iso value (crossesIso, isoFraction), if any.
+// With bricks, a brick that holds no crossing is leapt over; only the step into it is tested
+// (from a sample of a brick that holds one: a run of bricks that hold none lies on one side),
+// and the sample before the next brick that holds one is read again. So every step that could
+// cross is tested with the values the plain loop would use, and the picture stays the same.
+std::optional<float> isoCrossing(const MarchContext& context, const Ray& ray, glm::vec2 span,
+                                 float offset) {
+    const int count = sampleCount(span, context.stepLocal);
+    const auto tOf = [&](int k) { return span.x + (float(k) + offset) * context.stepLocal; };
+    const auto valueAt = [&](int k) {
+        return sampleVolume(context, ray.origin + tOf(k) * ray.direction);
+    };
+    const float iso = context.isoValue;
+    std::optional<float> previous;  // the value of sample k - 1, where it is known
+    const auto crossingBefore = [&](int k, float value) -> std::optional<float> {
+        if (previous && crossesIso(*previous, value, iso)) {
+            return tOf(k - 1) + isoFraction(*previous, value, iso) * context.stepLocal;
+        }
+        return std::nullopt;
+    };
+    for (int k = 0; k < count;) {
+        const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
+        if (context.bricks) {
+            const glm::ivec3 brick = brickAt(context, local);
+            if (!brickHoldsIso(context.bricks->range(brick), iso)) {
+                if (previous) {
+                    if (const auto t = crossingBefore(k, sampleVolume(context, local))) {
+                        return t;
+                    }
+                    previous.reset();
+                }
+                const float exit = brickExit(context, ray, brick);
+                k = std::max(k + 1, firstSampleFrom(exit, span, context.stepLocal, offset));
+                continue;
+            }
+            if (!previous && k > 0) {
+                previous = valueAt(k - 1);
+            }
+        }
+        const float value = sampleVolume(context, local);
+        if (const auto t = crossingBefore(k, value)) {
+            return t;
+        }
+        previous = value;
+        ++k;
+    }
+    return std::nullopt;
+}
+
+// The isosurface: opaque, in the transfer function's colour at the iso value, shaded with the
+// gradient where the ray crosses it. Compositing order does not apply (one surface point).
+glm::vec4 marchIso(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
+    const std::optional<float> t = isoCrossing(context, ray, span, offset);
+    if (!t) {
+        return glm::vec4(0.0f);
+    }
+    glm::vec3 colour(classify(context, context.isoValue));
+    if (context.settings.shading) {
+        const glm::vec3 local = ray.origin + *t * ray.direction;
+        colour = shade(context.settings.phong, colour, gradientAt(context, local), ray.direction);
+    }
+    return {colour, 1.0f};
+}
+
 glm::vec4 marchFor(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
     switch (context.settings.mode) {
         case RenderMode::DirectVolumeRendering:
@@ -281,6 +347,8 @@ glm::vec4 marchFor(const MarchContext& context, const Ray& ray, glm::vec2 span, 
         case RenderMode::MinimumIntensityProjection:
         case RenderMode::AverageIntensityProjection:
             return marchProjection(context, ray, span, offset);
+        case RenderMode::Isosurface:
+            return marchIso(context, ray, span, offset);
     }
     return glm::vec4(0.0f);
 }
@@ -370,6 +438,11 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
     span.x = std::max(span.x, 0.0f);
     const int count = span.x < span.y ? sampleCount(span, context.stepLocal) : 0;
     const auto tOf = [&](int k) { return span.x + (float(k) + 0.5f) * context.stepLocal; };
+    if (settings.mode == RenderMode::Isosurface) {
+        const std::optional<float> t =
+            span.x < span.y ? isoCrossing(context, ray, span, 0.5f) : std::nullopt;
+        return t ? std::optional<float>(*t / localPerWorld) : std::nullopt;
+    }
     if (settings.mode == RenderMode::MinimumIntensityProjection ||
         settings.mode == RenderMode::AverageIntensityProjection) {
         // One value for the whole ray: visible where its colour is opaque enough, at the box.

@@ -117,7 +117,8 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
       m_table(scene.transferFunction, scene.domain, settings.stepVoxels),
       m_specular(settings.phong.shininess),
       m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr),
-      m_mipTransparentUpTo(transparentUpTo(scene.transferFunction, scene.domain)) {
+      m_mipTransparentUpTo(transparentUpTo(scene.transferFunction, scene.domain)),
+      m_isoValue(isoStoredValue(settings, scene.volume)) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
         m_emptyDistance = scene.bricks->emptyDistance(
@@ -138,8 +139,23 @@ glm::vec4 FastMarch::march(const VoxelRay& ray, glm::vec3 direction) const {
     const bool bytes = m_volume.type() == VoxelType::UInt8;
     switch (m_settings.mode) {
         case RenderMode::DirectVolumeRendering:
-            return bytes ? marchDvrWithGradients<std::uint8_t>(ray, direction)
-                         : marchDvrWithGradients<std::uint16_t>(ray, direction);
+            if (bytes) {
+                return withGradient<std::uint8_t>([&](const auto& gradient) {
+                    return marchDvr<std::uint8_t>(ray, direction, gradient);
+                });
+            }
+            return withGradient<std::uint16_t>([&](const auto& gradient) {
+                return marchDvr<std::uint16_t>(ray, direction, gradient);
+            });
+        case RenderMode::Isosurface:
+            if (bytes) {
+                return withGradient<std::uint8_t>([&](const auto& gradient) {
+                    return marchIso<std::uint8_t>(ray, direction, gradient);
+                });
+            }
+            return withGradient<std::uint16_t>([&](const auto& gradient) {
+                return marchIso<std::uint16_t>(ray, direction, gradient);
+            });
         case RenderMode::MaximumIntensityProjection:
             return bytes ? marchMip<std::uint8_t>(ray) : marchMip<std::uint16_t>(ray);
         case RenderMode::MinimumIntensityProjection:
@@ -168,14 +184,91 @@ glm::vec4 FastMarch::marchProjection(const VoxelRay& ray) const {
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
-template <class T>
-glm::vec4 FastMarch::marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direction) const {
+// Calls march with the gradient source the settings ask for.
+template <class T, class March>
+glm::vec4 FastMarch::withGradient(const March& march) const {
     const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
     if (m_gradients) {
-        return marchDvr<T>(ray, direction, PrecomputedGradient(*m_gradients, m_domain));
+        return march(PrecomputedGradient(*m_gradients, m_domain));
     }
-    return marchDvr<T>(ray, direction,
-                       OnTheFlyGradient<T>(sampler, m_settings, m_geometry, m_domain));
+    return march(OnTheFlyGradient<T>(sampler, m_settings, m_geometry, m_domain));
+}
+
+// The reference's isoCrossing in sample units: the position, in samples from the first, of the
+// first crossing of the iso value. The brick walk leaps as the reference's does (a brick that
+// holds no crossing after testing the step into it) and reads the sample before a brick that
+// holds one again.
+template <class T>
+std::optional<float> FastMarch::isoCrossing(const VoxelRay& ray,
+                                            const TrilinearSampler<T>& sampler) const {
+    const auto sample = [&](int k) { return sampler.sample(ray.start + float(k) * ray.step); };
+    const float iso = m_isoValue;
+    bool known = false;  // whether `previous` holds the value of sample k - 1
+    float previous = 0.0f;
+    const auto crossingBefore = [&](int k, float value) -> std::optional<float> {
+        if (known && crossesIso(previous, value, iso)) {
+            return float(k - 1) + isoFraction(previous, value, iso);
+        }
+        return std::nullopt;
+    };
+    if (!m_bricks) {
+        for (int k = 0; k < ray.count; ++k) {
+            const float value = sample(k);
+            if (const auto at = crossingBefore(k, value)) {
+                return at;
+            }
+            previous = value;
+            known = true;
+        }
+        return std::nullopt;
+    }
+    BrickCursor cursor(*m_bricks, ray, 0);
+    for (int k = 0; k < ray.count; cursor.advance()) {
+        const int end = cursor.end(ray.count);
+        if (end <= k) {
+            continue;
+        }
+        if (!brickHoldsIso(m_bricks->grid().range(cursor.brick()), iso)) {
+            if (known) {
+                if (const auto at = crossingBefore(k, sample(k))) {
+                    return at;
+                }
+                known = false;
+            }
+            k = end;
+            continue;
+        }
+        if (!known && k > 0) {
+            previous = sample(k - 1);
+            known = true;
+        }
+        for (; k < end; ++k) {
+            const float value = sample(k);
+            if (const auto at = crossingBefore(k, value)) {
+                return at;
+            }
+            previous = value;
+            known = true;
+        }
+    }
+    return std::nullopt;
+}
+
+// The reference's marchIso: opaque, the iso value's colour, shaded where the ray crosses.
+template <class T, class Gradient>
+glm::vec4 FastMarch::marchIso(const VoxelRay& ray, glm::vec3 direction,
+                              const Gradient& gradient) const {
+    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
+    const std::optional<float> at = isoCrossing(ray, sampler);
+    if (!at) {
+        return glm::vec4(0.0f);
+    }
+    glm::vec3 colour(m_function.classify(m_isoValue, m_domain));
+    if (m_settings.shading) {
+        colour = shade(m_settings.phong, m_specular, colour, gradient(ray.start + *at * ray.step),
+                       -direction);
+    }
+    return {colour, 1.0f};
 }
 
 // The reference's marchDvr, with the brick test made once per brick: on entering a brick the

@@ -21,8 +21,9 @@ public:
     /// `scene.gradients` must be set when the settings read precomputed gradients.
     FastMarch(const VolumeScene& scene, const RenderSettings& settings);
 
-    /// The volume's premultiplied colour and opacity along the ray (the reference's marchDvr or
-    /// marchMip). `direction` is the ray's unit direction in local space, for the headlight.
+    /// The volume's premultiplied colour and opacity along the ray (the reference's marchDvr,
+    /// marchMip, marchProjection or marchIso). `direction` is the ray's unit direction in local
+    /// space, for the headlight.
     glm::vec4 march(const VoxelRay& ray, glm::vec3 direction) const;
 
     const VolumeGeometry& geometry() const { return m_geometry; }
@@ -36,8 +37,12 @@ private:
     float mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T, class Gradient>
     glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
+    template <class T, class March>
+    glm::vec4 withGradient(const March& march) const;
+    template <class T, class Gradient>
+    glm::vec4 marchIso(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
     template <class T>
-    glm::vec4 marchDvrWithGradients(const VoxelRay& ray, glm::vec3 direction) const;
+    std::optional<float> isoCrossing(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T>
     const T* voxels() const;
 
@@ -52,6 +57,7 @@ private:
     std::optional<BrickWalk> m_bricks;          // empty: no leaps
     std::vector<std::uint8_t> m_emptyDistance;  // per brick, 0 where occupied
     float m_mipTransparentUpTo;                 // -1: no value classifies to opacity 0
+    float m_isoValue;                           // raw units (isoStoredValue)
 };
 
 }  // namespace voxscope::core

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/scene/camera.h"
+#include "core/volume/volume.h"
 
 namespace voxscope::core {
 
@@ -40,6 +41,23 @@ inline void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
 inline void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
     accumulated =
         accumulated * (1.0f - sample.a) + glm::vec4(sample.a * glm::vec3(sample), sample.a);
+}
+
+// The isosurface lies between two samples where one is below the iso value and the other is
+// not. The crossing is placed between them by linear interpolation of their values: the
+// fraction of the step from the first sample.
+inline bool crossesIso(float before, float after, float iso) {
+    return (before >= iso) != (after >= iso);
+}
+inline float isoFraction(float before, float after, float iso) {
+    return (iso - before) / (after - before);
+}
+// A brick (BrickGrid: its range covers every value a sample inside it reads) whose values are
+// all below the iso value, or all at or above it, holds no crossing between two of its samples.
+// Two neighbouring bricks of that kind lie on the same side (their ranges share voxels), so a
+// run of them can be leapt over as a whole; only the step into the first of them can cross.
+inline bool brickHoldsIso(ValueRange range, float iso) {
+    return float(range.min) < iso && float(range.max) >= iso;
 }
 
 // The ray parameter, in local units along the local `ray`, where the opaque scene's surface

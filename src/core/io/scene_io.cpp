@@ -137,28 +137,33 @@ ViewCamera viewFromJson(const Json& json) {
 }
 
 Json settingsToJson(const RenderSettings& s) {
-    return {{"mode", renderModeName(s.mode)},
-            {"compositing",
-             s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
-            {"shading", s.shading},
-            {"ambient", s.phong.ambient},
-            {"diffuse", s.phong.diffuse},
-            {"specular", s.phong.specular},
-            {"shininess", s.phong.shininess},
-            {"step", s.stepVoxels},
-            {"gradient_step", s.gradientStepVoxels},
-            {"jitter", s.jitter},
-            {"background", toJson(s.background)},
-            {"crop", Json::array({s.crop.low.x, s.crop.high.x, s.crop.low.y, s.crop.high.y,
-                                  s.crop.low.z, s.crop.high.z})},
-            {"clip",
-             {{"enabled", s.clip.enabled},
-              {"normal", toJson(s.clip.normal)},
-              {"distance", s.clip.distance}}}};
+    Json json = {{"mode", renderModeName(s.mode)},
+                 {"compositing",
+                  s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
+                 {"shading", s.shading},
+                 {"ambient", s.phong.ambient},
+                 {"diffuse", s.phong.diffuse},
+                 {"specular", s.phong.specular},
+                 {"shininess", s.phong.shininess},
+                 {"step", s.stepVoxels},
+                 {"gradient_step", s.gradientStepVoxels},
+                 {"jitter", s.jitter},
+                 {"background", toJson(s.background)},
+                 {"crop", Json::array({s.crop.low.x, s.crop.high.x, s.crop.low.y, s.crop.high.y,
+                                       s.crop.low.z, s.crop.high.z})},
+                 {"clip",
+                  {{"enabled", s.clip.enabled},
+                   {"normal", toJson(s.clip.normal)},
+                   {"distance", s.clip.distance}}}};
+    if (s.isoValue) {
+        json["iso"] = *s.isoValue;  // data units; absent: the middle of the volume's range
+    }
+    return json;
 }
 
-// Scenes written before the crop box and the clip plane have neither: the whole volume.
-void cutFromJson(const Json& json, RenderSettings& s, const InputErrorSource& err) {
+// Settings that scenes written before them lack: no crop box or clip plane is the whole
+// volume, no iso value the middle of its range.
+void laterSettingsFromJson(const Json& json, RenderSettings& s, const InputErrorSource& err) {
     if (json.contains("crop")) {
         const Json& c = json.at("crop");
         if (!c.is_array() || c.size() != 6) {
@@ -170,6 +175,13 @@ void cutFromJson(const Json& json, RenderSettings& s, const InputErrorSource& er
         if (!s.crop.isValid()) {
             err.fail("volume settings crop", "0 <= low < high <= 1 on every axis", c.dump());
         }
+    }
+    if (json.contains("iso")) {
+        const float iso = json.at("iso").get<float>();
+        if (!std::isfinite(iso)) {
+            err.fail("volume settings iso", "a finite number", json.at("iso").dump());
+        }
+        s.isoValue = iso;
     }
     if (json.contains("clip")) {
         const Json& c = json.at("clip");
@@ -187,7 +199,7 @@ RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
     const std::string modeName = json.at("mode").get<std::string>();
     const std::optional<RenderMode> mode = renderModeNamed(modeName);
     if (!mode) {
-        err.fail("volume settings mode", "dvr, mip, minip or average", quoteFound(modeName));
+        err.fail("volume settings mode", "dvr, mip, minip, average or iso", quoteFound(modeName));
     }
     s.mode = *mode;
     s.compositing = json.at("compositing").get<std::string>() == "back-to-front"
@@ -200,7 +212,7 @@ RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
     s.gradientStepVoxels = json.at("gradient_step").get<float>();
     s.jitter = json.at("jitter").get<bool>();
     s.background = vec3From(json.at("background"));
-    cutFromJson(json, s, err);
+    laterSettingsFromJson(json, s, err);
     if (!(s.stepVoxels > 0.0f) || !(s.gradientStepVoxels > 0.0f)) {
         throw Json::other_error::create(501, "step and gradient_step must be positive", &json);
     }

@@ -2,11 +2,13 @@
 
 #include <array>
 
+#include "core/volume/volume.h"
+
 namespace voxscope::core {
 
 namespace {
 
-constexpr std::array<const char*, 4> kModeNames{"dvr", "mip", "minip", "average"};
+constexpr std::array<const char*, 5> kModeNames{"dvr", "mip", "minip", "average", "iso"};
 
 }  // namespace
 
@@ -19,6 +21,21 @@ std::optional<RenderMode> renderModeNamed(std::string_view name) {
         }
     }
     return std::nullopt;
+}
+
+float isoStoredValue(const RenderSettings& settings, ValueRange stored, const DataUnits& units) {
+    if (!settings.isoValue) {
+        return 0.5f * (float(stored.min) + float(stored.max));
+    }
+    return float((double(*settings.isoValue) - units.offset) / units.scale);
+}
+
+float isoStoredValue(const RenderSettings& settings, const Volume& volume) {
+    return isoStoredValue(settings, volume.valueRange(), volume.units());
+}
+
+float isoDataValue(const RenderSettings& settings, const Volume& volume) {
+    return float(volume.units().value(double(isoStoredValue(settings, volume))));
 }
 
 }  // namespace voxscope::core

@@ -8,16 +8,23 @@
 
 namespace voxscope::core {
 
+class Volume;
+struct ValueRange;
+struct DataUnits;
+
 /// DVR composites classified samples; the projections take one value per ray (the largest,
 /// the smallest, or the mean of the samples inside the volume) and show its transfer-function
-/// colour.
+/// colour; the isosurface shows the first place along the ray where the value crosses the iso
+/// value, Phong-shaded, opaque, in the transfer function's colour at the iso value.
 enum class RenderMode {
     DirectVolumeRendering,
     MaximumIntensityProjection,
     MinimumIntensityProjection,
     AverageIntensityProjection,
+    Isosurface,
 };
-/// The --mode and scene-file names: "dvr", "mip", "minip", "average", in RenderMode's order.
+/// The --mode and scene-file names: "dvr", "mip", "minip", "average", "iso", in RenderMode's
+/// order.
 const char* renderModeName(RenderMode mode);
 /// The mode of a name renderModeName gives; nullopt for any other word.
 std::optional<RenderMode> renderModeNamed(std::string_view name);
@@ -45,7 +52,7 @@ struct PhongMaterial {
 struct RenderSettings {
     RenderMode mode = RenderMode::DirectVolumeRendering;
     Compositing compositing = Compositing::FrontToBack;
-    bool shading = true;  // Phong lighting from central-difference gradients (DVR only)
+    bool shading = true;  // Phong lighting from central-difference gradients (DVR and iso)
     PhongMaterial phong;
     float stepVoxels = 0.5f;          // sample distance, in voxels of the smallest spacing
     float gradientStepVoxels = 1.0f;  // h of the central differences, in voxels per axis
@@ -61,14 +68,32 @@ struct RenderSettings {
     glm::vec3 background{0.0f};
     CropBox crop;    // what part of the volume's box is rendered
     ClipPlane clip;  // and on which side of a plane
+    // The isosurface's value in data units (contracts section 5); none: the middle of the
+    // volume's [min, max] (isoStoredValue).
+    std::optional<float> isoValue;
 
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 
+/// True for the modes that shade (DVR and the isosurface) when shading is on.
+inline bool shades(const RenderSettings& settings) {
+    return settings.shading && (settings.mode == RenderMode::DirectVolumeRendering ||
+                                settings.mode == RenderMode::Isosurface);
+}
+
 /// True when a render with these settings reads precomputed gradients (CPU and GPU alike).
 inline bool readsPrecomputedGradients(const RenderSettings& settings) {
-    return settings.mode == RenderMode::DirectVolumeRendering && settings.shading &&
-           settings.gradients == Gradients::Precomputed && settings.gradientStepVoxels == 1.0f;
+    return shades(settings) && settings.gradients == Gradients::Precomputed &&
+           settings.gradientStepVoxels == 1.0f;
 }
+
+/// The iso value in the volume's stored (raw) units, which the ray marchers compare samples
+/// with: the settings' data value through the volume's DataUnits, or the middle of the
+/// volume's stored [min, max] when the settings give none.
+float isoStoredValue(const RenderSettings& settings, const Volume& volume);
+/// The same from the volume's stored value range and units (what the GPU textures keep).
+float isoStoredValue(const RenderSettings& settings, ValueRange stored, const DataUnits& units);
+/// The same in data units: what the settings give, or the middle of [min, max] in data units.
+float isoDataValue(const RenderSettings& settings, const Volume& volume);
 
 }  // namespace voxscope::core
