@@ -43,6 +43,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(EXPAT REQUIRED)  # 3D Slicer presets.xml (core/io/slicer_presets)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)  # the fast CPU renderer's tiles over all cores
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGLWidgets Test)

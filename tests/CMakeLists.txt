@@ -6,10 +6,12 @@ add_executable(voxscope_unit_tests
     unit/accumulation_test.cpp
     unit/axis_ticks_test.cpp
     unit/atomic_file_test.cpp
+    unit/auto_transfer_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
     unit/cli_medical_test.cpp
     unit/cli_test.cpp
+    unit/cli_transfer_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
     unit/dicom_series_test.cpp
@@ -34,6 +36,7 @@ add_executable(voxscope_unit_tests
     unit/scene_io_test.cpp
     unit/scene_test.cpp
     unit/shader_constants_test.cpp
+    unit/slicer_presets_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
     unit/view_camera_test.cpp

@@ -48,13 +48,13 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         throw core::InputError("--frames: expected a count from 1 to 100000, found " +
                                std::to_string(frames));
     }
-    const RenderJob job = makeRenderJob(options);
-    const core::TransferFunction transferFunction =
-        loadTransferFunction(options.transferFunctionFile);
+    RenderJob job = makeRenderJob(options);
 
     auto start = Clock::now();
     const core::Volume volume = core::openVolume(options.source, options.series);
     const double loadMs = millisecondsSince(start);
+    // After the volume: --tf auto and Slicer presets need its histogram, domain and units.
+    const core::TransferFunction transferFunction = loadTransferFunction(options, volume, job);
 
     std::optional<render::HeadlessVolumeRenderer> gpu;
     double uploadMs = 0.0;

@@ -1,21 +1,65 @@
 #include "cli/render_command.h"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <functional>
 #include <optional>
 
+#include "core/base/input_error.h"
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast_ray_caster.h"
+#include "core/io/slicer_presets.h"
 #include "core/io/transfer_function_io.h"
 #include "core/io/volume_source.h"
 #include "core/scene/patient_placement.h"
+#include "core/transfer/auto_transfer.h"
 #include "core/volume/brick_grid.h"
 #include "render/headless_context.h"
 #include "render/headless_volume_renderer.h"
 
 namespace voxscope::cli {
 
-core::TransferFunction loadTransferFunction(const std::string& file) {
-    return file.empty() ? core::TransferFunction() : core::readTransferFunction(file).function;
+namespace {
+
+bool isSlicerPresetFile(const std::filesystem::path& file) {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension == ".xml";
+}
+
+void applySlicerShading(const core::SlicerShading& shading, bool shadingGiven,
+                        core::RenderSettings& settings) {
+    if (!shadingGiven) {
+        settings.shading = shading.shade;
+    }
+    settings.phong = {float(shading.ambient), float(shading.diffuse), float(shading.specular),
+                      float(shading.specularPower)};
+}
+
+}  // namespace
+
+core::TransferFunction loadTransferFunction(const RenderOptions& options,
+                                            const core::Volume& volume, RenderJob& job) {
+    const std::string& file = options.transferFunctionFile;
+    if ((file.empty() || file == "auto") && !options.preset.empty()) {
+        std::string message = "--preset: expected --tf FILE (a file of presets) with it, found ";
+        message.append(file.empty() ? "no --tf" : "--tf auto");
+        throw core::InputError(message);
+    }
+    if (file.empty()) {
+        return core::TransferFunction();
+    }
+    if (file == "auto") {
+        return core::automaticTransferFunction(volume);
+    }
+    if (isSlicerPresetFile(file)) {
+        const core::SlicerVolumeProperty preset = core::readSlicerPreset(file, options.preset);
+        applySlicerShading(preset.shading, options.shadingGiven, job.settings);
+        return core::sampleSlicerPreset(preset, core::defaultValueDomain(volume), volume.units());
+    }
+    return core::readTransferFunction(file, options.preset).function;
 }
 
 namespace {
@@ -68,10 +112,9 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
 }
 
 void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes) {
-    const RenderJob job = makeRenderJob(options);
+    RenderJob job = makeRenderJob(options);
     const core::Volume volume = core::openVolume(options.source, options.series);
-    const core::TransferFunction transferFunction =
-        loadTransferFunction(options.transferFunctionFile);
+    const core::TransferFunction transferFunction = loadTransferFunction(options, volume, job);
     core::Image image;
     try {
         image = renderImage(job, volume, transferFunction);

@@ -10,8 +10,13 @@
 
 namespace voxscope::cli {
 
-/// The ramp for an empty name, else the preset file. Throws core::InputError.
-core::TransferFunction loadTransferFunction(const std::string& file);
+/// The transfer function that --tf and --preset ask for, made for the loaded volume: the ramp
+/// when --tf is empty; `auto`, core::automaticTransferFunction of the volume; a .xml file, the
+/// 3D Slicer preset (core/io/slicer_presets.h) in data units over the volume's domain, whose
+/// Phong values go into job.settings, and its shading on or off unless --shading was given;
+/// any other file, the ParaView preset. Throws core::InputError.
+core::TransferFunction loadTransferFunction(const RenderOptions& options,
+                                            const core::Volume& volume, RenderJob& job);
 
 /// One picture with the job's renderer (GPU: a fresh headless context): the average of
 /// job.accumulate jittered frames, or one frame as the settings say. Pixels as the CPU

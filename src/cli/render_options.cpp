@@ -116,11 +116,17 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
         .add_option("FILE", options.source, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
         ->required();
     command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
-    command.add_option("--tf", options.transferFunctionFile, "Transfer function (ParaView preset)");
+    command.add_option("--tf", options.transferFunctionFile,
+                       "Transfer function: a ParaView preset (.json), a 3D Slicer presets.xml "
+                       "(data units), or auto (made from the volume's histogram)");
+    command.add_option("--preset", options.preset,
+                       "The preset of the --tf file with this name (default: the first); a "
+                       "Slicer preset's shading applies unless --shading is given");
     command.add_option("--mode", options.mode,
                        "dvr, mip, minip (minimum intensity) or average (mean intensity)");
     command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
-    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr)");
+    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr)")
+        ->each([&options](const std::string&) { options.shadingGiven = true; });
     command.add_option("--step", options.step, "Sample distance in voxels");
     command.add_option("--gradient-step", options.gradientStep,
                        "Central-difference step h in voxels");

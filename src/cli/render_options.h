@@ -12,10 +12,12 @@ namespace voxscope::cli {
 struct RenderOptions {
     std::string source;
     std::string series;                // a DICOM series UID; empty: the series with the most images
-    std::string transferFunctionFile;  // empty: the default ramp
+    std::string transferFunctionFile;  // empty: the default ramp; "auto": from the histogram
+    std::string preset;                // a preset of the --tf file by name; empty: its first
     std::string mode = "dvr";
     std::string compositing = "front-to-back";
     std::string shading = "on";
+    bool shadingGiven = false;  // --shading was on the command line: it overrides a preset's
     float step = 0.5f;
     float gradientStep = 1.0f;
     std::string size = "512x512";

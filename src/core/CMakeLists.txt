@@ -1,8 +1,9 @@
 # core: no Qt, no GL. One library in rooms by concern (architecture.md):
 #   base/      errors, checks, the RGBA image and its PNG file
 #   volume/    the volume, its geometry, histogram, gradients, bricks, downsampling, phantoms
-#   io/        files: raw volumes, transfer functions, scenes, atomic writes
-#   transfer/  the transfer function and the value range it spans
+#   io/        files: raw volumes, transfer functions (ParaView JSON, Slicer XML presets), scenes,
+#              atomic writes
+#   transfer/  the transfer function, the value range it spans, the automatic function
 #   scene/     the scene graph, primitives, meshes, picking, cameras, framing, render settings,
 #              what a view draws (view_frame.h)
 #   cpu/       the CPU reference ray marcher (the oracle), the fast CPU ray caster (tested
@@ -20,6 +21,7 @@ add_library(voxscope_core
     io/atomic_file.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
+    io/slicer_presets.cpp
     io/transfer_function_io.cpp
     io/volume_source.cpp
     scene/camera.cpp
@@ -34,6 +36,7 @@ add_library(voxscope_core
     scene/view_camera.cpp
     scene/view_frame.cpp
     scene/volume_cut.cpp
+    transfer/auto_transfer.cpp
     transfer/transfer_function.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp
@@ -50,7 +53,7 @@ target_include_directories(voxscope_core
     PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(voxscope_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb)
+    PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb EXPAT::EXPAT)
 voxscope_warnings(voxscope_core)
 
 # io/medical: the medical readers behind core::openVolume. A library of its own so that only its

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
+#include "core/volume/patient_space.h"
+
+namespace voxscope::core {
+
+/// One point of a VTK piecewise function: the value y at x.
+struct PiecewisePoint {
+    double x = 0.0;
+    double y = 0.0;
+};
+
+/// One point of a VTK colour transfer function: the colour (r, g, b in [0, 1]) at x.
+struct ColorPoint {
+    double x = 0.0;
+    std::array<double, 3> rgb{};
+};
+
+/// A preset's lighting, VTK's vtkVolumeProperty attributes as plain numbers. The defaults are
+/// vtkVolumeProperty's, for an attribute that a preset leaves out.
+struct SlicerShading {
+    bool shade = false;
+    double ambient = 0.1;
+    double diffuse = 0.7;
+    double specular = 0.2;
+    double specularPower = 10.0;
+};
+
+/// One VolumeProperty element of a 3D Slicer presets.xml. Every list is sorted by x, and of
+/// points at the same x only the last in the file is kept (vtkPiecewiseFunction::AddPoint
+/// replaces a point at the same x).
+struct SlicerVolumeProperty {
+    std::string name;
+    std::vector<PiecewisePoint> scalarOpacity;  // x: data units (Hounsfield for CT); y in [0, 1]
+    std::vector<ColorPoint> colorTransfer;      // x: data units
+    /// x: gradient magnitude, y: opacity factor in [0, 1]. Kept as data only: the renderers do
+    /// not apply gradient opacity yet, so a preset that relies on it looks denser than in Slicer.
+    std::vector<PiecewisePoint> gradientOpacity;
+    SlicerShading shading;
+};
+
+/// Reads the VolumeProperty elements of a 3D Slicer presets.xml (Slicer's own file has them
+/// under <MRML>; any root element is accepted). Each list attribute is "N x1 v1 x2 v2 ...", N
+/// counting the numbers after it (not the points): scalarOpacity and gradientOpacity have
+/// pairs (x, y), colorTransfer quadruples (x, r, g, b). scalarOpacity and colorTransfer are
+/// required, gradientOpacity and the shading attributes are optional; other attributes are
+/// ignored. Refused, with an InputError naming the source, the line and the problem: XML that
+/// does not parse, a DOCTYPE (entities are never needed), no VolumeProperty, a missing name, a
+/// count that does not match the numbers, a value that is not a finite number or lies outside
+/// [0, 1] where it must be an opacity or colour.
+std::vector<SlicerVolumeProperty> parseSlicerPresets(std::string_view xml,
+                                                     std::string_view sourceName);
+std::vector<SlicerVolumeProperty> readSlicerPresets(const std::filesystem::path& path);
+
+/// The preset named presetName, or the first when presetName is empty. An unknown name throws
+/// an InputError that names the source and lists the names it holds.
+const SlicerVolumeProperty& selectSlicerPreset(const std::vector<SlicerVolumeProperty>& presets,
+                                               std::string_view presetName,
+                                               std::string_view sourceName);
+/// readSlicerPresets then selectSlicerPreset.
+SlicerVolumeProperty readSlicerPreset(const std::filesystem::path& path,
+                                      std::string_view presetName);
+
+/// The preset's 256 entries over a volume's domain of raw stored values: entry i sits at the raw
+/// value of domain entry position i, which `units` turns into the data value where the
+/// preset's functions are sampled (piecewise linear between points, the end values outside
+/// them, as VTK's functions are). Opacity is used as it stands: per voxel here, per
+/// ScalarOpacityUnitDistance (1 mm unless set) in VTK, the same for 1 mm voxels.
+TransferFunction sampleSlicerPreset(const SlicerVolumeProperty& preset, ValueDomain domain,
+                                    const DataUnits& units);
+
+}  // namespace voxscope::core
