@@ -155,7 +155,14 @@ TransferFunction automaticTransferFunction(const Histogram& histogram,
     };
     TransferFunction function;
     for (int i = 0; i < kBins; ++i) {
-        function.setEntry(i, sampleAt(points, float(i)));
+        glm::vec4 rgba = sampleAt(points, float(i));
+        if (i >= marks.median && i < marks.high) {
+            // Quadratic, not linear, from the median up: the upper half of the bulk (the soft
+            // tissue of a foot up to 80 of 255) stays faint, and only the dense tail is opaque.
+            const float t = float(i - marks.median) / float(marks.high - marks.median);
+            rgba.a = kAutoMedianOpacity + (kAutoHighOpacity - kAutoMedianOpacity) * t * t;
+        }
+        function.setEntry(i, rgba);
     }
     return function;
 }

@@ -11,9 +11,11 @@ class Volume;
 // and the opacities (per voxel, contracts section 2) at those percentiles.
 inline constexpr double kAutoLowPercentile = 0.10;
 inline constexpr double kAutoHighPercentile = 0.99;
-inline constexpr float kAutoLowOpacity = 0.01f;
-inline constexpr float kAutoMedianOpacity = 0.03f;
-inline constexpr float kAutoHighOpacity = 0.5f;
+// Tuned by eye on the volumes of shared/data (CT, MRI, micro-CT, industrial CT, angiography):
+// at 0.01 a bulk 100 voxels deep hides 63 % of what lies behind it.
+inline constexpr float kAutoLowOpacity = 0.003f;
+inline constexpr float kAutoMedianOpacity = 0.01f;
+inline constexpr float kAutoHighOpacity = 0.6f;
 
 /// Where automaticTransferFunction put its landmarks, in entries (bins) of the histogram.
 struct AutoTransferLandmarks {
@@ -36,10 +38,11 @@ struct AutoTransferLandmarks {
 ///    peak, over the top of its hill and down while the lightly smoothed count does not rise,
 ///    never beyond the threshold. Every entry up to that valley is transparent.
 /// 2. Object. Percentiles of the voxels above the valley place the rest. Opacity rises from 0 at
-///    the valley to kAutoLowOpacity at kAutoLowPercentile, kAutoMedianOpacity at the median
-///    (the bulk of the object: soft tissue, brain) and kAutoHighOpacity at kAutoHighPercentile
-///    (the densest part: bone, enamel, metal), and stays there above it. The bulk is faint
-///    enough for bone to show through it, so the inside is not a solid block. Colour goes from
+///    the valley to kAutoLowOpacity at kAutoLowPercentile and kAutoMedianOpacity at the median
+///    (linearly: the bulk of the object, soft tissue, brain), then as the square of the way
+///    to kAutoHighOpacity at kAutoHighPercentile (the densest part: bone, enamel, metal), and
+///    stays there above it. The bulk is faint enough for bone to show through it, so the
+///    inside is not a solid block. Colour (linear between the same landmarks) goes from
 ///    dark red at the valley through orange at the median to near white at the high
 ///    percentile, the familiar look of CT bone-and-tissue presets.
 ///
