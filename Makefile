@@ -50,9 +50,9 @@ sanitize: deps
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	    -DVOXSCOPE_FUZZ=ON -DVOXSCOPE_BUILD_BENCH=OFF
-	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_raw_loader fuzz_transfer_function fuzz_scene \
-	    fuzz_nrrd_reader fuzz_metaimage_reader fuzz_nifti_reader fuzz_dicom_reader
-	for target in raw_loader transfer_function scene nrrd_reader metaimage_reader nifti_reader; do \
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_raw_loader fuzz_transfer_function fuzz_slicer_presets \
+	    fuzz_scene fuzz_nrrd_reader fuzz_metaimage_reader fuzz_nifti_reader fuzz_dicom_reader
+	for target in raw_loader transfer_function slicer_presets scene nrrd_reader metaimage_reader nifti_reader; do \
 	    mkdir -p $(FUZZ_DIR)/corpus/$$target && \
 	    LSAN_OPTIONS=suppressions=tests/lsan.supp $(FUZZ_DIR)/fuzz/fuzz_$$target -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
 	        -malloc_limit_mb=1024 -artifact_prefix=$(FUZZ_DIR)/ \
