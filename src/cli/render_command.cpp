@@ -34,8 +34,10 @@ void applySlicerShading(const core::SlicerShading& shading, bool shadingGiven,
     if (!shadingGiven) {
         settings.shading = shading.shade;
     }
-    settings.phong = {float(shading.ambient), float(shading.diffuse), float(shading.specular),
-                      float(shading.specularPower)};
+    settings.phong = {.ambient = float(shading.ambient),
+                      .diffuse = float(shading.diffuse),
+                      .specular = float(shading.specular),
+                      .shininess = float(shading.specularPower)};
 }
 
 }  // namespace
