@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "cli/cli_main.h"
+#include "cli/render_command.h"
 #include "core/base/image.h"
+#include "core/volume/phantom.h"
 #include "test_files.h"
 
 namespace voxscope::cli {
@@ -118,6 +120,21 @@ TEST(CliTransfer, APresetsShadingAppliesUnlessTheCommandLineSaysOtherwise) {
     EXPECT_FALSE(benchShades(volume, {"--tf", presets, "--preset", "hidden", "--shading", "off"}));
     // Without a preset the default stays: shaded.
     EXPECT_TRUE(benchShades(volume, {}));
+}
+
+TEST(CliTransfer, APresetsPhongValuesGoIntoTheJob) {
+    ScratchDir dir;
+    RenderOptions options;
+    options.transferFunctionFile = dir.write("presets.xml", kPresets).string();
+    options.preset = "shown";  // ambient 0.3, the rest vtkVolumeProperty's defaults
+    RenderJob job = makeRenderJob(options);
+    job.settings.phong = {.ambient = 0.9f, .diffuse = 0.9f, .specular = 0.9f, .shininess = 90.0f};
+    loadTransferFunction(options, core::makeMarschnerLobb(8), job);
+    EXPECT_FLOAT_EQ(job.settings.phong.ambient, 0.3f);
+    EXPECT_FLOAT_EQ(job.settings.phong.diffuse, 0.7f);
+    EXPECT_FLOAT_EQ(job.settings.phong.specular, 0.2f);
+    EXPECT_FLOAT_EQ(job.settings.phong.shininess, 10.0f);
+    EXPECT_FALSE(job.settings.shading);  // shade="0"
 }
 
 TEST(CliTransfer, BadPresetChoicesAreOneLineSayingWhatThereIs) {
