@@ -19,6 +19,7 @@ add_library(voxscope_ui
     viewport_widget.cpp
     views/cpu_frame_drawer.cpp
     views/cpu_surface.cpp
+    views/cut_overlay.cpp
     views/gl_surface.cpp
     views/orientation_overlay.cpp
     views/view_grid.cpp

@@ -224,9 +224,10 @@ void MainWindow::buildMenus() {
     m_tools = new QActionGroup(this);
     const std::pair<Tool, QString> tools[] = {{Tool::Select, tr("Select (Q)")},
                                               {Tool::Translate, tr("Move (W)")},
-                                              {Tool::Rotate, tr("Turn (E)")}};
-    const Qt::Key keys[] = {Qt::Key_Q, Qt::Key_W, Qt::Key_E};
-    for (int i = 0; i < 3; ++i) {
+                                              {Tool::Rotate, tr("Turn (E)")},
+                                              {Tool::Crop, tr("Crop (C)")}};
+    const Qt::Key keys[] = {Qt::Key_Q, Qt::Key_W, Qt::Key_E, Qt::Key_C};
+    for (int i = 0; i < 4; ++i) {
         QAction* action = toolbar->addAction(tools[i].second);
         action->setCheckable(true);
         action->setShortcut(keys[i]);

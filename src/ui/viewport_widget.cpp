@@ -77,6 +77,7 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     m_refine.setInterval(0);
     connect(&m_refine, &QTimer::timeout, this, &ViewportWidget::refine);
     m_overlay = new OrientationOverlay(this);  // over the canvas, under the title
+    m_cutOverlay = new CutOverlay(this);
     m_label = new QLabel(title(), this);
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
@@ -98,6 +99,7 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
         connect(&m_document, changed, this, [this] {
             noteInteraction();
             redraw();
+            updateCutOverlay();  // at once: a slow frame must not hold back the handles
         });
     }
     connect(&m_document, &SceneDocument::volumeChanged, this, &ViewportWidget::redraw);
@@ -131,6 +133,7 @@ void ViewportWidget::drawFrame() {
     m_surface->draw(frame(scale));
     const auto& volume = m_document.loadedVolume().volume;
     m_overlay->setView(m_camera, volume && volume->patient());
+    updateCutOverlay();
 }
 
 bool ViewportWidget::refinementWanted() const {
@@ -209,6 +212,7 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     m_surface->setGeometry(rect());
     m_overlay->setGeometry(rect());
+    m_cutOverlay->setGeometry(rect());
     redraw();
     if (!m_drawError.isEmpty()) {
         m_label->setMaximumWidth(std::max(200, width()));
@@ -317,11 +321,110 @@ void ViewportWidget::dragRotate(QPointF position) {
     m_document.setTransform(drag.node, turned, drag.mergeKey);
 }
 
+void ViewportWidget::setTool(Tool tool) {
+    m_tool = tool;
+    m_cutDrag.reset();
+    updateCutOverlay();
+}
+
+std::optional<CutOverlay::Shape> ViewportWidget::cutShape(std::array<QPointF, 7>* axes) const {
+    const core::NodeId node = m_document.volumeNode();
+    const auto& volume = m_document.loadedVolume().volume;
+    if (m_tool != Tool::Crop || node == core::kNoNode || !volume) {
+        return std::nullopt;
+    }
+    const glm::mat4 worldFromLocal = m_document.scene().worldMatrix(node);
+    const auto at = [&](glm::vec3 local) {
+        return project(glm::vec3(worldFromLocal * glm::vec4(local, 1.0f)));
+    };
+    // Pixels per unit of a value along a local direction, measured over a tenth of a unit
+    // (short enough that perspective keeps it straight).
+    const auto axisAt = [&](glm::vec3 local, glm::vec3 perUnit) {
+        return (at(local + 0.1f * perUnit) - at(local)) / 0.1;
+    };
+    constexpr double kMinAxisPixels = 20.0;  // a face seen edge on: no handle
+    const core::RenderSettings& settings = m_document.renderSettings();
+    const glm::vec3 extent = volume->normalizedExtent();
+    const core::LocalBox box = core::croppedBox(extent, settings.crop);
+    CutOverlay::Shape shape;
+    for (int corner = 0; corner < 8; ++corner) {
+        shape.corners[std::size_t(corner)] =
+            at({corner & 1 ? box.high.x : box.low.x, corner & 2 ? box.high.y : box.low.y,
+                corner & 4 ? box.high.z : box.low.z});
+    }
+    for (int face = 0; face < core::kCropFaces; ++face) {
+        glm::vec3 perUnit(0.0f);
+        perUnit[face / 2] = extent[face / 2];
+        const glm::vec3 centre = core::cropFaceCentre(extent, settings.crop, face);
+        const QPointF axis = axisAt(centre, perUnit);
+        if (std::hypot(axis.x(), axis.y()) >= kMinAxisPixels) {
+            shape.faces[std::size_t(face)] = at(centre);
+        }
+        if (axes) {
+            (*axes)[std::size_t(face)] = axis;
+        }
+    }
+    if (settings.clip.enabled) {
+        const glm::vec3 anchor = core::clipPlaneAnchor(settings.clip);
+        const glm::vec3 perUnit =
+            settings.clip.normal / glm::dot(settings.clip.normal, settings.clip.normal);
+        shape.clipAnchor = at(anchor);
+        shape.clipNormalEnd = at(anchor + 0.15f * glm::normalize(settings.clip.normal));
+        if (axes) {
+            (*axes)[CutOverlay::kClipHandle] = axisAt(anchor, perUnit);
+        }
+    }
+    shape.active = m_cutDrag ? m_cutDrag->handle : -1;
+    return shape;
+}
+
+void ViewportWidget::updateCutOverlay() { m_cutOverlay->setShape(cutShape()); }
+
+bool ViewportWidget::beginCutDrag(QPointF position) {
+    std::array<QPointF, 7> axes;
+    const auto shape = cutShape(&axes);
+    m_cutOverlay->setShape(shape);
+    const int handle = m_cutOverlay->handleAt(position);
+    if (handle < 0) {
+        return false;
+    }
+    const core::RenderSettings& settings = m_document.renderSettings();
+    const float start =
+        handle == CutOverlay::kClipHandle
+            ? settings.clip.distance
+            : (handle % 2 == 0 ? settings.crop.low : settings.crop.high)[handle / 2];
+    m_cutDrag =
+        CutDrag{handle, start, position, axes[std::size_t(handle)], MergeKey::renderSettingDrag()};
+    updateCutOverlay();
+    return true;
+}
+
+void ViewportWidget::dragCut(QPointF position) {
+    const QPointF travel = position - m_cutDrag->pressPosition;
+    const QPointF axis = m_cutDrag->axis;
+    const double lengthSquared = QPointF::dotProduct(axis, axis);
+    if (lengthSquared <= 0.0) {
+        return;
+    }
+    const float value = m_cutDrag->start + float(QPointF::dotProduct(travel, axis) / lengthSquared);
+    core::RenderSettings settings = m_document.renderSettings();
+    if (m_cutDrag->handle == CutOverlay::kClipHandle) {
+        settings.clip.distance = value;
+    } else {
+        settings.crop = core::movedCropFace(settings.crop, m_cutDrag->handle, value);
+    }
+    m_document.setRenderSettings(settings, m_cutDrag->mergeKey);
+}
+
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton && m_tool == Tool::Crop &&
+        beginCutDrag(event->position())) {
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         const auto hit = m_document.pick(rayAt(event->position()));
         m_document.select(hit ? hit->node : core::kNoNode);
-        if (hit && m_tool != Tool::Select) {
+        if (hit && (m_tool == Tool::Translate || m_tool == Tool::Rotate)) {
             beginNodeDrag(hit->node, event->position());
         }
     } else if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
@@ -333,6 +436,10 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
     if (event->buttons() != Qt::NoButton) {
         noteInteraction();
+    }
+    if (m_cutDrag && (event->buttons() & Qt::LeftButton)) {
+        dragCut(event->position());
+        return;
     }
     if (m_nodeDrag && (event->buttons() & Qt::LeftButton)) {
         if (m_tool == Tool::Translate) {
@@ -363,6 +470,10 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         m_nodeDrag.reset();
+        if (m_cutDrag) {
+            m_cutDrag.reset();
+            updateCutOverlay();
+        }
     } else if (event->button() == m_cameraButton) {
         m_cameraDragFrom.reset();
         m_cameraButton = Qt::NoButton;

@@ -5,6 +5,7 @@
 #include <QTimer>
 #include <QWidget>
 #include <algorithm>
+#include <array>
 #include <optional>
 
 #include "core/scene/camera.h"
@@ -12,17 +13,20 @@
 #include "core/scene/view_camera.h"
 #include "core/scene/view_frame.h"
 #include "ui/merge_key.h"
+#include "ui/views/cut_overlay.h"
 
 class QLabel;
 
 namespace voxscope::ui {
 
 class SceneDocument;
+class CutOverlay;
 class OrientationOverlay;
 class ViewSurface;
 
-/// What a left drag on a node does.
-enum class Tool { Select, Translate, Rotate };
+/// What a left drag does: on a node, nothing (Select), move it (Translate) or turn it
+/// (Rotate); with Crop, the crop box's faces and the clip plane show handles to drag.
+enum class Tool { Select, Translate, Rotate, Crop };
 
 /// One view of the scene. Left click picks; a left drag moves (Translate) or turns (Rotate)
 /// the selected node; right drag orbits (perspective) or pans (orthographic); middle drag or
@@ -56,7 +60,7 @@ public:
     core::ViewCamera& camera() { return m_camera; }
     const core::ViewCamera& camera() const { return m_camera; }
     void setCamera(const core::ViewCamera& camera);
-    void setTool(Tool tool) { m_tool = tool; }
+    void setTool(Tool tool);
 
     /// The world ray under a point of the widget (logical pixels from its top-left corner).
     core::Ray rayAt(QPointF point) const;
@@ -83,6 +87,7 @@ public:
     /// The text in the view's corner: its title, or what went wrong.
     QString labelText() const;
     const OrientationOverlay& overlay() const { return *m_overlay; }
+    const CutOverlay& cutOverlay() const { return *m_cutOverlay; }
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
@@ -123,7 +128,23 @@ private:
         QPointF pressPosition;
         MergeKey mergeKey;
     };
+    // A drag of a crop face or of the clip plane (CutOverlay's handle numbers): the value it
+    // moves (the face's fraction, the plane's distance) goes with the mouse's travel along the
+    // handle's axis on the screen, `axis` pixels per unit of the value.
+    struct CutDrag {
+        int handle;
+        float start;
+        QPointF pressPosition;
+        QPointF axis;
+        MergeKey mergeKey;
+    };
     glm::mat4 worldFromClip() const;
+    /// The crop box and clip handles as the view shows them (none without the Crop tool or a
+    /// loaded volume), and the screen axis of each handle (pixels per unit of its value).
+    std::optional<CutOverlay::Shape> cutShape(std::array<QPointF, 7>* axes = nullptr) const;
+    void updateCutOverlay();
+    bool beginCutDrag(QPointF position);
+    void dragCut(QPointF position);
     /// The fraction of the resolution (per side) to draw the next frame at.
     float frameScale() const;
     /// What the surface draws next, at `scale` of the resolution.
@@ -151,6 +172,8 @@ private:
     QTimer m_frameWanted;  // runs while the picture is out of date: drawFrame() on timeout
     QLabel* m_label;
     OrientationOverlay* m_overlay = nullptr;
+    CutOverlay* m_cutOverlay = nullptr;
+    std::optional<CutDrag> m_cutDrag;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;
     std::optional<QPointF> m_cameraDragFrom;

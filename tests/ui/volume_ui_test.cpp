@@ -35,6 +35,7 @@
 #include "ui/transfer_function_panel.h"
 #include "ui/value_axis.h"
 #include "ui/viewport_widget.h"
+#include "ui/views/cut_overlay.h"
 #include "ui/views/orientation_overlay.h"
 #include "ui/volume_loader.h"
 
@@ -253,6 +254,67 @@ TEST_F(VolumeUiTest, TheIsoValueIsSetByItsNumberOrByDraggingOverTheHistogram) {
     document().undoStack().undo();
     EXPECT_EQ(document().renderSettings().isoValue, 40.0f);
     EXPECT_DOUBLE_EQ(box->value(), 40.0);
+}
+
+// The Crop tool: each view shows the crop box with a handle on every face it can move; a drag
+// moves the face with the mouse (the front view sees x across and y up, so the top face's
+// handle moves y high) and is one undo step. The clip plane's handle moves its distance.
+TEST_F(VolumeUiTest, TheCropToolDragsTheBoxFacesAndTheClipPlaneInTheViews) {
+    openVolume("phantom:marschner-lobb:32");
+    ViewportWidget* front = nullptr;
+    for (int index = 0; index < 4; ++index) {
+        if (m_window->viewport(index)->camera().kind == core::ViewKind::Front) {
+            front = m_window->viewport(index);
+        }
+    }
+    ASSERT_NE(front, nullptr);
+    EXPECT_FALSE(front->cutOverlay().shape().has_value());  // not with the Select tool
+    m_window->setTool(Tool::Crop);
+    ASSERT_TRUE(front->cutOverlay().shape().has_value());
+    const CutOverlay::Shape shape = *front->cutOverlay().shape();
+    // Faces z low and z high point at the viewer: no handles. The others have one each.
+    EXPECT_FALSE(shape.faces[4].has_value());
+    EXPECT_FALSE(shape.faces[5].has_value());
+    ASSERT_TRUE(shape.faces[3].has_value());
+    ASSERT_TRUE(shape.faces[2].has_value());
+    const QPointF top = *shape.faces[3];
+    const double boxHeight = shape.faces[2]->y() - top.y();  // pixels for the whole y range
+    ASSERT_GT(boxHeight, 50.0);
+    const int undoSteps = document().undoStack().count();
+    const QPoint press = top.toPoint();
+    const QPoint release = press + QPoint(0, int(std::lround(boxHeight / 4)));
+    QTest::mousePress(front, Qt::LeftButton, {}, press);
+    for (int step = 1; step <= 4; ++step) {
+        const QPointF at = press + QPointF(release - press) * (step / 4.0);
+        QMouseEvent move(QEvent::MouseMove, at, front->mapToGlobal(at), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(front, &move);
+    }
+    QTest::mouseRelease(front, Qt::LeftButton, {}, release);
+    const core::CropBox crop = document().renderSettings().crop;
+    EXPECT_NEAR(crop.high.y, 0.75f, 0.02f);  // a quarter of the box down
+    EXPECT_EQ(crop.low, glm::vec3(0.0f));
+    EXPECT_EQ(crop.high.x, 1.0f);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);   // the whole drag, one step
+    EXPECT_EQ(document().selected(), document().volumeNode());  // the press selected nothing else
+    document().undoStack().undo();
+    EXPECT_EQ(document().renderSettings().crop, core::CropBox{});
+
+    // The clip plane y >= 0 (local): its handle sits at the box's centre; dragging it up by a
+    // quarter of the box's height moves the plane a quarter of the box's extent along y.
+    core::RenderSettings settings = document().renderSettings();
+    settings.clip = {true, {0.0f, 1.0f, 0.0f}, 0.0f};
+    document().setRenderSettings(settings);
+    ASSERT_TRUE(front->cutOverlay().shape()->clipAnchor.has_value());
+    const QPoint anchor = front->cutOverlay().shape()->clipAnchor->toPoint();
+    QTest::mousePress(front, Qt::LeftButton, {}, anchor);
+    const QPointF up = anchor - QPointF(0, boxHeight / 4);
+    QMouseEvent move(QEvent::MouseMove, up, front->mapToGlobal(up), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(front, &move);
+    QTest::mouseRelease(front, Qt::LeftButton, {}, up.toPoint());
+    const float extentY = document().loadedVolume().volume->normalizedExtent().y;
+    EXPECT_NEAR(document().renderSettings().clip.distance, 0.25f * extentY, 0.02f * extentY);
 }
 
 TEST_F(VolumeUiTest, TheCropAndClipNumbersCutTheVolumeUndoably) {

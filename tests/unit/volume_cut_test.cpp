@@ -86,6 +86,29 @@ void expectBounds(const Image& image, int left, int top, int right, int bottom) 
     EXPECT_EQ(bounds.bottom, bottom);
 }
 
+// What the views' handles drag: a face's centre, the face moved and held short of its
+// opposite, and the clip plane's anchor on the plane.
+TEST(VolumeCut, CropFaceHandlesAndTheClipAnchor) {
+    const glm::vec3 extent(1.0f, 0.5f, 0.25f);
+    const CropBox crop{{0.2f, 0.0f, 0.5f}, {0.8f, 1.0f, 1.0f}};
+    // Face 3: y high, at y = (1 - 0.5) * 0.5; centred on x and z: x (0.5 - 0.5), z 0.75.
+    const glm::vec3 centre = cropFaceCentre(extent, crop, 3);
+    EXPECT_FLOAT_EQ(centre.x, 0.0f);
+    EXPECT_FLOAT_EQ(centre.y, 0.25f);
+    EXPECT_FLOAT_EQ(centre.z, (0.75f - 0.5f) * 0.25f);
+    EXPECT_FLOAT_EQ(cropFaceCentre(extent, crop, 0).x, (0.2f - 0.5f) * 1.0f);
+    EXPECT_EQ(movedCropFace(crop, 0, 0.3f).low.x, 0.3f);
+    EXPECT_EQ(movedCropFace(crop, 0, 0.95f).low.x, 0.8f - kMinCropWidth);  // stops short
+    EXPECT_EQ(movedCropFace(crop, 0, -0.5f).low.x, 0.0f);
+    EXPECT_EQ(movedCropFace(crop, 5, 0.1f).high.z, 0.5f + kMinCropWidth);
+    EXPECT_EQ(movedCropFace(crop, 5, 1.7f).high.z, 1.0f);
+    EXPECT_TRUE(movedCropFace(crop, 4, 2.0f).isValid());
+    const ClipPlane clip{true, {0.0f, 2.0f, 0.0f}, 0.5f};  // y >= 0.25
+    const glm::vec3 anchor = clipPlaneAnchor(clip);
+    EXPECT_FLOAT_EQ(glm::dot(clip.normal, anchor), clip.distance);
+    EXPECT_FLOAT_EQ(anchor.y, 0.25f);
+}
+
 TEST(VolumeCut, TheSilhouetteOfACroppedCube) {
     RenderSettings settings = test::unshaded();
     expectBounds(cubePictures(settings).reference, 10, 10, 49, 49);

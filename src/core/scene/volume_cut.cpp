@@ -20,6 +20,31 @@ LocalBox croppedBox(glm::vec3 extent, const CropBox& crop) {
     return {(crop.low - 0.5f) * extent, (crop.high - 0.5f) * extent};
 }
 
+glm::vec3 cropFaceCentre(glm::vec3 extent, const CropBox& crop, int face) {
+    const LocalBox box = croppedBox(extent, crop);
+    glm::vec3 centre = 0.5f * (box.low + box.high);
+    const int axis = face / 2;
+    centre[axis] = face % 2 == 0 ? box.low[axis] : box.high[axis];
+    return centre;
+}
+
+CropBox movedCropFace(const CropBox& crop, int face, float fraction) {
+    CropBox moved = crop;
+    const int axis = face / 2;
+    if (face % 2 == 0) {
+        moved.low[axis] =
+            std::clamp(fraction, 0.0f, std::max(0.0f, crop.high[axis] - kMinCropWidth));
+    } else {
+        moved.high[axis] =
+            std::clamp(fraction, std::min(1.0f, crop.low[axis] + kMinCropWidth), 1.0f);
+    }
+    return moved;
+}
+
+glm::vec3 clipPlaneAnchor(const ClipPlane& clip) {
+    return clip.normal * (clip.distance / glm::dot(clip.normal, clip.normal));
+}
+
 glm::vec2 cutSpan(const Ray& ray, glm::vec3 extent, const CropBox& crop, const ClipPlane& clip) {
     const LocalBox box = croppedBox(extent, crop);
     glm::vec2 span = intersectSlabs(ray, box.low, box.high);

@@ -40,6 +40,20 @@ struct LocalBox {
 };
 LocalBox croppedBox(glm::vec3 extent, const CropBox& crop);
 
+/// The crop box's six faces, numbered 2 axis + end (end 0 the low face, 1 the high face): what
+/// a handle in a view drags.
+inline constexpr int kCropFaces = 6;
+/// The centre of a face in node-local coordinates, for a box of this extent.
+glm::vec3 cropFaceCentre(glm::vec3 extent, const CropBox& crop, int face);
+/// The crop with one face moved to `fraction` of the box along its axis, held within [0, 1]
+/// and at least kMinCropWidth from the opposite face (a drag past it stops there).
+CropBox movedCropFace(const CropBox& crop, int face, float fraction);
+inline constexpr float kMinCropWidth = 0.01f;
+
+/// The point of the clip plane nearest the node's origin (the box's centre): where its handle
+/// sits. Moving it by t along normal / |normal|^2 changes the distance by t.
+glm::vec3 clipPlaneAnchor(const ClipPlane& clip);
+
 /// Where a ray in node-local coordinates enters and leaves what is rendered: the box of this
 /// extent, cropped, and on the kept side of the clip plane. Entry >= exit: nothing on the ray.
 /// Every renderer marches this span (the GLSL's cutSpan in ray_march.glsl is the same
