@@ -77,7 +77,8 @@ TEST_P(ResultsPicture, RerendersAsCommitted) {
 
 INSTANTIATE_TEST_SUITE_P(Results, ResultsPicture,
                          testing::Values("lobster", "head", "tooth", "cthead16", "aneurism",
-                                         "mr-b0dwi"));
+                                         "mr-b0dwi", "cthead16-iso", "cthead16-clip",
+                                         "pancreas16-minip"));
 
 TEST(ResultsManifest, ListsEveryCommittedPicture) {
     std::vector<std::string> names;
@@ -89,7 +90,8 @@ TEST(ResultsManifest, ListsEveryCommittedPicture) {
         }
     }
     EXPECT_EQ(names, (std::vector<std::string>{"lobster", "head", "tooth", "cthead16", "aneurism",
-                                               "mr-b0dwi"}));
+                                               "mr-b0dwi", "cthead16-iso", "cthead16-clip",
+                                               "pancreas16-minip"}));
 }
 
 }  // namespace
