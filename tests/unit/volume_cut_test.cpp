@@ -138,9 +138,11 @@ TEST(VolumeCut, SkippingOnIsSkippingOffWithCutsInEveryMode) {
     const TransferFunction function = test::faintRamp();
     for (const RenderMode mode :
          {RenderMode::DirectVolumeRendering, RenderMode::MaximumIntensityProjection,
-          RenderMode::MinimumIntensityProjection, RenderMode::AverageIntensityProjection}) {
+          RenderMode::MinimumIntensityProjection, RenderMode::AverageIntensityProjection,
+          RenderMode::Isosurface}) {
         RenderSettings settings;
         settings.mode = mode;
+        settings.isoValue = 300.0f;  // through the phantom's brain (200) and skull (blurred 1000)
         settings.crop = {{0.1f, 0.0f, 0.2f}, {0.9f, 0.7f, 1.0f}};
         settings.clip = {true, glm::normalize(glm::vec3(1.0f, -0.5f, 0.3f)), -0.05f};
         VolumeScene scene{volume, function, defaultValueDomain(volume)};
