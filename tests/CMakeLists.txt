@@ -31,6 +31,7 @@ add_executable(voxscope_unit_tests
     unit/picking_test.cpp
     unit/projection_modes_test.cpp
     unit/isosurface_test.cpp
+    unit/volume_slice_test.cpp
     unit/visible_picking_test.cpp
     unit/raw_loader_test.cpp
     unit/real_data_test.cpp

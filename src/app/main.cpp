@@ -1,4 +1,4 @@
-// The one executable: a command (info, render, bench, --help) goes to the command line;
+// The one executable: a command (info, render, bench, slice, --help) goes to the command line;
 // anything else starts the desktop application, once it is clear that it can start.
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +12,8 @@
 
 namespace {
 
-const std::set<std::string> kCommands{"info", "render", "bench", "--help", "-h", "--version"};
+const std::set<std::string> kCommands{"info",   "render", "bench",    "slice",
+                                      "--help", "-h",     "--version"};
 
 bool isCommandLine(int argc, char** argv) { return argc > 1 && kCommands.count(argv[1]) > 0; }
 
@@ -30,14 +31,15 @@ std::string whyNoApplication(int argc, char** argv) {
     std::error_code error;
     if (fileArgument && first.rfind("phantom:", 0) != 0 && !std::filesystem::exists(first, error)) {
         return first +
-               ": expected a file or a command (info, render, bench; voxscope --help), found "
+               ": expected a file or a command (info, render, bench, slice; voxscope --help), "
+               "found "
                "no such file";
     }
     // QT_QPA_PLATFORM names a platform that needs no display server (offscreen, vnc, ...).
     if (!isSet("DISPLAY") && !isSet("WAYLAND_DISPLAY") && !isSet("QT_QPA_PLATFORM")) {
         return "no display (DISPLAY and WAYLAND_DISPLAY are empty): run the application from a "
                "desktop session or under a virtual one (xvfb-run -a voxscope ...), or use the "
-               "commands that need none: info, render, bench";
+               "commands that need none: info, render, bench, slice";
     }
     return {};
 }

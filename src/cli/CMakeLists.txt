@@ -1,10 +1,11 @@
-# cli: the info, render and bench commands. No Qt widgets.
+# cli: the info, render, bench and slice commands. No Qt widgets.
 add_library(voxscope_cli
     bench_command.cpp
     cli_main.cpp
     info_command.cpp
     render_command.cpp
     render_options.cpp
+    slice_command.cpp
 )
 target_include_directories(voxscope_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(voxscope_cli

@@ -9,6 +9,7 @@
 #include "cli/bench_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
+#include "cli/slice_command.h"
 #include "core/base/input_error.h"
 
 namespace voxscope::cli {
@@ -51,6 +52,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     addRenderOptions(*bench, benchOptions);
     bench->add_option("--frames", benchFrames, "Timed frames after one warm-up frame");
 
+    SliceOptions sliceOptions;
+    CLI::App* slice = app.add_subcommand("slice", "Write one slice of a volume as a PNG");
+    addSliceOptions(*slice, sliceOptions);
+
     // CLI11 parses the arguments in reverse order when given a vector.
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -69,6 +74,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     }
     if (*render) {
         runRender(renderOptions, renderOutput, err);
+        return 0;
+    }
+    if (*slice) {
+        runSlice(sliceOptions);
         return 0;
     }
     if (*bench) {

@@ -41,6 +41,8 @@ void requireRange(std::string_view option, float value, float low, float high) {
     }
 }
 
+}  // namespace
+
 void parseSize(const std::string& text, int& width, int& height) {
     const std::size_t x = text.find('x');
     const auto parse = [&](std::string_view part, int& value) {
@@ -54,6 +56,8 @@ void parseSize(const std::string& text, int& width, int& height) {
         failOption("size", "WxH with W and H from 1 to 16384", text);
     }
 }
+
+namespace {
 
 // count comma-separated numbers, or none when the text is not exactly that.
 std::optional<std::vector<float>> commaNumbers(const std::string& text, std::size_t count) {

@@ -60,6 +60,9 @@ struct RenderJob {
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);
 
+/// --size's WxH, each from 1 to 16384; throws core::InputError naming --size otherwise.
+void parseSize(const std::string& text, int& width, int& height);
+
 /// Checks every option; throws core::InputError naming the option and what was expected.
 RenderJob makeRenderJob(const RenderOptions& options);
 

@@ -43,6 +43,7 @@ add_library(voxscope_core
     volume/downsample.cpp
     volume/gradient_volume.cpp
     volume/histogram.cpp
+    volume/volume_slice.cpp
     volume/phantom.cpp
     volume/volume.cpp
     volume/volume_geometry.cpp
