@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/cli_main.h"
+#include "cli_run.h"
 #include "test_files.h"
 
 namespace voxscope::cli {
@@ -14,17 +15,9 @@ namespace {
 using testing::HasSubstr;
 using voxscope::test::realDataFile;
 
-struct CliRun {
-    int status;
-    std::string out;
-    std::string err;
-};
+using test::CliRun;
 
-CliRun run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int status = runCli(args, out, err);
-    return {status, out.str(), err.str()};
-}
+CliRun run(const std::vector<std::string>& args) { return test::runCommandLine(args); }
 
 constexpr const char* kCtSeries = "1.3.6.1.4.1.5962.1.3.1.1.20040119072730.12322";
 

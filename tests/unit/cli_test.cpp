@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/cli_main.h"
+#include "cli_run.h"
 #include "core/base/image.h"
 #include "image_compare.h"
 #include "test_files.h"
@@ -14,17 +15,9 @@ namespace {
 
 using testing::HasSubstr;
 
-struct CliRun {
-    int status;
-    std::string out;
-    std::string err;
-};
+using test::CliRun;
 
-CliRun run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int status = runCli(args, out, err);
-    return {status, out.str(), err.str()};
-}
+CliRun run(const std::vector<std::string>& args) { return test::runCommandLine(args); }
 
 TEST(CliInfo, DescribesARawFileAsTheContractSays) {
     voxscope::test::ScratchDir dir;

@@ -8,6 +8,7 @@
 
 #include "cli/cli_main.h"
 #include "cli/render_command.h"
+#include "cli_run.h"
 #include "core/base/image.h"
 #include "core/volume/phantom.h"
 #include "test_files.h"
@@ -18,17 +19,9 @@ namespace {
 using testing::HasSubstr;
 using voxscope::test::ScratchDir;
 
-struct CliRun {
-    int status;
-    std::string out;
-    std::string err;
-};
+using test::CliRun;
 
-CliRun run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int status = runCli(args, out, err);
-    return {status, out.str(), err.str()};
-}
+CliRun run(const std::vector<std::string>& args) { return test::runCommandLine(args); }
 
 // A 16^3 raw file, 16-bit: `outside` everywhere but an 8^3 cube of `inside` in the middle.
 std::filesystem::path writeCubeVolume(const ScratchDir& dir, std::uint16_t outside,

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/cli_main.h"
+#include "cli_run.h"
 #include "core/base/input_error.h"
 #include "core/io/volume_source.h"
 #include "orientation_scan.h"
@@ -170,21 +170,13 @@ namespace {
 
 using testing::HasSubstr;
 
-struct SliceRun {
-    int status;
-    std::string err;
-};
-
-SliceRun run(const std::vector<std::string>& args) {
-    std::ostringstream out, err;
-    const int status = runCli(args, out, err);
-    return {status, err.str()};
-}
+test::CliRun run(const std::vector<std::string>& args) { return test::runCommandLine(args); }
 
 TEST(CliSlice, WritesTheSliceAtItsNaturalSizeOrTheOneAsked) {
     test::ScratchDir dir;
     const auto png = dir.file("slice.png");
-    SliceRun result = run({"slice", "phantom:shepp-logan:32", "-o", png.string(), "--axis", "k"});
+    test::CliRun result =
+        run({"slice", "phantom:shepp-logan:32", "-o", png.string(), "--axis", "k"});
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_EQ(core::readPng(png).width, 32);
     result = run({"slice", "phantom:shepp-logan:32", "-o", png.string(), "--axis", "coronal",
@@ -206,7 +198,7 @@ TEST(CliSlice, BadOptionsAreOneLineNamingTheProblem) {
          }) {
         std::vector<std::string> all{"slice", "phantom:shepp-logan:32", "-o", png};
         all.insert(all.end(), args.begin(), args.end());
-        const SliceRun result = run(all);
+        const test::CliRun result = run(all);
         EXPECT_EQ(result.status, 1) << expected;
         EXPECT_THAT(result.err, HasSubstr(expected)) << result.err;
         EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;

@@ -139,23 +139,9 @@ glm::vec4 FastMarch::march(const VoxelRay& ray, glm::vec3 direction) const {
     const bool bytes = m_volume.type() == VoxelType::UInt8;
     switch (m_settings.mode) {
         case RenderMode::DirectVolumeRendering:
-            if (bytes) {
-                return withGradient<std::uint8_t>([&](const auto& gradient) {
-                    return marchDvr<std::uint8_t>(ray, direction, gradient);
-                });
-            }
-            return withGradient<std::uint16_t>([&](const auto& gradient) {
-                return marchDvr<std::uint16_t>(ray, direction, gradient);
-            });
         case RenderMode::Isosurface:
-            if (bytes) {
-                return withGradient<std::uint8_t>([&](const auto& gradient) {
-                    return marchIso<std::uint8_t>(ray, direction, gradient);
-                });
-            }
-            return withGradient<std::uint16_t>([&](const auto& gradient) {
-                return marchIso<std::uint16_t>(ray, direction, gradient);
-            });
+            return bytes ? marchShaded<std::uint8_t>(ray, direction)
+                         : marchShaded<std::uint16_t>(ray, direction);
         case RenderMode::MaximumIntensityProjection:
             return bytes ? marchMip<std::uint8_t>(ray) : marchMip<std::uint16_t>(ray);
         case RenderMode::MinimumIntensityProjection:
@@ -184,9 +170,13 @@ glm::vec4 FastMarch::marchProjection(const VoxelRay& ray) const {
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
-// Calls march with the gradient source the settings ask for.
-template <class T, class March>
-glm::vec4 FastMarch::withGradient(const March& march) const {
+// The modes that shade (DVR, the isosurface), with the gradient source the settings ask for.
+template <class T>
+glm::vec4 FastMarch::marchShaded(const VoxelRay& ray, glm::vec3 direction) const {
+    const auto march = [&](const auto& gradient) {
+        return m_settings.mode == RenderMode::Isosurface ? marchIso<T>(ray, direction, gradient)
+                                                         : marchDvr<T>(ray, direction, gradient);
+    };
     const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
     if (m_gradients) {
         return march(PrecomputedGradient(*m_gradients, m_domain));

@@ -37,8 +37,8 @@ private:
     float mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T, class Gradient>
     glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
-    template <class T, class March>
-    glm::vec4 withGradient(const March& march) const;
+    template <class T>
+    glm::vec4 marchShaded(const VoxelRay& ray, glm::vec3 direction) const;
     template <class T, class Gradient>
     glm::vec4 marchIso(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
     template <class T>
