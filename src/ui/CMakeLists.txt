@@ -22,6 +22,7 @@ add_library(voxscope_ui
     views/cut_overlay.cpp
     views/gl_surface.cpp
     views/orientation_overlay.cpp
+    views/slice_canvas.cpp
     views/view_grid.cpp
     views/view_surface.cpp
     volume_facts.cpp

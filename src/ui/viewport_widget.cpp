@@ -1,5 +1,6 @@
 #include "ui/viewport_widget.h"
 
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMouseEvent>
@@ -13,6 +14,7 @@
 #include "core/scene/picking.h"
 #include "ui/scene_document.h"
 #include "ui/views/orientation_overlay.h"
+#include "ui/views/slice_canvas.h"
 #include "ui/views/view_surface.h"
 
 namespace voxscope::ui {
@@ -78,9 +80,33 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     connect(&m_refine, &QTimer::timeout, this, &ViewportWidget::refine);
     m_overlay = new OrientationOverlay(this);  // over the canvas, under the title
     m_cutOverlay = new CutOverlay(this);
+    if (kind != core::ViewKind::Perspective) {
+        // Over the scene and its overlays, under the title and the selector.
+        m_sliceCanvas = new SliceCanvas(m_document, this);
+    }
     m_label = new QLabel(title(), this);
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
     m_label->setAttribute(Qt::WA_TransparentForMouseEvents);
+    if (m_sliceCanvas) {
+        m_sliceSelector = new QComboBox(this);
+        m_sliceSelector->setObjectName("sliceSelector");
+        m_sliceSelector->setToolTip(
+            tr("What this view shows: the scene, or a slice of the volume"));
+        m_sliceSelector->addItem(tr("Scene"));
+        for (const char* name :
+             {QT_TR_NOOP("Axial"), QT_TR_NOOP("Coronal"), QT_TR_NOOP("Sagittal"),
+              QT_TR_NOOP("i plane"), QT_TR_NOOP("j plane"), QT_TR_NOOP("k plane")}) {
+            m_sliceSelector->addItem(tr(name));
+        }
+        // Item 1 + n is SliceAxis n.
+        connect(m_sliceSelector, &QComboBox::currentIndexChanged, this, [this](int item) {
+            m_sliceCanvas->setAxis(item == 0 ? std::nullopt
+                                             : std::optional(core::SliceAxis(item - 1)));
+            if (item != 0) {
+                m_sliceCanvas->setFocus();
+            }
+        });
+    }
     setMinimumSize(120, 90);
     setFocusPolicy(Qt::StrongFocus);
     m_settle.setSingleShot(true);
@@ -213,6 +239,11 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
     m_surface->setGeometry(rect());
     m_overlay->setGeometry(rect());
     m_cutOverlay->setGeometry(rect());
+    if (m_sliceCanvas) {
+        m_sliceCanvas->setGeometry(rect());
+        m_sliceSelector->adjustSize();
+        m_sliceSelector->move(width() - m_sliceSelector->width() - 4, 4);
+    }
     redraw();
     if (!m_drawError.isEmpty()) {
         m_label->setMaximumWidth(std::max(200, width()));

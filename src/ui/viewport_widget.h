@@ -15,6 +15,7 @@
 #include "ui/merge_key.h"
 #include "ui/views/cut_overlay.h"
 
+class QComboBox;
 class QLabel;
 
 namespace voxscope::ui {
@@ -22,6 +23,7 @@ namespace voxscope::ui {
 class SceneDocument;
 class CutOverlay;
 class OrientationOverlay;
+class SliceCanvas;
 class ViewSurface;
 
 /// What a left drag does: on a node, nothing (Select), move it (Translate) or turn it
@@ -88,6 +90,10 @@ public:
     QString labelText() const;
     const OrientationOverlay& overlay() const { return *m_overlay; }
     const CutOverlay& cutOverlay() const { return *m_cutOverlay; }
+    /// A 2D view's slice, over its scene while a plane is chosen in the corner's selector;
+    /// null in the perspective view.
+    SliceCanvas* sliceCanvas() const { return m_sliceCanvas; }
+    QComboBox* sliceSelector() const { return m_sliceSelector; }
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
@@ -173,6 +179,8 @@ private:
     QLabel* m_label;
     OrientationOverlay* m_overlay = nullptr;
     CutOverlay* m_cutOverlay = nullptr;
+    SliceCanvas* m_sliceCanvas = nullptr;
+    QComboBox* m_sliceSelector = nullptr;
     std::optional<CutDrag> m_cutDrag;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;

@@ -18,6 +18,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QTreeWidget>
+#include <QWheelEvent>
 
 #include "core/io/scene_io.h"
 #include "core/volume/phantom.h"
@@ -37,6 +38,7 @@
 #include "ui/viewport_widget.h"
 #include "ui/views/cut_overlay.h"
 #include "ui/views/orientation_overlay.h"
+#include "ui/views/slice_canvas.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -259,6 +261,56 @@ TEST_F(VolumeUiTest, TheIsoValueIsSetByItsNumberOrByDraggingOverTheHistogram) {
 // The Crop tool: each view shows the crop box with a handle on every face it can move; a drag
 // moves the face with the mouse (the front view sees x across and y up, so the top face's
 // handle moves y high) and is one undo step. The clip plane's handle moves its distance.
+// A 2D view's selector shows a slice over its scene: the voxels through the default window, a
+// wheel notch or Page Up one slice on, a drag to the right a wider window, and back to the
+// scene. The phantom is a raw volume, so its k plane is the axial one.
+TEST_F(VolumeUiTest, ATwoDimensionalViewShowsASliceThatTheWheelStepsThrough) {
+    openVolume("phantom:shepp-logan-modified:32");
+    ViewportWidget* top = nullptr;
+    for (int index = 0; index < 4; ++index) {
+        if (m_window->viewport(index)->camera().kind == core::ViewKind::Top) {
+            top = m_window->viewport(index);
+        }
+    }
+    ASSERT_NE(top, nullptr);
+    SliceCanvas* canvas = top->sliceCanvas();
+    ASSERT_NE(canvas, nullptr);
+    EXPECT_FALSE(canvas->isVisible());
+    top->sliceSelector()->setCurrentIndex(1 + int(core::SliceAxis::K));
+    ASSERT_TRUE(canvas->isVisible());
+    const core::Volume& volume = *document().loadedVolume().volume;
+    const core::SlicePlane& plane = canvas->plane();
+    EXPECT_EQ(plane.count, 32);
+    EXPECT_EQ(plane.index, 15);  // the middle
+    // Grey = value / max over the default window [min, max] = [0, max].
+    const QImage& image = canvas->image();
+    ASSERT_EQ(image.width(), 32);
+    const double max = volume.valueRange().max;
+    for (const QPoint voxel : {QPoint(16, 16), QPoint(10, 20), QPoint(0, 0)}) {
+        const double value = volume.at(voxel.x(), voxel.y(), 15);
+        EXPECT_NEAR(qGray(image.pixel(voxel)), std::lround(255.0 * value / max), 1.0);
+    }
+    QWheelEvent wheel(QPointF(50, 50), canvas->mapToGlobal(QPointF(50, 50)), {}, {0, 120},
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas, &wheel);
+    EXPECT_EQ(canvas->plane().index, 16);
+    QTest::keyClick(canvas, Qt::Key_PageDown);
+    QTest::keyClick(canvas, Qt::Key_PageDown);
+    EXPECT_EQ(canvas->plane().index, 14);
+    const double width = canvas->windowLevel().width;
+    QTest::mousePress(canvas, Qt::LeftButton, {}, QPoint(10, 10));
+    QMouseEvent drag(QEvent::MouseMove, QPointF(10 + canvas->width() / 2, 10),
+                     canvas->mapToGlobal(QPointF(10 + canvas->width() / 2, 10)), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas, &drag);
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, QPoint(10 + canvas->width() / 2, 10));
+    EXPECT_NEAR(canvas->windowLevel().width, 1.5 * width, 0.02 * width);  // half the range more
+    EXPECT_TRUE(canvas->cornerText().startsWith("k 15 of 32"))
+        << canvas->cornerText().toStdString();
+    top->sliceSelector()->setCurrentIndex(0);
+    EXPECT_FALSE(canvas->isVisible());
+}
+
 TEST_F(VolumeUiTest, TheCropToolDragsTheBoxFacesAndTheClipPlaneInTheViews) {
     openVolume("phantom:marschner-lobb:32");
     ViewportWidget* front = nullptr;
