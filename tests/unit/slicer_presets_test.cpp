@@ -149,6 +149,26 @@ TEST(SlicerPresets, OfPointsAtOneXTheLastStaysAsInVtk) {
     EXPECT_FLOAT_EQ(function.entry(25).a, 0.4f);
 }
 
+// voxscopeValues="fraction" (Voxscope's presets for data without units): x runs from 0 at the
+// domain's first entry to 1 at its last, whatever the values and units; "data" is the default.
+TEST(SlicerPresets, FractionPresetsSpanTheDomainWhateverItsUnits) {
+    const auto presets = parseSlicerPresets(
+        onePreset("4 0 0 1 1", "8 0 0 0 0 1 1 0.5 0", "voxscopeValues=\"fraction\""), "p.xml");
+    EXPECT_EQ(presets[0].values, PresetValues::FractionOfDomain);
+    const TransferFunction function =
+        sampleSlicerPreset(presets[0], {1000.0f, 3000.0f}, DataUnits{-1024.0, 1.0});
+    EXPECT_FLOAT_EQ(function.entry(0).a, 0.0f);
+    EXPECT_FLOAT_EQ(function.entry(255).a, 1.0f);
+    EXPECT_FLOAT_EQ(function.entry(255).g, 0.5f);
+    EXPECT_NEAR(function.entry(51).a, 0.2f, 1e-6f);  // 51 / 255
+    EXPECT_EQ(
+        parseSlicerPresets(onePreset("2 0 0", "4 0 0 0 0", "voxscopeValues=\"data\""), "p.xml")[0]
+            .values,
+        PresetValues::Data);
+    EXPECT_THAT(refusal(onePreset("2 0 0", "4 0 0 0 0", "voxscopeValues=\"percent\"")),
+                HasSubstr("data or fraction"));
+}
+
 TEST(SlicerPresets, ShadingAttributesDefaultToVtks) {
     const auto presets = parseSlicerPresets(onePreset("2 0 1", "4 0 1 1 1"), "presets.xml");
     const SlicerShading vtk;

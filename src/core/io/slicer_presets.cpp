@@ -252,6 +252,12 @@ SlicerVolumeProperty readVolumeProperty(const RawElement& element, const InputEr
         preset.gradientOpacity = readPiecewise(*gradient, where + " gradientOpacity", err);
     }
     preset.shading = readShading(element.attributes, where, err);
+    if (const std::string* values = findAttribute(element.attributes, "voxscopeValues")) {
+        if (*values != "data" && *values != "fraction") {
+            err.fail(where + " voxscopeValues", "data or fraction", quoteFound(*values));
+        }
+        preset.values = *values == "data" ? PresetValues::Data : PresetValues::FractionOfDomain;
+    }
     return preset;
 }
 
@@ -328,7 +334,9 @@ TransferFunction sampleSlicerPreset(const SlicerVolumeProperty& preset, ValueDom
     for (int i = 0; i < kTransferEntryCount; ++i) {
         const double stored = double(domain.low) + (double(domain.high) - double(domain.low)) * i /
                                                        double(kTransferEntryCount - 1);
-        const double x = units.value(stored);
+        const double x = preset.values == PresetValues::FractionOfDomain
+                             ? i / double(kTransferEntryCount - 1)
+                             : units.value(stored);
         const auto rgb = sampleAt(preset.colorTransfer, x, colorOf);
         const auto alpha = sampleAt(preset.scalarOpacity, x, opacityOf);
         function.setEntry(i, {float(rgb[0]), float(rgb[1]), float(rgb[2]), float(alpha[0])});

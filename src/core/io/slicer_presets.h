@@ -34,6 +34,15 @@ struct SlicerShading {
     double specularPower = 10.0;
 };
 
+/// What a preset's x values are. Slicer's presets are in data units; Voxscope's own presets for
+/// data without physical units (MRI, micro-CT) say voxscopeValues="fraction": x from 0 to 1
+/// over the volume's transfer-function domain (entry 0 to entry 255), so one design fits every
+/// scanner's range. Slicer ignores the attribute.
+enum class PresetValues {
+    Data,              // data units (Hounsfield for CT)
+    FractionOfDomain,  // 0: the domain's low end, 1: its high end
+};
+
 /// One VolumeProperty element of a 3D Slicer presets.xml. Every list is sorted by x, and of
 /// points at the same x only the last in the file is kept (vtkPiecewiseFunction::AddPoint
 /// replaces a point at the same x).
@@ -45,6 +54,7 @@ struct SlicerVolumeProperty {
     /// not apply gradient opacity yet, so a preset that relies on it looks denser than in Slicer.
     std::vector<PiecewisePoint> gradientOpacity;
     SlicerShading shading;
+    PresetValues values = PresetValues::Data;
 };
 
 /// Reads the VolumeProperty elements of a 3D Slicer presets.xml (Slicer's own file has them
@@ -52,10 +62,11 @@ struct SlicerVolumeProperty {
 /// counting the numbers after it (not the points): scalarOpacity and gradientOpacity have
 /// pairs (x, y), colorTransfer quadruples (x, r, g, b). scalarOpacity and colorTransfer are
 /// required, gradientOpacity and the shading attributes are optional; other attributes are
-/// ignored. Refused, with an InputError naming the source, the line and the problem: XML that
-/// does not parse, a DOCTYPE (entities are never needed), no VolumeProperty, a missing name, a
-/// count that does not match the numbers, a value that is not a finite number or lies outside
-/// [0, 1] where it must be an opacity or colour.
+/// ignored, but for voxscopeValues ("data", the default, or "fraction"). Refused, with an
+/// InputError naming the source, the line and the problem: XML that does not parse, a DOCTYPE
+/// (entities are never needed), no VolumeProperty, a missing name, a count that does not match the
+/// numbers, a value that is not a finite number or lies outside [0, 1] where it must be an opacity
+/// or colour.
 std::vector<SlicerVolumeProperty> parseSlicerPresets(std::string_view xml,
                                                      std::string_view sourceName);
 std::vector<SlicerVolumeProperty> readSlicerPresets(const std::filesystem::path& path);
@@ -72,8 +83,9 @@ SlicerVolumeProperty readSlicerPreset(const std::filesystem::path& path,
 /// The preset's 256 entries over a volume's domain of raw stored values: entry i sits at the raw
 /// value of domain entry position i, which `units` turns into the data value where the
 /// preset's functions are sampled (piecewise linear between points, the end values outside
-/// them, as VTK's functions are). Opacity is used as it stands: per voxel here, per
-/// ScalarOpacityUnitDistance (1 mm unless set) in VTK, the same for 1 mm voxels.
+/// them, as VTK's functions are); a PresetValues::FractionOfDomain preset is sampled at i / 255
+/// instead. Opacity is used as it stands: per voxel here, per ScalarOpacityUnitDistance (1 mm
+/// unless set) in VTK, the same for 1 mm voxels.
 TransferFunction sampleSlicerPreset(const SlicerVolumeProperty& preset, ValueDomain domain,
                                     const DataUnits& units);
 
