@@ -106,6 +106,7 @@ add_executable(voxscope_ui_tests
     ui/first_minutes_ui_test.cpp
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
+    ui/preset_gallery_ui_test.cpp
     ui/scene_volume_ui_test.cpp
     ui/ui_test_main.cpp
     ui/undo_merge_ui_test.cpp

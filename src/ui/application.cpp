@@ -8,10 +8,10 @@
 #include <cstdio>
 
 #include "core/base/input_error.h"
-#include "core/io/transfer_function_io.h"
 #include "render/headless_context.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
+#include "ui/transfer_presets.h"
 #include "ui/volume_loader.h"
 
 namespace voxscope::ui {
@@ -20,6 +20,25 @@ namespace {
 
 // What the application shows when started without a file (contracts section 4).
 constexpr const char* kFirstVolume = "phantom:shepp-logan-modified";
+
+// --tf and --preset as the document's starting state (no undo step), with a Slicer preset's
+// lighting; false, with one line on stderr, when they cannot be applied.
+bool applyStartupTransferFunction(SceneDocument& document, const QString& option,
+                                  const QString& preset) {
+    const LoadedVolume& loaded = document.loadedVolume();
+    try {
+        const PresetLook look =
+            lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram);
+        document.restoreTransferFunction(look.function);
+        if (look.shading) {
+            document.restoreRenderSettings(withShading(document.renderSettings(), *look.shading));
+        }
+        return true;
+    } catch (const core::InputError& e) {
+        std::fprintf(stderr, "voxscope: %s\n", e.what());
+        return false;
+    }
+}
 
 }  // namespace
 
@@ -45,8 +64,14 @@ int runApplication(int argc, char** argv) {
     const QCommandLineOption sceneOption("scene", "Open this scene file.", "FILE.json");
     const QCommandLineOption screenshotOption(
         "screenshot", "Save a picture of the window once it has drawn, then quit.", "OUT.png");
-    const QCommandLineOption tfOption("tf", "Start with this transfer function (ParaView preset).",
-                                      "FILE.json");
+    const QCommandLineOption tfOption(
+        "tf",
+        "Start with this transfer function: auto (made from the volume's histogram, what a volume "
+        "opened alone starts with anyway), a ParaView preset (.json), or a 3D Slicer presets.xml "
+        "(data units; its lighting too).",
+        "FILE|auto");
+    const QCommandLineOption presetOption(
+        "preset", "The preset of the --tf file with this name (default: the first).", "NAME");
     const QCommandLineOption rendererOption(
         "renderer",
         "How the views draw: gpu (OpenGL 3.3, the default; the CPU where it is missing) or cpu.",
@@ -54,6 +79,7 @@ int runApplication(int argc, char** argv) {
     parser.addOption(sceneOption);
     parser.addOption(screenshotOption);
     parser.addOption(tfOption);
+    parser.addOption(presetOption);
     parser.addOption(rendererOption);
     parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
@@ -77,13 +103,26 @@ int runApplication(int argc, char** argv) {
         const QStringList files = parser.positionalArguments();
         window.openStartupVolume(files.isEmpty() ? QString(kFirstVolume) : files.front());
     }
+    if (parser.isSet(presetOption) && !parser.isSet(tfOption)) {
+        std::fprintf(stderr,
+                     "voxscope: --preset: expected --tf FILE (a file of presets) with "
+                     "it, found no --tf\n");
+        ok = false;
+    }
     if (parser.isSet(tfOption)) {
-        try {
-            const auto loaded = core::readTransferFunction(parser.value(tfOption).toStdString());
-            window.document().restoreTransferFunction(loaded.function);  // the starting state
-        } catch (const core::InputError& e) {
-            std::fprintf(stderr, "voxscope: %s\n", e.what());
-            ok = false;
+        // Once the volume (the startup one, or the scene's) is in: the automatic function and a
+        // Slicer preset are made for it, and a fresh volume's arrival would replace the function.
+        // Connected before the screenshot's wait, so that the picture has it.
+        const auto applyTf = [&] {
+            ok = applyStartupTransferFunction(window.document(), parser.value(tfOption),
+                                              parser.value(presetOption)) &&
+                 ok;
+        };
+        if (window.volumeLoader()->isRunning()) {
+            QObject::connect(window.volumeLoader(), &VolumeLoader::finished, &window, applyTf,
+                             Qt::SingleShotConnection);
+        } else {
+            applyTf();
         }
     }
     if (parser.isSet(screenshotOption)) {

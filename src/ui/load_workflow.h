@@ -55,7 +55,8 @@ public:
 
 signals:
     /// The volume is in the document; fresh: opened alone (not a scene's own volume), so it
-    /// sits centred with the default transfer function, selected, and wants framing.
+    /// sits in its patient placement with the automatic transfer function, selected, and wants
+    /// framing.
     void volumeShown(bool fresh);
 
 private:

@@ -8,6 +8,7 @@
 
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/scene/patient_placement.h"
+#include "ui/transfer_presets.h"
 
 namespace voxscope::ui {
 
@@ -230,12 +231,15 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
         return;
     }
     // Another volume, not the scene's: nothing of the last one's placement or function fits
-    // it; a patient volume stands in its patient orientation (contracts section 5). One undo
-    // step brings both back.
+    // it; a patient volume stands in its patient orientation (contracts section 5) and starts
+    // with the automatic function of its histogram (`--tf auto`), its first picture, rather
+    // than the ramp's grey fog. It is part of the opening, not a step after it: one undo step
+    // brings back the scene as it was before, a startup volume has it as its unedited state,
+    // and Reset (or the gallery's ramp) gives the ramp.
     after.node(id).transform = core::patientNodeTransform(*m_loaded.volume);
     m_undoStack.beginMacro(text);
     apply(text, std::move(after));
-    setTransferFunction(core::TransferFunction(), text);
+    setTransferFunction(automaticFunction(*m_loaded.volume, &m_loaded.histogram), text);
     m_undoStack.endMacro();
     select(id);
 }

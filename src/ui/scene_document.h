@@ -80,7 +80,7 @@ public:
     core::NodeId volumeNode() const;
     /// How a loaded volume enters the document.
     enum class VolumeArrival {
-        Fresh,    // opened alone: centred (identity transform) with the default ramp
+        Fresh,    // opened alone: in patient placement, with the automatic transfer function
         AsSaved,  // a scene's own volume: its node, transfer function and settings stay
     };
     /// Takes a newly loaded volume: the existing volume node gets its extent (and name), or a

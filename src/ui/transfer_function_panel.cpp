@@ -12,6 +12,7 @@
 
 #include "core/base/input_error.h"
 #include "core/io/transfer_function_io.h"
+#include "ui/preset_gallery.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
 #include "ui/value_axis.h"
@@ -61,11 +62,17 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     buttons->addWidget(load, 0, 1);
     buttons->addWidget(smoothButton, 1, 0);
     buttons->addWidget(resetButton, 1, 1);
+    m_presetsButton = new QPushButton(tr("Presets..."));
+    m_presetsButton->setToolTip(
+        tr("Automatic, Voxscope's and 3D Slicer's presets, each shown on this volume"));
+    buttons->addWidget(m_presetsButton, 2, 0, 1, 2);
     layout->addLayout(buttons);
     layout->addStretch();
 
     connect(smoothButton, &QPushButton::clicked, this, &TransferFunctionPanel::smooth);
     connect(resetButton, &QPushButton::clicked, this, &TransferFunctionPanel::reset);
+    connect(m_presetsButton, &QPushButton::clicked, this,
+            &TransferFunctionPanel::openPresetGallery);
     connect(save, &QPushButton::clicked, this, [this] {
         const QString path =
             QFileDialog::getSaveFileName(this, tr("Save transfer function"), {}, tr(kPresetFilter));
@@ -113,6 +120,16 @@ void TransferFunctionPanel::reset() {
     core::TransferFunction function = m_document.transferFunction();
     function.reset(checkedChannels());
     m_document.setTransferFunction(function, tr("Reset the transfer function"));
+}
+
+PresetGallery* TransferFunctionPanel::openPresetGallery() {
+    if (!m_gallery) {
+        m_gallery = new PresetGallery(m_document, this);
+    }
+    m_gallery->show();
+    m_gallery->raise();
+    m_gallery->activateWindow();
+    return m_gallery;
 }
 
 bool TransferFunctionPanel::saveTo(const QString& path) {

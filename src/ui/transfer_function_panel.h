@@ -11,14 +11,16 @@ class QPushButton;
 
 namespace voxscope::ui {
 
+class PresetGallery;
 class SceneDocument;
 class TransferFunctionEditor;
 class ValueAxis;
 
 /// The editor with its controls: the R, G, B, A check boxes that choose the curves an edit
 /// touches, a logarithmic histogram switch, and Save, Load, Smooth and Reset (Smooth and Reset
-/// touch only the checked curves), and under the editor the value axis in the volume's data
-/// units with a readout of the entry under the mouse. Undo and redo are the Edit menu's.
+/// touch only the checked curves), Presets... (the gallery), and under the editor the value axis in
+/// the volume's data units with a readout of the entry under the mouse. Undo and redo are the Edit
+/// menu's.
 class TransferFunctionPanel : public QWidget {
     Q_OBJECT
 
@@ -38,6 +40,9 @@ public:
     /// the current function.
     bool saveTo(const QString& path);
     bool loadFrom(const QString& path);
+    /// Presets...: shows the gallery (made at the first call, then kept with its loaded files).
+    PresetGallery* openPresetGallery();
+    QPushButton* presetsButton() const { return m_presetsButton; }
 
 private:
     void showEntry(int entry);
@@ -48,6 +53,8 @@ private:
     QCheckBox* m_logarithmic;
     ValueAxis* m_axis = nullptr;
     QLabel* m_readout = nullptr;
+    QPushButton* m_presetsButton = nullptr;
+    PresetGallery* m_gallery = nullptr;
 };
 
 }  // namespace voxscope::ui

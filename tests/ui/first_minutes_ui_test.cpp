@@ -15,6 +15,7 @@
 #include <QWheelEvent>
 #include <memory>
 
+#include "core/transfer/auto_transfer.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
@@ -76,9 +77,9 @@ TEST_F(FirstMinutesTest, FileNewResetsTheTransferFunctionAndTheRenderSettings) {
     EXPECT_EQ(document().renderSettings(), core::RenderSettings());
 }
 
-// A second volume arrives centred with the ramp, not with the first one's placement and
-// function; one undo brings both back.
-TEST_F(FirstMinutesTest, AnotherVolumeArrivesCentredWithTheRampAndOneUndoBringsTheOldBack) {
+// A second volume arrives centred with its own automatic function (issue 19; before it, the
+// ramp), not with the first one's placement and function; one undo brings both back.
+TEST_F(FirstMinutesTest, AnotherVolumeArrivesCentredWithItsOwnFunctionAndOneUndoBringsTheOldBack) {
     openVolume("phantom:marschner-lobb:16", false);
     const core::NodeId node = document().volumeNode();
     core::Transform moved;
@@ -91,7 +92,8 @@ TEST_F(FirstMinutesTest, AnotherVolumeArrivesCentredWithTheRampAndOneUndoBringsT
     ASSERT_EQ(answerer.seen().size(), 1u);  // "Replace the volume?"
     EXPECT_EQ(document().volumeNode(), node);
     EXPECT_EQ(document().scene().node(node).transform, core::Transform());
-    EXPECT_EQ(document().transferFunction(), core::TransferFunction());
+    EXPECT_EQ(document().transferFunction(),
+              core::automaticTransferFunction(*document().loadedVolume().volume));
     document().undoStack().undo();
     EXPECT_EQ(document().scene().node(node).transform, moved);
     EXPECT_EQ(document().transferFunction(), redFunction());

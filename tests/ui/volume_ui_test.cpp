@@ -20,6 +20,7 @@
 #include <QTreeWidget>
 
 #include "core/io/scene_io.h"
+#include "core/transfer/auto_transfer.h"
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
@@ -316,7 +317,8 @@ TEST_F(VolumeUiTest, InteractionDropsToReducedResolutionAndRecovers) {
 }
 
 // The viewport's own framebuffer against the `voxscope render` executable, run with the
-// viewport's camera, transfer function, settings, size and background. Bound: 40 dB PSNR. Both
+// viewport's camera, transfer function (a volume opened alone starts with the automatic one:
+// `--tf auto` on both sides), settings, size and background. Bound: 40 dB PSNR. Both
 // run the same shaders on the same driver, so only 8-bit rounding should differ.
 TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / "lobster.raw";
@@ -324,6 +326,8 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
         GTEST_SKIP() << "real data not found at " << path;
     }
     openVolume(QString::fromStdString(path.string()));
+    ASSERT_EQ(document().transferFunction(),
+              core::automaticTransferFunction(*document().loadedVolume().volume));
     ViewportWidget* perspective = m_window->viewport(0);
     document().select(core::kNoNode);  // no selection outline in the picture
     // Past the interactive frames that opening starts (a frame takes seconds under ASan).
@@ -334,24 +338,26 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     ASSERT_EQ(camera.target, glm::vec3(0.0f));  // render always looks at the volume's centre
     const auto png = std::filesystem::temp_directory_path() / "voxscope-ui-render.png";
     QProcess render;
-    render.start(VOXSCOPE_BINARY,
-                 {"render", QString::fromStdString(path.string()), "-o",
-                  QString::fromStdString(png.string()), "--size",
-                  QString("%1x%2").arg(viewport.width).arg(viewport.height), "--azimuth",
-                  QString::number(camera.azimuthDeg, 'g', 9), "--elevation",
-                  QString::number(camera.elevationDeg, 'g', 9), "--distance",
-                  QString::number(camera.distance, 'g', 9), "--fov",
-                  QString::number(camera.fovDeg, 'g', 9), "--background", "0.17,0.18,0.2"});
+    render.start(VOXSCOPE_BINARY, {"render", QString::fromStdString(path.string()), "-o",
+                                   QString::fromStdString(png.string()), "--size",
+                                   QString("%1x%2").arg(viewport.width).arg(viewport.height),
+                                   "--azimuth", QString::number(camera.azimuthDeg, 'g', 9),
+                                   "--elevation", QString::number(camera.elevationDeg, 'g', 9),
+                                   "--distance", QString::number(camera.distance, 'g', 9), "--fov",
+                                   QString::number(camera.fovDeg, 'g', 9), "--background",
+                                   "0.17,0.18,0.2", "--tf", "auto"});
     ASSERT_TRUE(render.waitForFinished(60000));
     ASSERT_EQ(render.exitCode(), 0) << render.readAllStandardError().toStdString();
     const core::Image expected = core::readPng(png);
     std::filesystem::remove(png);
-    // Two empty pictures would agree too: the lobster must cover a good part of the view.
+    // Two empty pictures would agree too: the lobster must cover a good part of the view. The
+    // automatic function clears the resin block around it (the ramp showed the block as a grey
+    // box), so the lobster alone shows: about 3.5 % of the view at this distance.
     int lobsterPixels = 0;
     for (const glm::vec4& pixel : viewport.pixels) {
         lobsterPixels += glm::length(glm::vec3(pixel) - glm::vec3(0.17f, 0.18f, 0.20f)) > 0.05f;
     }
-    EXPECT_GT(lobsterPixels, int(viewport.pixels.size() / 20));
+    EXPECT_GT(lobsterPixels, int(viewport.pixels.size() / 40));
     const double decibels = voxscope::test::psnr(viewport, expected);
     std::printf(
         "lobster covers %d pixels; viewport vs voxscope render: %.1f dB, largest difference "
