@@ -84,6 +84,14 @@ PresetGallery::PresetGallery(SceneDocument& document, QWidget* parent)
                               .arg(m_presets.size())
                               .arg(ms, 0, 'f', 0));
     });
+    // The highlighted preset is the one the function is: an edit or an undo away from it
+    // clears the highlight.
+    connect(&m_document, &SceneDocument::transferFunctionChanged, this, [this] {
+        if (m_applied && *m_applied != m_document.transferFunction()) {
+            m_applied.reset();
+            m_list->clearSelection();
+        }
+    });
     connect(&m_document, &SceneDocument::volumeChanged, this, [this] {
         if (isVisible()) {
             renderThumbnails();
@@ -149,8 +157,10 @@ void PresetGallery::choose(int index) {
         return;
     }
     const TransferPreset& chosen = m_presets[std::size_t(index)];
-    applyLook(m_document, presetLook(chosen, *loaded.volume, &loaded.histogram),
-              tr("Apply preset %1").arg(chosen.name));
+    const PresetLook look = presetLook(chosen, *loaded.volume, &loaded.histogram);
+    m_applied = look.function;
+    applyLook(m_document, look, tr("Apply preset %1").arg(chosen.name));
+    m_list->setCurrentRow(index);
 }
 
 bool PresetGallery::loadPresetFile(const QString& path) {

@@ -2,6 +2,7 @@
 
 #include <QDialog>
 #include <QImage>
+#include <optional>
 #include <vector>
 
 #include "ui/transfer_presets.h"
@@ -60,6 +61,7 @@ private:
     QPushButton* m_load;
     QLabel* m_status;
     PresetThumbnails* m_renderer;
+    std::optional<core::TransferFunction> m_applied;  // of the highlighted preset
     quint64 m_thumbnailVolume = 0;  // the document's volumeVersion the thumbnails show
 };
 

@@ -6,16 +6,19 @@
 #include <QDir>
 #include <QFile>
 #include <QListWidget>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "core/base/input_error.h"
 #include "core/io/slicer_presets.h"
+#include "core/io/transfer_function_io.h"
 #include "core/transfer/auto_transfer.h"
 #include "core/volume/histogram.h"
 #include "modal_answerer.h"
@@ -196,9 +199,13 @@ TEST_F(PresetGalleryTest, APresetAppliesSampledOnTheVolumeAndOneUndoBringsThePre
     EXPECT_FLOAT_EQ(document().renderSettings().phong.shininess, 20.0f);
     EXPECT_EQ(document().undoStack().count(), steps + 1);
 
+    EXPECT_EQ(gallery->list()->currentRow(), gallery->indexOf("CT bone"));
+    EXPECT_EQ(gallery->list()->selectedItems().size(), 1);
+
     document().undoStack().undo();
     EXPECT_EQ(document().transferFunction(), before);
     EXPECT_EQ(document().renderSettings(), unshaded);
+    EXPECT_TRUE(gallery->list()->selectedItems().isEmpty());  // no longer CT bone's function
 
     // The ramp entry gives the default ramp back whole, as one step.
     clickPreset(*gallery, "Ramp (default)");
@@ -312,6 +319,45 @@ TEST(TransferPresetOption, VoxscopesPresetsAreBuiltIn) {
     }
     EXPECT_EQ(names, (std::vector<QString>{"Automatic", "Ramp (default)", "CT bone",
                                            "CT soft tissue", "CT lung", "MR default", "Micro-CT"}));
+}
+
+// `voxscope FILE --tf F.json --screenshot OUT.png`, the real executable: the picture shows the
+// function given (green where the ball is), not the one a fresh volume arrives with (before,
+// the arrival replaced --tf with the ramp: a grey ball).
+TEST(StartupTransferFunction, TheFunctionGivenIsTheOneTheWindowShows) {
+    const QTemporaryDir scratch;
+    const QString raw = scratch.filePath("ball.raw");
+    {
+        std::ofstream out(raw.toStdString(), std::ios::binary);
+        out << "24 24 24\n1 1 1\n";
+        for (int i = 0; i < 24 * 24 * 24; ++i) {
+            const glm::vec3 p = glm::vec3(i % 24, i / 24 % 24, i / 576) + 0.5f - 12.0f;
+            out.put(char(glm::length(p) < 9.0f ? 200 : 0));
+        }
+    }
+    core::TransferFunction green;
+    for (int i = 0; i < core::kTransferEntryCount; ++i) {
+        green.setEntry(i, i < 100 ? glm::vec4(0.0f) : glm::vec4(0.0f, 1.0f, 0.0f, 1.0f));
+    }
+    const QString tf = scratch.filePath("green.json");
+    core::writeTransferFunction(tf.toStdString(), green, "green");
+    const QString picture = scratch.filePath("shot.png");
+    QProcess voxscope;
+    voxscope.start(VOXSCOPE_BINARY, {raw, "--tf", tf, "--screenshot", picture});
+    ASSERT_TRUE(voxscope.waitForFinished(60000));
+    EXPECT_EQ(voxscope.exitCode(), 0) << voxscope.readAllStandardError().toStdString();
+    const QImage shot(picture);
+    ASSERT_FALSE(shot.isNull());
+    int greenPixels = 0;
+    for (int y = 0; y < shot.height(); ++y) {
+        for (int x = 0; x < shot.width(); ++x) {
+            const QColor c = shot.pixelColor(x, y);
+            greenPixels += c.green() > 60 && c.green() > 2 * c.red() && c.green() > 2 * c.blue();
+        }
+    }
+    // Four views of a ball some 100 pixels across; the editor's green curve alone is ~500.
+    std::printf("%d green pixels in the window\n", greenPixels);
+    EXPECT_GT(greenPixels, 4000);
 }
 
 }  // namespace

@@ -89,6 +89,9 @@ TEST_F(VolumeUiTest, TheLoaderMakesTheGradientsSoTheFirstShadedFrameDoesNotWaitF
 
 TEST_F(VolumeUiTest, EditorIs256By256AndItsTallestBarIsExactlyItsHeight) {
     openVolume("phantom:marschner-lobb:32");
+    // On the ramp the four curves cross any column at one point (the volume's own automatic
+    // function has them at four heights there), so all but a few rows show the bar.
+    document().setTransferFunction(core::TransferFunction(), "ramp");
     EXPECT_EQ(editor()->size(), QSize(256, 256));
     for (const bool logarithmic : {false, true}) {
         panel()->logarithmicBox()->setChecked(logarithmic);
@@ -170,6 +173,10 @@ TEST_F(VolumeUiTest, SaveThenLoadRestoresTheCurvesExactly) {
 
 TEST_F(VolumeUiTest, TheVolumeNodeIsPickedMovedAndUndoneLikeAnyNode) {
     openVolume("phantom:shepp-logan-modified:32");
+    // A click picks the volume where the picture shows it (kPickOpacity along the ray): on the
+    // ramp the phantom's centre is that opaque from every side. Its automatic function keeps
+    // the inside faint, and the side view's centre ray then stays under it.
+    document().setTransferFunction(core::TransferFunction(), "ramp");
     const core::NodeId volume = document().volumeNode();
     ASSERT_NE(volume, core::kNoNode);
     for (int i = 0; i < MainWindow::kViewCount; ++i) {
