@@ -21,6 +21,7 @@
 #include <QWheelEvent>
 
 #include "core/io/scene_io.h"
+#include "core/transfer/auto_transfer.h"
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
@@ -91,6 +92,9 @@ TEST_F(VolumeUiTest, TheLoaderMakesTheGradientsSoTheFirstShadedFrameDoesNotWaitF
 
 TEST_F(VolumeUiTest, EditorIs256By256AndItsTallestBarIsExactlyItsHeight) {
     openVolume("phantom:marschner-lobb:32");
+    // On the ramp the four curves cross any column at one point (the volume's own automatic
+    // function has them at four heights there), so all but a few rows show the bar.
+    document().setTransferFunction(core::TransferFunction(), "ramp");
     EXPECT_EQ(editor()->size(), QSize(256, 256));
     for (const bool logarithmic : {false, true}) {
         panel()->logarithmicBox()->setChecked(logarithmic);
@@ -172,6 +176,10 @@ TEST_F(VolumeUiTest, SaveThenLoadRestoresTheCurvesExactly) {
 
 TEST_F(VolumeUiTest, TheVolumeNodeIsPickedMovedAndUndoneLikeAnyNode) {
     openVolume("phantom:shepp-logan-modified:32");
+    // A click picks the volume where the picture shows it (kPickOpacity along the ray): on the
+    // ramp the phantom's centre is that opaque from every side. Its automatic function keeps
+    // the inside faint, and the side view's centre ray then stays under it.
+    document().setTransferFunction(core::TransferFunction(), "ramp");
     const core::NodeId volume = document().volumeNode();
     ASSERT_NE(volume, core::kNoNode);
     for (int i = 0; i < MainWindow::kViewCount; ++i) {
@@ -430,7 +438,8 @@ TEST_F(VolumeUiTest, InteractionDropsToReducedResolutionAndRecovers) {
 }
 
 // The viewport's own framebuffer against the `voxscope render` executable, run with the
-// viewport's camera, transfer function, settings, size and background. Bound: 40 dB PSNR. Both
+// viewport's camera, transfer function (a volume opened alone starts with the automatic one:
+// `--tf auto` on both sides), settings, size and background. Bound: 40 dB PSNR. Both
 // run the same shaders on the same driver, so only 8-bit rounding should differ.
 TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     const auto path = std::filesystem::path(VOXSCOPE_DATA_DIR) / "lobster.raw";
@@ -438,6 +447,8 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
         GTEST_SKIP() << "real data not found at " << path;
     }
     openVolume(QString::fromStdString(path.string()));
+    ASSERT_EQ(document().transferFunction(),
+              core::automaticTransferFunction(*document().loadedVolume().volume));
     ViewportWidget* perspective = m_window->viewport(0);
     document().select(core::kNoNode);  // no selection outline in the picture
     // Past the interactive frames that opening starts (a frame takes seconds under ASan).
@@ -448,24 +459,26 @@ TEST_F(VolumeUiTest, AViewportShowsWhatVoxscopeRenderShows) {
     ASSERT_EQ(camera.target, glm::vec3(0.0f));  // render always looks at the volume's centre
     const auto png = std::filesystem::temp_directory_path() / "voxscope-ui-render.png";
     QProcess render;
-    render.start(VOXSCOPE_BINARY,
-                 {"render", QString::fromStdString(path.string()), "-o",
-                  QString::fromStdString(png.string()), "--size",
-                  QString("%1x%2").arg(viewport.width).arg(viewport.height), "--azimuth",
-                  QString::number(camera.azimuthDeg, 'g', 9), "--elevation",
-                  QString::number(camera.elevationDeg, 'g', 9), "--distance",
-                  QString::number(camera.distance, 'g', 9), "--fov",
-                  QString::number(camera.fovDeg, 'g', 9), "--background", "0.17,0.18,0.2"});
+    render.start(VOXSCOPE_BINARY, {"render", QString::fromStdString(path.string()), "-o",
+                                   QString::fromStdString(png.string()), "--size",
+                                   QString("%1x%2").arg(viewport.width).arg(viewport.height),
+                                   "--azimuth", QString::number(camera.azimuthDeg, 'g', 9),
+                                   "--elevation", QString::number(camera.elevationDeg, 'g', 9),
+                                   "--distance", QString::number(camera.distance, 'g', 9), "--fov",
+                                   QString::number(camera.fovDeg, 'g', 9), "--background",
+                                   "0.17,0.18,0.2", "--tf", "auto"});
     ASSERT_TRUE(render.waitForFinished(60000));
     ASSERT_EQ(render.exitCode(), 0) << render.readAllStandardError().toStdString();
     const core::Image expected = core::readPng(png);
     std::filesystem::remove(png);
-    // Two empty pictures would agree too: the lobster must cover a good part of the view.
+    // Two empty pictures would agree too: the lobster must cover a good part of the view. The
+    // automatic function clears the resin block around it (the ramp showed the block as a grey
+    // box), so the lobster alone shows: about 3.5 % of the view at this distance.
     int lobsterPixels = 0;
     for (const glm::vec4& pixel : viewport.pixels) {
         lobsterPixels += glm::length(glm::vec3(pixel) - glm::vec3(0.17f, 0.18f, 0.20f)) > 0.05f;
     }
-    EXPECT_GT(lobsterPixels, int(viewport.pixels.size() / 20));
+    EXPECT_GT(lobsterPixels, int(viewport.pixels.size() / 40));
     const double decibels = voxscope::test::psnr(viewport, expected);
     std::printf(
         "lobster covers %d pixels; viewport vs voxscope render: %.1f dB, largest difference "
