@@ -13,6 +13,7 @@
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
+#include "core/volume/volume_slice.h"
 
 namespace {
 
@@ -130,6 +131,28 @@ void brickOccupancy(benchmark::State& state, const char* name) {
     state.SetItemsProcessed(std::int64_t(state.iterations() * bricks.ranges().size()));
 }
 
+// One step of a slice view (issue 17): the plane, its trilinear samples at the natural size and
+// the grey through the default window. Items are pixels.
+void sliceStep(benchmark::State& state, const char* name, SliceAxis axis) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    const WindowLevel window = defaultWindowLevel(volume);
+    int index = 0;
+    std::int64_t pixels = 0;
+    for (auto _ : state) {
+        SlicePlane plane = slicePlane(volume, axis);
+        plane = slicePlane(volume, axis, {index++ % plane.count, {}, {}});
+        const std::vector<float> stored = sampleSlice(volume, plane);
+        const Image image = sliceImage(volume, plane, stored, window);
+        benchmark::DoNotOptimize(image.pixels.data());
+        pixels += std::int64_t(image.pixels.size());
+    }
+    state.SetItemsProcessed(pixels);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(brickOccupancy, foot, "foot.raw")->Unit(benchmark::kMicrosecond);
@@ -144,5 +167,12 @@ BENCHMARK_CAPTURE(loadRawFile, pancreas16, "pancreas16.raw")->Unit(benchmark::kM
 BENCHMARK_CAPTURE(histogramOnly, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadAndHistogram, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadAndHistogram, foot, "foot.raw")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(sliceStep, pancreas16Axial, "pancreas16.raw", SliceAxis::Axial)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(sliceStep, pancreas16Coronal, "pancreas16.raw", SliceAxis::Coronal)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(sliceStep, pancreas16Sagittal, "pancreas16.raw", SliceAxis::Sagittal)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
