@@ -84,10 +84,8 @@ void VolumeTextures::setVolume(const core::Volume& volume) {
 
     m_bricks.emplace(volume);
     std::vector<glm::vec2> ranges;
-    m_valueMax = 0.0f;
     for (const core::ValueRange& range : m_bricks->ranges()) {
         ranges.emplace_back(float(range.min), float(range.max));
-        m_valueMax = std::max(m_valueMax, float(range.max));
     }
     m_brickRange =
         makeBrickTexture(GL_RG32F, GL_RG, GL_FLOAT, m_bricks->brickCount(), ranges.data());

@@ -62,7 +62,7 @@ public:
     core::ValueRange valueRange() const { return m_valueRange; }
     const core::DataUnits& units() const { return m_units; }
     /// The largest raw value in the volume: no sample can read more.
-    float valueMax() const { return m_valueMax; }
+    float valueMax() const { return float(m_valueRange.max); }
     const core::VolumeGeometry& geometry() const { return m_geometry; }
     float valueScale() const { return m_valueScale; }
     core::ValueDomain domain() const { return m_domain; }
@@ -78,7 +78,6 @@ private:
     float m_emptyFraction = 0.0f;
     core::VolumeGeometry m_geometry;
     float m_valueScale = 255.0f;
-    float m_valueMax = 0.0f;
     core::ValueRange m_valueRange;
     core::DataUnits m_units;
     core::ValueDomain m_domain;

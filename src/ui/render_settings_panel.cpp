@@ -10,7 +10,6 @@
 #include <cmath>
 #include <vector>
 
-#include "core/base/shader_constants.h"
 #include "ui/iso_value_slider.h"
 #include "ui/scene_document.h"
 

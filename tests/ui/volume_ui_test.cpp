@@ -59,6 +59,15 @@ protected:
     }
 
     SceneDocument& document() { return m_window->document(); }
+    // The view of this kind among the four (which index holds which is the grid's business).
+    ViewportWidget* viewOfKind(core::ViewKind kind) {
+        for (int index = 0; index < 4; ++index) {
+            if (m_window->viewport(index)->camera().kind == kind) {
+                return m_window->viewport(index);
+            }
+        }
+        return nullptr;
+    }
     TransferFunctionPanel* panel() { return m_window->transferFunctionPanel(); }
     TransferFunctionEditor* editor() { return panel()->editor(); }
 
@@ -274,12 +283,7 @@ TEST_F(VolumeUiTest, TheIsoValueIsSetByItsNumberOrByDraggingOverTheHistogram) {
 // scene. The phantom is a raw volume, so its k plane is the axial one.
 TEST_F(VolumeUiTest, ATwoDimensionalViewShowsASliceThatTheWheelStepsThrough) {
     openVolume("phantom:shepp-logan-modified:32");
-    ViewportWidget* top = nullptr;
-    for (int index = 0; index < 4; ++index) {
-        if (m_window->viewport(index)->camera().kind == core::ViewKind::Top) {
-            top = m_window->viewport(index);
-        }
-    }
+    ViewportWidget* top = viewOfKind(core::ViewKind::Top);
     ASSERT_NE(top, nullptr);
     SliceCanvas* canvas = top->sliceCanvas();
     ASSERT_NE(canvas, nullptr);
@@ -321,12 +325,7 @@ TEST_F(VolumeUiTest, ATwoDimensionalViewShowsASliceThatTheWheelStepsThrough) {
 
 TEST_F(VolumeUiTest, TheCropToolDragsTheBoxFacesAndTheClipPlaneInTheViews) {
     openVolume("phantom:marschner-lobb:32");
-    ViewportWidget* front = nullptr;
-    for (int index = 0; index < 4; ++index) {
-        if (m_window->viewport(index)->camera().kind == core::ViewKind::Front) {
-            front = m_window->viewport(index);
-        }
-    }
+    ViewportWidget* front = viewOfKind(core::ViewKind::Front);
     ASSERT_NE(front, nullptr);
     EXPECT_FALSE(front->cutOverlay().shape().has_value());  // not with the Select tool
     m_window->setTool(Tool::Crop);

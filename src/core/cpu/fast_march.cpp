@@ -201,8 +201,9 @@ std::optional<float> FastMarch::isoCrossing(const VoxelRay& ray,
         }
         return std::nullopt;
     };
-    if (!m_bricks) {
-        for (int k = 0; k < ray.count; ++k) {
+    // Samples k up to end, each tested against the one before; k is left at end.
+    const auto walk = [&](int& k, int end) -> std::optional<float> {
+        for (; k < end; ++k) {
             const float value = sample(k);
             if (const auto at = crossingBefore(k, value)) {
                 return at;
@@ -211,9 +212,13 @@ std::optional<float> FastMarch::isoCrossing(const VoxelRay& ray,
             known = true;
         }
         return std::nullopt;
+    };
+    int k = 0;
+    if (!m_bricks) {
+        return walk(k, ray.count);
     }
     BrickCursor cursor(*m_bricks, ray, 0);
-    for (int k = 0; k < ray.count; cursor.advance()) {
+    for (; k < ray.count; cursor.advance()) {
         const int end = cursor.end(ray.count);
         if (end <= k) {
             continue;
@@ -232,13 +237,8 @@ std::optional<float> FastMarch::isoCrossing(const VoxelRay& ray,
             previous = sample(k - 1);
             known = true;
         }
-        for (; k < end; ++k) {
-            const float value = sample(k);
-            if (const auto at = crossingBefore(k, value)) {
-                return at;
-            }
-            previous = value;
-            known = true;
+        if (const auto at = walk(k, end)) {
+            return at;
         }
     }
     return std::nullopt;

@@ -16,6 +16,26 @@ constexpr int kMarginPixels = 8;
 
 }  // namespace
 
+void drawEdgeLetters(QPainter& painter, QSize size, const std::array<QString, 4>& letters,
+                     int bottomMargin) {
+    painter.save();
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    painter.setPen(QColor(240, 220, 120));
+    const int w = size.width(), h = size.height(), m = kMarginPixels;
+    const std::array<QRect, 4> boxes{QRect(m, 0, 40, h), QRect(w - 40 - m, 0, 40, h),
+                                     QRect(0, m + 18, w, 20),
+                                     QRect(0, h - 20 - bottomMargin, w, 20)};
+    const std::array<int, 4> alignment{
+        Qt::AlignLeft | Qt::AlignVCenter, Qt::AlignRight | Qt::AlignVCenter,
+        Qt::AlignHCenter | Qt::AlignTop, Qt::AlignHCenter | Qt::AlignBottom};
+    for (std::size_t edge = 0; edge < 4; ++edge) {
+        painter.drawText(boxes[edge], alignment[edge], letters[edge]);
+    }
+    painter.restore();
+}
+
 OrientationOverlay::OrientationOverlay(QWidget* parent) : QWidget(parent) {
     setAttribute(Qt::WA_TransparentForMouseEvents);
     setAttribute(Qt::WA_TranslucentBackground);
@@ -88,16 +108,9 @@ void OrientationOverlay::paintMarker(QPainter& painter) const {
 }
 
 void OrientationOverlay::paintEdgeLetters(QPainter& painter) const {
-    painter.setPen(QColor(240, 220, 120));
-    const int w = width(), h = height(), m = kMarginPixels;
-    const std::array<QRect, 4> boxes{QRect(m, 0, 40, h), QRect(w - 40 - m, 0, 40, h),
-                                     QRect(0, m + 18, w, 20), QRect(0, h - 20 - m, w, 20)};
-    const std::array<int, 4> alignment{
-        Qt::AlignLeft | Qt::AlignVCenter, Qt::AlignRight | Qt::AlignVCenter,
-        Qt::AlignHCenter | Qt::AlignTop, Qt::AlignHCenter | Qt::AlignBottom};
-    for (int edge = 0; edge < 4; ++edge) {
-        painter.drawText(boxes[std::size_t(edge)], alignment[std::size_t(edge)], edgeLetters(edge));
-    }
+    drawEdgeLetters(painter, size(),
+                    {edgeLetters(0), edgeLetters(1), edgeLetters(2), edgeLetters(3)},
+                    kMarginPixels);
 }
 
 }  // namespace voxscope::ui

@@ -1,11 +1,21 @@
 #pragma once
 
+#include <QString>
 #include <QWidget>
+#include <array>
 #include <glm/mat3x3.hpp>
 
 #include "core/scene/view_camera.h"
 
+class QPainter;
+
 namespace voxscope::ui {
+
+/// Patient direction letters at the middle of a view's edges (0 left, 1 right, 2 top,
+/// 3 bottom), bold in the views' letter colour; the bottom one `bottomMargin` pixels up. The
+/// orthographic views and the slice views both label their edges with it.
+void drawEdgeLetters(QPainter& painter, QSize size, const std::array<QString, 4>& letters,
+                     int bottomMargin);
 
 /// Drawn over a view, letting the mouse through: in the perspective view an orientation marker
 /// (the world axes from the camera, bottom left), in the orthographic views the patient

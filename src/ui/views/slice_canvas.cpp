@@ -12,15 +12,13 @@
 
 #include "core/scene/patient_placement.h"
 #include "ui/scene_document.h"
+#include "ui/views/orientation_overlay.h"
 
 namespace voxscope::ui {
 
 namespace {
 
 constexpr int kMarginPixels = 8;
-
-// LPS to section 5's world axes, for the edge letters.
-glm::vec3 worldFromLps(glm::dvec3 lps) { return {float(lps.x), float(lps.z), float(-lps.y)}; }
 
 }  // namespace
 
@@ -158,23 +156,15 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
     if (!volume || !volume->patient()) {
         return;  // a raw file has no patient to point to
     }
-    QFont font = painter.font();
-    font.setBold(true);
-    painter.setFont(font);
-    painter.setPen(QColor(240, 220, 120));
     const glm::dvec3 right = glm::normalize(m_plane.column), down = glm::normalize(m_plane.row);
     const std::array<glm::dvec3, 4> directions{-right, right, -down, down};
-    const int w = width(), h = height(), m = kMarginPixels;
-    const std::array<QRect, 4> boxes{QRect(m, 0, 40, h), QRect(w - 40 - m, 0, 40, h),
-                                     QRect(0, m + 18, w, 20), QRect(0, h - 40 - m, w, 20)};
-    const std::array<int, 4> alignment{
-        Qt::AlignLeft | Qt::AlignVCenter, Qt::AlignRight | Qt::AlignVCenter,
-        Qt::AlignHCenter | Qt::AlignTop, Qt::AlignHCenter | Qt::AlignBottom};
+    std::array<QString, 4> letters;
     for (std::size_t edge = 0; edge < 4; ++edge) {
-        painter.drawText(
-            boxes[edge], alignment[edge],
-            QString::fromStdString(core::patientDirectionLetters(worldFromLps(directions[edge]))));
+        letters[edge] = QString::fromStdString(
+            core::patientDirectionLetters(glm::vec3(core::worldFromLps() * directions[edge])));
     }
+    // The bottom letter sits above the corner text's two lines.
+    drawEdgeLetters(painter, size(), letters, kMarginPixels + 20);
 }
 
 void SliceCanvas::wheelEvent(QWheelEvent* event) {
