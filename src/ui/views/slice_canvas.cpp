@@ -164,7 +164,7 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
             core::patientDirectionLetters(glm::vec3(core::worldFromLps() * directions[edge])));
     }
     // The bottom letter sits above the corner text's two lines.
-    drawEdgeLetters(painter, size(), letters, kMarginPixels + 20);
+    drawEdgeLetters(painter, size(), letters, kMarginPixels + 2 * painter.fontMetrics().height());
 }
 
 void SliceCanvas::wheelEvent(QWheelEvent* event) {
