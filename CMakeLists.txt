@@ -46,6 +46,7 @@ find_package(PNG REQUIRED)
 find_package(EXPAT REQUIRED)  # 3D Slicer presets.xml (core/io/slicer_presets)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)  # the fast CPU renderer's tiles over all cores
+find_package(hwy REQUIRED)  # Highway: the fast CPU renderer's SIMD lanes, chosen at run time
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGLWidgets Test)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)

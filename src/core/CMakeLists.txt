@@ -17,6 +17,7 @@ add_library(voxscope_core
     cpu/cpu_view_layers.cpp
     cpu/fast_march.cpp
     cpu/fast_ray_caster.cpp
+    cpu/fast_simd.cpp
     cpu/fast_tables.cpp
     io/atomic_file.cpp
     io/raw_loader.cpp
@@ -54,8 +55,11 @@ target_include_directories(voxscope_core
     PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(voxscope_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb EXPAT::EXPAT)
+    PRIVATE nlohmann_json::nlohmann_json PNG::PNG TBB::tbb EXPAT::EXPAT hwy::hwy)
 voxscope_warnings(voxscope_core)
+# The SIMD lanes must round as the scalar path does: no fused multiply-adds where the compiler
+# would contract them (the AVX2 and AVX-512 targets have FMA).
+set_source_files_properties(cpu/fast_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # io/medical: the medical readers behind core::openVolume. A library of its own so that only its
 # files see ITK; it uses core (Volume, InputError) and core's openVolume uses it, a cycle CMake

@@ -18,13 +18,31 @@ namespace {
 using shader::kMinGradientLength;
 using shader::kTerminationAlpha;
 
+// Decoded precomputed gradients are in fractions of the volume's value range: this makes them
+// fractions of the domain, as the reference's are.
+float precomputedGradientScale(const GradientVolume& gradients, ValueDomain domain) {
+    return gradients.valueRange() / (domain.high - domain.low);
+}
+
+// Central differences of h voxels along each axis, divided by the distance between the two
+// samples in voxels of the smallest spacing and by the domain's width.
+glm::vec3 centralDifferenceScale(const RenderSettings& settings, const VolumeGeometry& geometry,
+                                 ValueDomain domain) {
+    glm::vec3 scale;
+    for (int axis = 0; axis < 3; ++axis) {
+        scale[axis] = 1.0f / (2.0f * settings.gradientStepVoxels *
+                              geometry.spacingInMinSpacings[axis] * (domain.high - domain.low));
+    }
+    return scale;
+}
+
 // The precomputed gradient texels, filtered and decoded as the reference's gradientAt does.
 class PrecomputedGradient {
 public:
     PrecomputedGradient(const GradientVolume& gradients, ValueDomain domain)
         : m_sampler(gradients.texels().data(), gradients.dims()),
           m_texels(gradients.texels().data()),
-          m_scale(gradients.valueRange() / (domain.high - domain.low)) {}
+          m_scale(precomputedGradientScale(gradients, domain)) {}
 
     glm::vec3 operator()(glm::vec3 voxel) const {
         const glm::vec4 texel =
@@ -46,12 +64,9 @@ class OnTheFlyGradient {
 public:
     OnTheFlyGradient(const TrilinearSampler<T>& sampler, const RenderSettings& settings,
                      const VolumeGeometry& geometry, ValueDomain domain)
-        : m_sampler(sampler), m_h(settings.gradientStepVoxels) {
-        for (int axis = 0; axis < 3; ++axis) {
-            m_scale[axis] = 1.0f / (2.0f * m_h * geometry.spacingInMinSpacings[axis] *
-                                    (domain.high - domain.low));
-        }
-    }
+        : m_sampler(sampler),
+          m_h(settings.gradientStepVoxels),
+          m_scale(centralDifferenceScale(settings, geometry, domain)) {}
 
     glm::vec3 operator()(glm::vec3 voxel) const {
         glm::vec3 gradient;
@@ -106,6 +121,38 @@ float transparentUpTo(const TransferFunction& function, ValueDomain domain) {
     return domain.entryPosition(value) <= float(last) ? value : -1.0f;
 }
 
+// The lanes address voxels and texels with 32-bit byte offsets.
+bool lanesReachEverything(const Volume& volume, const GradientVolume* gradients) {
+    constexpr std::uint64_t kReach = std::uint64_t(1) << 31;
+    return volume.byteCount() + Volume::kReadPadding < kReach &&
+           (!gradients || (gradients->dims() == volume.dims() &&
+                           4 * std::uint64_t(gradients->texels().size()) < kReach));
+}
+
+simd::Voxels laneVoxels(const Volume& volume) {
+    return {reinterpret_cast<const std::uint8_t*>(volume.bytes().data()),
+            bytesPerVoxel(volume.type()), volume.dims()};
+}
+
+simd::Shading laneShading(const RenderSettings& settings, const VolumeGeometry& geometry,
+                          ValueDomain domain, const GradientVolume* gradients,
+                          const SpecularPower& power) {
+    simd::Shading shading{};
+    if (gradients) {
+        shading.gradientTexels = &gradients->texels().front().r;
+        shading.gradientScale = precomputedGradientScale(*gradients, domain);
+    }
+    shading.differenceScale = centralDifferenceScale(settings, geometry, domain);
+    shading.differenceStep = settings.gradientStepVoxels;
+    shading.ambient = settings.phong.ambient;
+    shading.diffuse = settings.phong.diffuse;
+    shading.specular = settings.phong.specular;
+    shading.shininess = power.shininess();
+    shading.wholeShininess = power.wholeExponent();
+    shading.minGradientLength = kMinGradientLength;
+    return shading;
+}
+
 }  // namespace
 
 FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
@@ -118,7 +165,11 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
       m_specular(settings.phong.shininess),
       m_gradients(readsPrecomputedGradients(settings) ? scene.gradients : nullptr),
       m_mipTransparentUpTo(transparentUpTo(scene.transferFunction, scene.domain)),
-      m_isoValue(isoStoredValue(settings, scene.volume)) {
+      m_isoValue(isoStoredValue(settings, scene.volume)),
+      m_lanes(lanesReachEverything(scene.volume, m_gradients)),
+      m_laneVoxels(laneVoxels(scene.volume)),
+      m_laneTable(m_table.lanes()),
+      m_laneShading(laneShading(settings, m_geometry, scene.domain, m_gradients, m_specular)) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
         m_emptyDistance = scene.bricks->emptyDistance(
@@ -281,53 +332,121 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
         }
         return rgba;
     };
-    glm::vec4 accumulated(0.0f);
     if (m_settings.compositing == Compositing::FrontToBack) {
-        if (!m_bricks) {
-            for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha; ++k) {
+        if (m_lanes) {
+            simd::Shading shading = m_laneShading;
+            shading.toLight = toLight;
+            const simd::Shading* lit = m_settings.shading ? &shading : nullptr;
+            return walkFrontToBack(ray, [&](int k, int end, glm::vec4& accumulated) {
+                compositeLanes(ray, lit, k, end, accumulated);
+            });
+        }
+        return walkFrontToBack(ray, [&](int k, int end, glm::vec4& accumulated) {
+            for (; k < end && accumulated.a < kTerminationAlpha; ++k) {
                 compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
             }
-            return accumulated;
-        }
-        BrickCursor cursor(*m_bricks, ray, 0);
-        for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
-            const int end = cursor.end(ray.count);
-            if (end <= k) {
-                cursor.advance();
-                continue;
-            }
-            const glm::ivec3 brick = cursor.brick();
+        });
+    }
+    glm::vec4 accumulated(0.0f);
+    int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
+    for (int k = ray.count - 1; k >= 0;) {
+        const glm::vec3 voxel = ray.start + float(k) * ray.step;
+        if (k <= brickBegin) {
+            const glm::ivec3 brick = m_bricks->brickAt(voxel);
             const int empty = m_emptyDistance[m_bricks->index(brick)];
-            if (empty > 1) {
-                // Past the whole cube of empty bricks around this one, then walk on from there.
-                k = m_bricks->nextSampleAfter(ray, brick, k, empty - 1);
-                cursor = BrickCursor(*m_bricks, ray, k);
+            if (empty > 0) {
+                k = m_bricks->previousSampleBefore(ray, brick, k, empty - 1);
                 continue;
             }
-            for (; empty == 0 && k < end && accumulated.a < kTerminationAlpha; ++k) {
-                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
-            }
-            k = std::max(k, end);
-            cursor.advance();
+            brickBegin = m_bricks->previousSampleBefore(ray, brick, k);
         }
-    } else {
-        int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
-        for (int k = ray.count - 1; k >= 0;) {
-            const glm::vec3 voxel = ray.start + float(k) * ray.step;
-            if (k <= brickBegin) {
-                const glm::ivec3 brick = m_bricks->brickAt(voxel);
-                const int empty = m_emptyDistance[m_bricks->index(brick)];
-                if (empty > 0) {
-                    k = m_bricks->previousSampleBefore(ray, brick, k, empty - 1);
-                    continue;
-                }
-                brickBegin = m_bricks->previousSampleBefore(ray, brick, k);
-            }
-            compositeBackToFront(accumulated, sampleColour(voxel));
-            --k;
-        }
+        compositeBackToFront(accumulated, sampleColour(voxel));
+        --k;
     }
     return accumulated;
+}
+
+// Front to back, with the brick test made once per brick: on entering a brick the ray either
+// leaps past it and every empty brick around it (BrickGrid::emptyDistance), or takes the run of
+// samples up to the next brick that is not occupied: composite(k, end, accumulated) takes
+// samples k .. end - 1, stopping when the ray is opaque.
+template <class Composite>
+glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) const {
+    glm::vec4 accumulated(0.0f);
+    if (!m_bricks) {
+        composite(0, ray.count, accumulated);
+        return accumulated;
+    }
+    const auto emptyDistance = [&](const BrickCursor& cursor) {
+        return m_emptyDistance[m_bricks->index(cursor.brick())];
+    };
+    BrickCursor cursor(*m_bricks, ray, 0);
+    for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
+        int end = cursor.end(ray.count);
+        if (end <= k) {
+            cursor.advance();
+            continue;
+        }
+        const int empty = emptyDistance(cursor);
+        if (empty > 1) {
+            // Past the whole cube of empty bricks around this one, then walk on from there.
+            k = m_bricks->nextSampleAfter(ray, cursor.brick(), k, empty - 1);
+            cursor = BrickCursor(*m_bricks, ray, k);
+            continue;
+        }
+        cursor.advance();
+        if (empty == 0) {
+            // Longer runs fill the lanes better: on through the occupied bricks that follow.
+            while (end < ray.count) {
+                const int next = cursor.end(ray.count);
+                if (next > end && emptyDistance(cursor) != 0) {
+                    break;  // the loop takes this brick next
+                }
+                end = std::max(end, next);
+                cursor.advance();
+            }
+            composite(k, end, accumulated);
+        }
+        k = end;
+    }
+    return accumulated;
+}
+
+// Samples k .. end - 1 classified in lanes and composited front to back until the ray is
+// opaque (up to kMaxSamples - 1 samples past that point are classified and not used).
+void FastMarch::compositeLanes(const VoxelRay& ray, const simd::Shading* shading, int k, int end,
+                               glm::vec4& accumulated) const {
+    simd::Samples samples;
+    while (k < end && accumulated.a < kTerminationAlpha) {
+        const int count = std::min(end - k, simd::kMaxSamples);
+        simd::classifySamples(m_laneVoxels, m_laneTable, shading, ray, k, count, samples);
+        for (int i = 0; i < count && accumulated.a < kTerminationAlpha; ++i) {
+            compositeFrontToBack(accumulated,
+                                 {samples.r[i], samples.g[i], samples.b[i], samples.a[i]});
+        }
+        k += count;
+    }
+}
+
+// The largest of maximum and samples k .. end - 1, stopping once it reaches `enough`, in lanes
+// where they reach the voxels.
+template <class T>
+float FastMarch::runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& sampler, int k, int end,
+                            float maximum, float enough) const {
+    if (!m_lanes) {
+        for (; k < end && maximum < enough; ++k) {
+            maximum = std::max(maximum, sampler.sample(ray.start + float(k) * ray.step));
+        }
+        return maximum;
+    }
+    float values[simd::kMaxSamples];
+    while (k < end && maximum < enough) {
+        const int count = std::min(end - k, simd::kMaxSamples);
+        simd::sampleValues(m_laneVoxels, ray, k, count, values);
+        maximum = std::max(maximum, *std::max_element(values, values + count));
+        k += count;
+    }
+    return maximum;
 }
 
 // A lower bound of the ray's maximum: every brick that holds one of its samples holds no value
@@ -354,8 +473,8 @@ float FastMarch::mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& s
         }
         k = end;
     }
-    for (int k = bestBegin; k < bestEnd && std::max(bound, m_mipTransparentUpTo) < bestMax; ++k) {
-        bound = std::max(bound, sampler.sample(ray.start + float(k) * ray.step));
+    if (m_mipTransparentUpTo < bestMax) {
+        bound = runMaximum(ray, sampler, bestBegin, bestEnd, bound, bestMax);
     }
     return bound;
 }
@@ -371,12 +490,10 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
         return glm::vec4(0.0f);
     }
     const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
-    const auto sample = [&](int k) { return sampler.sample(ray.start + float(k) * ray.step); };
     float maximum = -1.0f;
     if (!m_bricks) {
-        for (int k = 0; k < ray.count; ++k) {
-            maximum = std::max(maximum, sample(k));
-        }
+        maximum =
+            runMaximum(ray, sampler, 0, ray.count, maximum, std::numeric_limits<float>::infinity());
     } else {
         const float bound = mipLowerBound(ray, sampler);
         // Bricks no brighter than the transparent values cannot change the picture either.
@@ -389,9 +506,7 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
             }
             const float brickMax = float(m_bricks->grid().range(cursor.brick()).max);
             if (brickMax > std::max(maximum, leapUpTo)) {
-                for (int j = k; j < end && maximum < brickMax; ++j) {
-                    maximum = std::max(maximum, sample(j));
-                }
+                maximum = runMaximum(ray, sampler, k, end, maximum, brickMax);
             }
             k = end;
         }

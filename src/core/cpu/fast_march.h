@@ -9,6 +9,7 @@
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast_bricks.h"
 #include "core/cpu/fast_sampler.h"
+#include "core/cpu/fast_simd.h"
 #include "core/cpu/fast_tables.h"
 #include "core/volume/volume_geometry.h"
 
@@ -37,6 +38,13 @@ private:
     float mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T, class Gradient>
     glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
+    template <class Composite>
+    glm::vec4 walkFrontToBack(const VoxelRay& ray, Composite composite) const;
+    void compositeLanes(const VoxelRay& ray, const simd::Shading* shading, int k, int end,
+                        glm::vec4& accumulated) const;
+    template <class T>
+    float runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& sampler, int k, int end,
+                     float maximum, float enough) const;
     template <class T>
     glm::vec4 marchShaded(const VoxelRay& ray, glm::vec3 direction) const;
     template <class T, class Gradient>
@@ -58,6 +66,10 @@ private:
     std::vector<std::uint8_t> m_emptyDistance;  // per brick, 0 where occupied
     float m_mipTransparentUpTo;                 // -1: no value classifies to opacity 0
     float m_isoValue;                           // raw units (isoStoredValue)
+    bool m_lanes;               // whether the SIMD lanes can address every voxel and texel
+    simd::Voxels m_laneVoxels;  // the volume and table as the lanes read them
+    simd::Table m_laneTable;
+    simd::Shading m_laneShading;  // its toLight set per ray
 };
 
 }  // namespace voxscope::core

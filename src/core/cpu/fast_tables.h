@@ -5,6 +5,7 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
+#include "core/cpu/fast_simd.h"
 #include "core/scene/render_settings.h"
 #include "core/transfer/transfer_function.h"
 #include "core/transfer/value_domain.h"
@@ -31,6 +32,12 @@ public:
         const glm::vec4& a = m_nodes[std::size_t(node)];
         const glm::vec4& b = m_nodes[std::size_t(node) + 1];
         return a + f * (b - a);
+    }
+
+    /// The same table for the SIMD lanes (simd::Table).
+    simd::Table lanes() const {
+        static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "nodes read as RGBA floats");
+        return {&m_nodes.front().r, m_domain.low, m_nodesPerValue, kLastNode};
     }
 
 private:
@@ -60,6 +67,9 @@ public:
         }
         return result;
     }
+
+    float shininess() const { return m_shininess; }
+    int wholeExponent() const { return m_whole; }
 
 private:
     float m_shininess;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 #if defined(__linux__)
@@ -50,7 +51,8 @@ Volume::Volume(glm::ivec3 dims, glm::vec3 spacing, VoxelType type)
     : m_dims(dims), m_spacing(spacing), m_type(type) {
     VOXSCOPE_CHECK(dims.x > 0 && dims.y > 0 && dims.z > 0);
     VOXSCOPE_CHECK(spacing.x > 0 && spacing.y > 0 && spacing.z > 0);
-    void* voxels = allocateVoxels(byteCount());
+    void* voxels = allocateVoxels(byteCount() + kReadPadding);
+    std::memset(static_cast<std::byte*>(voxels) + byteCount(), 0, kReadPadding);
     if (type == VoxelType::UInt8) {
         m_voxels8.reset(static_cast<std::uint8_t*>(voxels));
     } else {

@@ -33,6 +33,10 @@ public:
     /// Preconditions: every dimension > 0, every spacing > 0 and finite (loaders check that).
     Volume(glm::ivec3 dims, glm::vec3 spacing, VoxelType type);
 
+    /// Zero bytes after the last voxel that readers may load but never use: the fast caster's
+    /// SIMD lanes read a voxel and its neighbour in one 4-byte gather.
+    static constexpr std::size_t kReadPadding = 4;
+
     Volume(Volume&&) noexcept = default;
     Volume& operator=(Volume&&) noexcept = default;
     Volume(const Volume&) = delete;
