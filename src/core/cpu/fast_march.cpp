@@ -449,41 +449,41 @@ float FastMarch::runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& samp
     return maximum;
 }
 
-// A lower bound of the ray's maximum: every brick that holds one of its samples holds no value
-// below its smallest (BrickGrid's ranges cover what a sample reads), and the samples of the
-// brick with the largest value on the ray, taken first, are a likely maximum.
-template <class T>
-float FastMarch::mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const {
-    float bound = -1.0f;
-    int bestBegin = 0;
-    int bestEnd = 0;
-    float bestMax = -1.0f;
-    BrickCursor cursor(*m_bricks, ray, 0);
+namespace {
+
+// One brick a ray's samples pass through: samples begin .. end - 1 and the brick's range.
+struct BrickSpan {
+    int begin;
+    int end;
+    ValueRange range;
+};
+
+// The bricks of a ray front to back, in a buffer each thread keeps, so that the MIP walks the
+// grid once and reads the list twice.
+const std::vector<BrickSpan>& bricksAlong(const BrickWalk& bricks, const VoxelRay& ray) {
+    thread_local std::vector<BrickSpan> spans;
+    spans.clear();
+    BrickCursor cursor(bricks, ray, 0);
     for (int k = 0; k < ray.count; cursor.advance()) {
         const int end = cursor.end(ray.count);
-        if (end <= k) {
-            continue;
+        if (end > k) {
+            spans.push_back({k, end, bricks.grid().range(cursor.brick())});
+            k = end;
         }
-        const ValueRange range = m_bricks->grid().range(cursor.brick());
-        bound = std::max(bound, float(range.min));
-        if (float(range.max) > bestMax) {
-            bestMax = float(range.max);
-            bestBegin = k;
-            bestEnd = end;
-        }
-        k = end;
     }
-    if (m_mipTransparentUpTo < bestMax) {
-        bound = runMaximum(ray, sampler, bestBegin, bestEnd, bound, bestMax);
-    }
-    return bound;
+    return spans;
 }
 
-// The reference's marchMip, with its leaps made wider: a brick whose largest value beats
-// neither the maximum so far nor the ray's lower bound is leapt over, and so is the rest of a
-// brick once the maximum reaches the brick's largest value. The skipped samples are no larger
-// than the bound, and the bound is a brick minimum or a sample, no larger than the largest
-// sample, so max(maximum, bound) is exactly the largest sample, as the reference finds it.
+}  // namespace
+
+// The reference's marchMip, with its leaps made wider. First a lower bound of the ray's
+// maximum: every brick that holds one of its samples holds no value below its smallest
+// (BrickGrid's ranges cover what a sample reads), and the samples of the brick with the largest
+// value on the ray, taken first, are a likely maximum. Then a brick whose largest value beats
+// neither the maximum so far nor that bound is leapt over, and so is the rest of a brick once
+// the maximum reaches the brick's largest value. The skipped samples are no larger than the
+// bound, and the bound is a brick minimum or a sample, no larger than the largest sample, so
+// max(maximum, bound) is exactly the largest sample, as the reference finds it.
 template <class T>
 glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
     if (ray.count == 0) {
@@ -495,20 +495,25 @@ glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
         maximum =
             runMaximum(ray, sampler, 0, ray.count, maximum, std::numeric_limits<float>::infinity());
     } else {
-        const float bound = mipLowerBound(ray, sampler);
+        const std::vector<BrickSpan>& spans = bricksAlong(*m_bricks, ray);
+        float bound = -1.0f;
+        const BrickSpan* best = nullptr;
+        for (const BrickSpan& span : spans) {
+            bound = std::max(bound, float(span.range.min));
+            if (!best || span.range.max > best->range.max) {
+                best = &span;
+            }
+        }
+        if (best && m_mipTransparentUpTo < float(best->range.max)) {
+            bound = runMaximum(ray, sampler, best->begin, best->end, bound, float(best->range.max));
+        }
         // Bricks no brighter than the transparent values cannot change the picture either.
         const float leapUpTo = std::max(bound, m_mipTransparentUpTo);
-        BrickCursor cursor(*m_bricks, ray, 0);
-        for (int k = 0; k < ray.count; cursor.advance()) {
-            const int end = cursor.end(ray.count);
-            if (end <= k) {
-                continue;
-            }
-            const float brickMax = float(m_bricks->grid().range(cursor.brick()).max);
+        for (const BrickSpan& span : spans) {
+            const float brickMax = float(span.range.max);
             if (brickMax > std::max(maximum, leapUpTo)) {
-                maximum = runMaximum(ray, sampler, k, end, maximum, brickMax);
+                maximum = runMaximum(ray, sampler, span.begin, span.end, maximum, brickMax);
             }
-            k = end;
         }
         maximum = std::max(maximum, bound);
         if (maximum <= m_mipTransparentUpTo) {

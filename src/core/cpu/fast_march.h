@@ -34,8 +34,6 @@ private:
     glm::vec4 marchMip(const VoxelRay& ray) const;
     template <class T>
     glm::vec4 marchProjection(const VoxelRay& ray) const;
-    template <class T>
-    float mipLowerBound(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T, class Gradient>
     glm::vec4 marchDvr(const VoxelRay& ray, glm::vec3 direction, const Gradient& gradient) const;
     template <class Composite>
