@@ -22,7 +22,6 @@ namespace voxscope::core {
 namespace {
 
 using shader::kMinGradientLength;
-using shader::kTerminationAlpha;
 
 // Everything about one render that does not change from ray to ray, in the volume's local
 // space (the box [-extent / 2, extent / 2], contracts section 1).
@@ -196,9 +195,9 @@ bool emptyBrick(const MarchContext& context, glm::ivec3 brick) {
 glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
     const int count = sampleCount(span, context.stepLocal);
     const auto tOf = [&](int k) { return span.x + (float(k) + offset) * context.stepLocal; };
-    glm::vec4 accumulated(0.0f);
     if (context.settings.compositing == Compositing::FrontToBack) {
-        for (int k = 0; k < count && accumulated.a < kTerminationAlpha;) {
+        FrontToBack accumulated;
+        for (int k = 0; k < count && !accumulated.opaque();) {
             const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
             if (context.bricks) {
                 const glm::ivec3 brick = brickAt(context, local);
@@ -208,24 +207,24 @@ glm::vec4 marchDvr(const MarchContext& context, const Ray& ray, glm::vec2 span, 
                     continue;
                 }
             }
-            compositeFrontToBack(accumulated, sampleColour(context, local, ray.direction));
+            accumulated.add(sampleColour(context, local, ray.direction));
             ++k;
         }
-    } else {
-        for (int k = count - 1; k >= 0;) {
-            const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
-            if (context.bricks) {
-                const glm::ivec3 brick = brickAt(context, local);
-                if (emptyBrick(context, brick)) {
-                    const float entry = brickEntry(context, ray, brick);
-                    k = std::min(k - 1,
-                                 firstSampleFrom(entry, span, context.stepLocal, offset) - 1);
-                    continue;
-                }
+        return accumulated.premultiplied();
+    }
+    glm::vec4 accumulated(0.0f);
+    for (int k = count - 1; k >= 0;) {
+        const glm::vec3 local = ray.origin + tOf(k) * ray.direction;
+        if (context.bricks) {
+            const glm::ivec3 brick = brickAt(context, local);
+            if (emptyBrick(context, brick)) {
+                const float entry = brickEntry(context, ray, brick);
+                k = std::min(k - 1, firstSampleFrom(entry, span, context.stepLocal, offset) - 1);
+                continue;
             }
-            compositeBackToFront(accumulated, sampleColour(context, local, ray.direction));
-            --k;
         }
+        compositeBackToFront(accumulated, sampleColour(context, local, ray.direction));
+        --k;
     }
     return accumulated;
 }

@@ -16,7 +16,6 @@ namespace voxscope::core {
 namespace {
 
 using shader::kMinGradientLength;
-using shader::kTerminationAlpha;
 
 // Decoded precomputed gradients are in fractions of the volume's value range: this makes them
 // fractions of the domain, as the reference's are.
@@ -337,13 +336,13 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
             simd::Shading shading = m_laneShading;
             shading.toLight = toLight;
             const simd::Shading* lit = m_settings.shading ? &shading : nullptr;
-            return walkFrontToBack(ray, [&](int k, int end, glm::vec4& accumulated) {
+            return walkFrontToBack(ray, [&](int k, int end, FrontToBack& accumulated) {
                 compositeLanes(ray, lit, k, end, accumulated);
             });
         }
-        return walkFrontToBack(ray, [&](int k, int end, glm::vec4& accumulated) {
-            for (; k < end && accumulated.a < kTerminationAlpha; ++k) {
-                compositeFrontToBack(accumulated, sampleColour(ray.start + float(k) * ray.step));
+        return walkFrontToBack(ray, [&](int k, int end, FrontToBack& accumulated) {
+            for (; k < end && !accumulated.opaque(); ++k) {
+                accumulated.add(sampleColour(ray.start + float(k) * ray.step));
             }
         });
     }
@@ -372,16 +371,16 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
 // samples k .. end - 1, stopping when the ray is opaque.
 template <class Composite>
 glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) const {
-    glm::vec4 accumulated(0.0f);
+    FrontToBack accumulated;
     if (!m_bricks) {
         composite(0, ray.count, accumulated);
-        return accumulated;
+        return accumulated.premultiplied();
     }
     const auto emptyDistance = [&](const BrickCursor& cursor) {
         return m_emptyDistance[m_bricks->index(cursor.brick())];
     };
     BrickCursor cursor(*m_bricks, ray, 0);
-    for (int k = 0; k < ray.count && accumulated.a < kTerminationAlpha;) {
+    for (int k = 0; k < ray.count && !accumulated.opaque();) {
         int end = cursor.end(ray.count);
         if (end <= k) {
             cursor.advance();
@@ -409,23 +408,26 @@ glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) c
         }
         k = end;
     }
-    return accumulated;
+    return accumulated.premultiplied();
 }
 
 // Samples k .. end - 1 classified in lanes and composited front to back until the ray is
 // opaque (up to kMaxSamples - 1 samples past that point are classified and not used).
 void FastMarch::compositeLanes(const VoxelRay& ray, const simd::Shading* shading, int k, int end,
-                               glm::vec4& accumulated) const {
+                               FrontToBack& accumulated) const {
+    // A local copy: through the reference, which might alias the samples, the compiler would
+    // store and reload the sum at every sample (a fifth of the frame time).
+    FrontToBack sum = accumulated;
     simd::Samples samples;
-    while (k < end && accumulated.a < kTerminationAlpha) {
+    while (k < end && !sum.opaque()) {
         const int count = std::min(end - k, simd::kMaxSamples);
         simd::classifySamples(m_laneVoxels, m_laneTable, shading, ray, k, count, samples);
-        for (int i = 0; i < count && accumulated.a < kTerminationAlpha; ++i) {
-            compositeFrontToBack(accumulated,
-                                 {samples.r[i], samples.g[i], samples.b[i], samples.a[i]});
+        for (int i = 0; i < count && !sum.opaque(); ++i) {
+            sum.add({samples.r[i], samples.g[i], samples.b[i], samples.a[i]});
         }
         k += count;
     }
+    accumulated = sum;
 }
 
 // The largest of maximum and samples k .. end - 1, stopping once it reaches `enough`, in lanes

@@ -11,6 +11,7 @@
 #include "core/cpu/fast_sampler.h"
 #include "core/cpu/fast_simd.h"
 #include "core/cpu/fast_tables.h"
+#include "core/cpu/ray_steps.h"
 #include "core/volume/volume_geometry.h"
 
 namespace voxscope::core {
@@ -39,7 +40,7 @@ private:
     template <class Composite>
     glm::vec4 walkFrontToBack(const VoxelRay& ray, Composite composite) const;
     void compositeLanes(const VoxelRay& ray, const simd::Shading* shading, int k, int end,
-                        glm::vec4& accumulated) const;
+                        FrontToBack& accumulated) const;
     template <class T>
     float runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& sampler, int k, int end,
                      float maximum, float enough) const;

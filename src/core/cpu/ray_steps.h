@@ -12,6 +12,7 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
+#include "core/base/shader_constants.h"
 #include "core/scene/camera.h"
 #include "core/volume/volume.h"
 
@@ -31,11 +32,24 @@ inline float correctOpacity(float alpha, float stepVoxels) {
     return 1.0f - std::pow(1.0f - alpha, stepVoxels);
 }
 
-// Premultiplied accumulation, C += (1 - A) a c, A += (1 - A) a, returned as (C, A).
-inline void compositeFrontToBack(glm::vec4& accumulated, glm::vec4 sample) {
-    const float weight = (1.0f - accumulated.a) * sample.a;
-    accumulated += glm::vec4(weight * glm::vec3(sample), weight);
-}
+// Premultiplied accumulation front to back, C += (1 - A) a c, A += (1 - A) a, kept as the
+// colour and the transmittance T = 1 - A: C += T a c, T *= 1 - a. The same sums as the GPU's
+// (shaders/ray_march.glsl) up to rounding, with one multiplication instead of three operations
+// from one sample's T to the next: that chain bounds the fast caster's compositing.
+struct FrontToBack {
+    glm::vec3 colour{0.0f};
+    float transmittance = 1.0f;
+
+    /// Whether the ray may stop: further samples could change the pixel by under 1 %.
+    bool opaque() const { return 1.0f - transmittance >= shader::kTerminationAlpha; }
+    void add(glm::vec4 sample) {
+        const float weight = transmittance * sample.a;
+        colour += weight * glm::vec3(sample);
+        transmittance *= 1.0f - sample.a;
+    }
+    /// (C, A).
+    glm::vec4 premultiplied() const { return {colour, 1.0f - transmittance}; }
+};
 
 // C = C (1 - a) + a c, A = A (1 - a) + a.
 inline void compositeBackToFront(glm::vec4& accumulated, glm::vec4 sample) {
