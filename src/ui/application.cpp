@@ -74,8 +74,10 @@ int runApplication(int argc, char** argv) {
         "preset", "The preset of the --tf file with this name (default: the first).", "NAME");
     const QCommandLineOption rendererOption(
         "renderer",
-        "How the views draw: gpu (OpenGL 3.3, the default; the CPU where it is missing) or cpu.",
-        "gpu|cpu", "gpu");
+        "How the views draw: auto (the default: OpenGL 3.3 on a GPU, the fast CPU ray caster "
+        "where OpenGL is missing or a software rasteriser such as llvmpipe), gpu (OpenGL "
+        "wherever it works, software too) or cpu.",
+        "auto|gpu|cpu", "auto");
     parser.addOption(sceneOption);
     parser.addOption(screenshotOption);
     parser.addOption(tfOption);
@@ -84,14 +86,15 @@ int runApplication(int argc, char** argv) {
     parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
     const QString renderer = parser.value(rendererOption);
-    if (renderer != "gpu" && renderer != "cpu") {
-        std::fprintf(stderr, "voxscope: --renderer: expected gpu or cpu, found '%s'\n",
+    if (renderer != "auto" && renderer != "gpu" && renderer != "cpu") {
+        std::fprintf(stderr, "voxscope: --renderer: expected auto, gpu or cpu, found '%s'\n",
                      qPrintable(renderer));
         return 1;
     }
 
-    MainWindow window(renderer == "cpu" ? MainWindow::ViewDrawing::Cpu
-                                        : MainWindow::ViewDrawing::OpenGl);
+    MainWindow window(renderer == "cpu"   ? MainWindow::ViewDrawing::Cpu
+                      : renderer == "gpu" ? MainWindow::ViewDrawing::OpenGl
+                                          : MainWindow::ViewDrawing::Automatic);
     // A screenshot run has nobody to answer a question or close a message box: either would
     // wait forever. A volume too large for the GPU is shown downsampled, and said so on stderr.
     window.setUnattended(parser.isSet(screenshotOption));

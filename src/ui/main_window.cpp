@@ -113,6 +113,11 @@ MainWindow::DrawingChoice MainWindow::chooseDrawing(ViewDrawing drawing) {
     if (!gl.usable) {
         return {gl.reason, gl.renderer};
     }
+    if (drawing == ViewDrawing::Automatic && gl.software) {
+        const QString name = gl.renderer.section(" (", 0, 0);
+        return {tr("OpenGL is %1, a software rasteriser: the CPU ray caster is faster").arg(name),
+                gl.renderer};
+    }
     return {{}, gl.renderer};
 }
 

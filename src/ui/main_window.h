@@ -32,10 +32,11 @@ class MainWindow : public QMainWindow {
 
 public:
     /// How the views draw: with OpenGL where a 3.3 context can be made, else on the CPU,
-    /// saying why (--renderer gpu, the default), or on the CPU whatever OpenGL offers
-    /// (--renderer cpu). Software OpenGL (llvmpipe) stays the default where it works: the CPU
-    /// ray caster is faster there in MIP only so far (issue 16's note has the figures).
-    enum class ViewDrawing { OpenGl, Cpu };
+    /// saying why (OpenGl: --renderer gpu); on the CPU whatever OpenGL offers (Cpu: --renderer
+    /// cpu); or (Automatic: --renderer auto, the application's default) as OpenGl, except on a
+    /// driver that rasterises on the CPU (llvmpipe), where the fast CPU ray caster draws the
+    /// same pictures in about half the time (issue 16's note has the figures).
+    enum class ViewDrawing { OpenGl, Cpu, Automatic };
 
     static constexpr int kViewCount = ViewGrid::kViewCount;  // perspective, top, front, side
 

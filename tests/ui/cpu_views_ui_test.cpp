@@ -283,5 +283,33 @@ TEST(CpuViews, TheStatusBarNamesTheOpenGlDriver) {
     test::closeWithoutAsking(window);
 }
 
+// The application's default: OpenGL on a GPU, the fast CPU caster over a software rasteriser
+// (llvmpipe in CI), saying so in the status bar.
+TEST(CpuViews, AutomaticDrawingTakesTheCpuCasterOverSoftwareOpenGl) {
+    const OpenGlSupport support = probeOpenGl();
+    if (!support.usable) {
+        GTEST_SKIP() << "no OpenGL 3.3 here: the views draw on the CPU, as the tests above show";
+    }
+    std::unique_ptr<MainWindow> window =
+        test::showMainWindow({900, 700}, MainWindow::ViewDrawing::Automatic);
+    for (int i = 0; i < 4; ++i) {
+        const bool cpu = qobject_cast<CpuSurface*>(window->viewport(i)->surface()) != nullptr;
+        EXPECT_EQ(cpu, support.software)
+            << "view " << i << " over " << qPrintable(support.renderer);
+    }
+    if (support.software) {
+        EXPECT_TRUE(window->cpuReason().contains("software rasteriser"))
+            << window->cpuReason().toStdString();
+        EXPECT_TRUE(window->cpuReason().contains(support.renderer.section(" (", 0, 0)))
+            << window->cpuReason().toStdString();
+        const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
+        ASSERT_NE(note, nullptr);
+        EXPECT_TRUE(note->text().contains(window->cpuReason())) << note->text().toStdString();
+    } else {
+        EXPECT_TRUE(window->cpuReason().isEmpty()) << window->cpuReason().toStdString();
+    }
+    test::closeWithoutAsking(window);
+}
+
 }  // namespace
 }  // namespace voxscope::ui
