@@ -397,7 +397,10 @@ ScreenshotRun runScreenshot(const QStringList& arguments) {
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.insert("VOXSCOPE_MAX_3D_TEXTURE_SIZE", "32");
     voxscope.setProcessEnvironment(environment);
-    voxscope.start(VOXSCOPE_BINARY, arguments);
+    // The limit is the GPU's: OpenGL draws, also over llvmpipe, where the application would
+    // otherwise choose the CPU ray caster, which has none.
+    voxscope.start(VOXSCOPE_BINARY, QStringList(arguments) << "--renderer"
+                                                           << "gpu");
     ScreenshotRun run;
     // A run that waits for an answer fails here instead of hanging the tests.
     run.finished = voxscope.waitForFinished(60000);
