@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <random>
@@ -67,16 +68,20 @@ void expectValuesAsTheScalarSampler(const Volume& volume, const T* voxels) {
             const int count = std::min(ray.count - first, simd::kMaxSamples);
             float values[simd::kMaxSamples];
             simd::sampleValues(lanesOf(volume), ray, first, count, values);
+            float largest = -1.0f;
             for (int i = 0; i < count; ++i) {
                 const glm::vec3 voxel = ray.start + float(first + i) * ray.step;
                 ASSERT_EQ(values[i], sampler.sample(voxel))
                     << "sample " << first + i << " at " << voxel.x << ", " << voxel.y << ", "
                     << voxel.z;
+                largest = std::max(largest, values[i]);
             }
+            ASSERT_EQ(simd::maximumOfSamples(lanesOf(volume), ray, first, count), largest);
         }
     }
 }
 
+// Each value, and the largest of a run (the MIP's), lanes past the run's end left out.
 TEST(FastSimd, SampleValuesAreTheScalarSamplersFor8And16BitVoxels) {
     const Volume bytes = randomVolume(VoxelType::UInt8, 1);
     expectValuesAsTheScalarSampler(bytes, bytes.voxels8().data());

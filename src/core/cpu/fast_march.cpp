@@ -441,11 +441,9 @@ float FastMarch::runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& samp
         }
         return maximum;
     }
-    float values[simd::kMaxSamples];
     while (k < end && maximum < enough) {
         const int count = std::min(end - k, simd::kMaxSamples);
-        simd::sampleValues(m_laneVoxels, ray, k, count, values);
-        maximum = std::max(maximum, *std::max_element(values, values + count));
+        maximum = std::max(maximum, simd::maximumOfSamples(m_laneVoxels, ray, k, count));
         k += count;
     }
     return maximum;

@@ -88,8 +88,7 @@ HWY_INLINE void voxelPair(const Voxels& voxels, VI index, VI dx, VF& at, VF& nex
     next = hn::ConvertTo(df, hn::IfThenElse(hn::Eq(dx, hn::Zero(di)), first, second));
 }
 
-HWY_INLINE VF trilinear(const Voxels& voxels, const Position& p) {
-    const Cell c = cellAt(p, voxels.dims);
+HWY_INLINE VF trilinear(const Voxels& voxels, const Cell& c) {
     VF v000, v100, v010, v110, v001, v101, v011, v111;
     voxelPair(voxels, c.corner, c.dx, v000, v100);
     voxelPair(voxels, hn::Add(c.corner, c.dy), c.dx, v010, v110);
@@ -100,6 +99,10 @@ HWY_INLINE VF trilinear(const Voxels& voxels, const Position& p) {
     const VF x01 = lerp(v001, v101, c.fx);
     const VF x11 = lerp(v011, v111, c.fx);
     return lerp(lerp(x00, x10, c.fy), lerp(x01, x11, c.fy), c.fz);
+}
+
+HWY_INLINE VF trilinear(const Voxels& voxels, const Position& p) {
+    return trilinear(voxels, cellAt(p, voxels.dims));
 }
 
 // Four channels of floats.
@@ -127,11 +130,10 @@ struct Gradient {
     VF x, y, z;
 };
 
-// PrecomputedGradient: the filtered texel in [0, 1], decoded (decodeGradient), scaled.
-HWY_INLINE Gradient precomputedGradient(const Voxels& voxels, const Shading& shading,
-                                        const Position& p) {
+// PrecomputedGradient: the filtered texel in [0, 1], decoded (decodeGradient), scaled. The
+// texels lie on the voxels' grid: the value's cell is theirs.
+HWY_INLINE Gradient precomputedGradient(const Shading& shading, const Cell& c) {
     const DF df;
-    const Cell c = cellAt(p, voxels.dims);
     const std::uint8_t* texels = shading.gradientTexels;
     const VI y1 = hn::Add(c.corner, c.dy);
     const VI z1 = hn::Add(c.corner, c.dz);
@@ -253,17 +255,30 @@ void SampleValues(const Voxels& voxels, const VoxelRay& ray, int first, int coun
     }
 }
 
+float MaximumOfSamples(const Voxels& voxels, const VoxelRay& ray, int first, int count) {
+    const DF df;
+    const int lanes = int(hn::Lanes(df));
+    VF maximum = hn::Set(df, -1.0f);  // below every voxel value
+    for (int i = 0; i < count; i += lanes) {
+        const VF values = trilinear(voxels, samplePosition(ray, first + i));
+        const auto taken = hn::FirstN(df, std::size_t(count - i));
+        maximum = hn::Max(maximum, hn::IfThenElse(taken, values, maximum));
+    }
+    return hn::GetLane(hn::MaxOfLanes(df, maximum));
+}
+
 void ClassifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
                      const VoxelRay& ray, int first, int count, Samples& samples) {
     const DF df;
     const int lanes = int(hn::Lanes(df));
     for (int i = 0; i < count; i += lanes) {
         const Position p = samplePosition(ray, first + i);
-        Quad rgba = classify(table, trilinear(voxels, p));
+        const Cell cell = cellAt(p, voxels.dims);
+        Quad rgba = classify(table, trilinear(voxels, cell));
         const auto visible = hn::Gt(rgba.a, hn::Zero(df));
         if (shading && !hn::AllFalse(df, visible)) {
             const Gradient gradient = shading->gradientTexels
-                                          ? precomputedGradient(voxels, *shading, p)
+                                          ? precomputedGradient(*shading, cell)
                                           : centralDifferences(voxels, *shading, p);
             shade(*shading, gradient, rgba);
         }
@@ -283,6 +298,11 @@ namespace voxscope::core::simd {
 
 HWY_EXPORT(SampleValues);
 HWY_EXPORT(ClassifySamples);
+HWY_EXPORT(MaximumOfSamples);
+
+float maximumOfSamples(const Voxels& voxels, const VoxelRay& ray, int first, int count) {
+    return HWY_DYNAMIC_DISPATCH(MaximumOfSamples)(voxels, ray, first, count);
+}
 
 void sampleValues(const Voxels& voxels, const VoxelRay& ray, int first, int count, float* values) {
     HWY_DYNAMIC_DISPATCH(SampleValues)(voxels, ray, first, count, values);

@@ -58,6 +58,9 @@ struct Samples {
 /// The trilinear values of samples first .. first + count - 1 (count <= kMaxSamples).
 void sampleValues(const Voxels& voxels, const VoxelRay& ray, int first, int count, float* values);
 
+/// The largest of those values (count <= kMaxSamples), -1 for no samples.
+float maximumOfSamples(const Voxels& voxels, const VoxelRay& ray, int first, int count);
+
 /// Those samples classified through the table (step-corrected, not premultiplied) and shaded
 /// where `shading` is given; all zero where the opacity is 0, as the scalar sampleColour.
 void classifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
