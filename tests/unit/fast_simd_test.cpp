@@ -118,17 +118,22 @@ TEST(FastSimd, ClassifiedSamplesAreTheScalarTablesWithTransparentOnesZero) {
         for (const VoxelRay& ray : raysThrough(volume.dims(), 11)) {
             const int count = std::min(ray.count, simd::kMaxSamples);
             simd::Samples samples;
-            simd::classifySamples(lanesOf(volume), table.lanes(), nullptr, ray, 0, count, samples);
+            const bool anyVisible = simd::classifySamples(lanesOf(volume), table.lanes(), nullptr,
+                                                          ray, 0, count, samples);
+            bool visible = false;
             for (int i = 0; i < count; ++i) {
                 glm::vec4 expected = table.classify(scalarSample(ray.start + float(i) * ray.step));
                 if (expected.a <= 0.0f) {
                     expected = glm::vec4(0.0f);
                     ++transparent;
+                } else {
+                    visible = true;
                 }
                 ASSERT_EQ(glm::vec4(samples.r[i], samples.g[i], samples.b[i], samples.a[i]),
                           expected)
                     << "sample " << i;
             }
+            EXPECT_EQ(anyVisible, visible);
         }
         EXPECT_GT(transparent, 0) << "the test should cover transparent samples";
     }

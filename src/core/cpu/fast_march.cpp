@@ -421,7 +421,10 @@ void FastMarch::compositeLanes(const VoxelRay& ray, const simd::Shading* shading
     simd::Samples samples;
     while (k < end && !sum.opaque()) {
         const int count = std::min(end - k, simd::kMaxSamples);
-        simd::classifySamples(m_laneVoxels, m_laneTable, shading, ray, k, count, samples);
+        if (!simd::classifySamples(m_laneVoxels, m_laneTable, shading, ray, k, count, samples)) {
+            k += count;  // transparent samples leave the sum as it is
+            continue;
+        }
         for (int i = 0; i < count && !sum.opaque(); ++i) {
             sum.add({samples.r[i], samples.g[i], samples.b[i], samples.a[i]});
         }

@@ -225,22 +225,28 @@ HWY_INLINE void shade(const Shading& shading, const Gradient& g, Quad& colour) {
     colour.b = litChannel(colour.b);
 }
 
-// StepTransferTable::classify.
-HWY_INLINE Quad classify(const Table& table, VF value) {
+// StepTransferTable::classify, one channel at a time: the node pair and the weight between.
+struct Lookup {
+    VI at;  // the first float of the lower node
+    VF f;
+};
+
+HWY_INLINE Lookup lookupOf(const Table& table, VF value) {
     const DF df;
     const DI di;
     const VF position =
         hn::Mul(hn::Sub(value, hn::Set(df, table.low)), hn::Set(df, table.nodesPerValue));
     const VF clamped = hn::Min(hn::Max(position, hn::Zero(df)), hn::Set(df, table.lastNode));
     const VI node = hn::ConvertTo(di, clamped);
-    const VF f = hn::Sub(clamped, hn::ConvertTo(df, node));
-    const VI at = hn::ShiftLeft<2>(node);  // 4 floats a node
-    const auto channel = [&](int c) HWY_ATTR {
-        const VF a = hn::GatherIndex(df, table.nodes, hn::Add(at, hn::Set(di, c)));
-        const VF b = hn::GatherIndex(df, table.nodes, hn::Add(at, hn::Set(di, c + 4)));
-        return lerp(a, b, f);
-    };
-    return {channel(0), channel(1), channel(2), channel(3)};
+    return {hn::ShiftLeft<2>(node), hn::Sub(clamped, hn::ConvertTo(df, node))};  // 4 floats a node
+}
+
+HWY_INLINE VF tableChannel(const Table& table, const Lookup& lookup, int channel) {
+    const DF df;
+    const DI di;
+    const VF a = hn::GatherIndex(df, table.nodes, hn::Add(lookup.at, hn::Set(di, channel)));
+    const VF b = hn::GatherIndex(df, table.nodes, hn::Add(lookup.at, hn::Set(di, channel + 4)));
+    return lerp(a, b, lookup.f);
 }
 
 void SampleValues(const Voxels& voxels, const VoxelRay& ray, int first, int count, float* values) {
@@ -267,16 +273,31 @@ float MaximumOfSamples(const Voxels& voxels, const VoxelRay& ray, int first, int
     return hn::GetLane(hn::MaxOfLanes(df, maximum));
 }
 
-void ClassifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
+bool ClassifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
                      const VoxelRay& ray, int first, int count, Samples& samples) {
     const DF df;
     const int lanes = int(hn::Lanes(df));
+    bool anyVisible = false;
     for (int i = 0; i < count; i += lanes) {
         const Position p = samplePosition(ray, first + i);
         const Cell cell = cellAt(p, voxels.dims);
-        Quad rgba = classify(table, trilinear(voxels, cell));
-        const auto visible = hn::Gt(rgba.a, hn::Zero(df));
-        if (shading && !hn::AllFalse(df, visible)) {
+        const Lookup lookup = lookupOf(table, trilinear(voxels, cell));
+        // The opacity first: most samples in an occupied brick are often transparent (85 % on
+        // the foot under the bench ramp), and then neither colour nor gradient is needed.
+        const VF alpha = tableChannel(table, lookup, 3);
+        const auto visible = hn::Gt(alpha, hn::Zero(df));
+        if (hn::AllFalse(df, hn::And(visible, hn::FirstN(df, std::size_t(count - i))))) {
+            const VF zero = hn::Zero(df);
+            hn::Store(zero, df, samples.r + i);
+            hn::Store(zero, df, samples.g + i);
+            hn::Store(zero, df, samples.b + i);
+            hn::Store(zero, df, samples.a + i);
+            continue;
+        }
+        anyVisible = true;
+        Quad rgba{tableChannel(table, lookup, 0), tableChannel(table, lookup, 1),
+                  tableChannel(table, lookup, 2), alpha};
+        if (shading) {
             const Gradient gradient = shading->gradientTexels
                                           ? precomputedGradient(*shading, cell)
                                           : centralDifferences(voxels, *shading, p);
@@ -287,6 +308,7 @@ void ClassifySamples(const Voxels& voxels, const Table& table, const Shading* sh
         hn::Store(hn::IfThenElseZero(visible, rgba.b), df, samples.b + i);
         hn::Store(hn::IfThenElseZero(visible, rgba.a), df, samples.a + i);
     }
+    return anyVisible;
 }
 
 }  // namespace HWY_NAMESPACE
@@ -308,9 +330,10 @@ void sampleValues(const Voxels& voxels, const VoxelRay& ray, int first, int coun
     HWY_DYNAMIC_DISPATCH(SampleValues)(voxels, ray, first, count, values);
 }
 
-void classifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
+bool classifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
                      const VoxelRay& ray, int first, int count, Samples& samples) {
-    HWY_DYNAMIC_DISPATCH(ClassifySamples)(voxels, table, shading, ray, first, count, samples);
+    return HWY_DYNAMIC_DISPATCH(ClassifySamples)(voxels, table, shading, ray, first, count,
+                                                 samples);
 }
 
 }  // namespace voxscope::core::simd

@@ -63,7 +63,8 @@ float maximumOfSamples(const Voxels& voxels, const VoxelRay& ray, int first, int
 
 /// Those samples classified through the table (step-corrected, not premultiplied) and shaded
 /// where `shading` is given; all zero where the opacity is 0, as the scalar sampleColour.
-void classifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
+/// Returns whether any of them has an opacity above 0.
+bool classifySamples(const Voxels& voxels, const Table& table, const Shading* shading,
                      const VoxelRay& ray, int first, int count, Samples& samples);
 
 }  // namespace voxscope::core::simd
