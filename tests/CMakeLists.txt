@@ -109,6 +109,7 @@ add_executable(voxscope_ui_tests
     ui/memory_ui_test.cpp
     ui/preset_gallery_ui_test.cpp
     ui/scene_volume_ui_test.cpp
+    ui/slice_views_ui_test.cpp
     ui/ui_test_main.cpp
     ui/undo_merge_ui_test.cpp
     ui/unsaved_changes_ui_test.cpp

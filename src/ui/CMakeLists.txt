@@ -39,6 +39,7 @@ add_library(voxscope_ui
     views/gl_surface.cpp
     views/orientation_overlay.cpp
     views/slice_canvas.cpp
+    views/slice_planes_overlay.cpp
     views/view_grid.cpp
     views/view_surface.cpp
     volume_facts.cpp

@@ -27,6 +27,7 @@
 #include "ui/scene_document.h"
 #include "ui/scene_files.h"
 #include "ui/transfer_function_panel.h"
+#include "ui/views/slice_canvas.h"
 #include "ui/views/view_grid.h"
 #include "ui/views/view_surface.h"
 #include "ui/volume_facts.h"
@@ -150,6 +151,14 @@ void MainWindow::buildStatusBar() {
     m_downsampled->hide();
     statusBar()->addPermanentWidget(m_downsampled);
     statusBar()->showMessage(kMouseHint);
+    // Under the cursor in a slice view: the voxel's value, index and position.
+    for (int i = 0; i < ViewGrid::kViewCount; ++i) {
+        if (SliceCanvas* canvas = m_views->viewport(i)->sliceCanvas()) {
+            connect(canvas, &SliceCanvas::probed, this, [this](const QString& text) {
+                statusBar()->showMessage(text.isEmpty() ? kMouseHint : text);
+            });
+        }
+    }
 }
 
 ViewportWidget* MainWindow::viewport(int index) const { return m_views->viewport(index); }

@@ -39,6 +39,10 @@ public:
     static MergeKey renderSettingDrag() {
         return {Source::RenderSetting, core::kNoNode, -1, nextSerial()};
     }
+    /// One window/level drag in a slice view; call it at the press.
+    static MergeKey sliceWindowDrag() {
+        return {Source::SliceWindow, core::kNoNode, 0, nextSerial()};
+    }
     /// One stroke in the transfer-function editor; call it at the press.
     static MergeKey transferStroke() {
         return {Source::TransferStroke, core::kNoNode, 0, nextSerial()};
@@ -55,7 +59,8 @@ private:
         NodeDrag,
         PropertyField,
         RenderSetting,
-        TransferStroke
+        TransferStroke,
+        SliceWindow
     };
 
     MergeKey(Source source, core::NodeId node, int field, std::uint64_t serial)

@@ -1,5 +1,6 @@
 #include "ui/scene_document.h"
 
+#include <algorithm>
 #include <functional>
 
 #include <QDir>
@@ -24,6 +25,22 @@ template <>
 constexpr int kCommandId<core::TransferFunction> = 2;
 template <>
 constexpr int kCommandId<core::RenderSettings> = 3;
+template <>
+constexpr int kCommandId<core::SliceDisplay> = 4;
+
+// A freshly opened medical volume (it has patient orientation) shows axial, coronal and
+// sagittal slices in the top, front and side views, as Slicer's layout does; a raw volume
+// keeps the scene there (the assignment's views of the modelling scene), its voxel planes one
+// click away in each view's selector.
+core::SliceState freshSlices(const core::Volume& volume) {
+    core::SliceState slices;
+    if (volume.patient()) {
+        slices.views = {core::SliceViewChoice{core::SliceAxis::Axial, {}},
+                        core::SliceViewChoice{core::SliceAxis::Coronal, {}},
+                        core::SliceViewChoice{core::SliceAxis::Sagittal, {}}};
+    }
+    return slices;
+}
 
 // Every edit is a snapshot pair: scenes hold a few dozen small nodes and a transfer function is
 // 4 kB, so copying the whole state is cheap, and undo is then exact whatever the edit was (a
@@ -210,9 +227,15 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     m_volumeSeries = loaded.series;
     m_loaded = std::move(loaded);
     ++m_volumeVersion;
-    emit volumeChanged();
-    const core::NodeId existing = volumeNode();
     const bool fresh = arrival == VolumeArrival::Fresh;
+    if (fresh) {
+        m_slices = freshSlices(*m_loaded.volume);  // the views hear of it with the volume
+    }
+    emit volumeChanged();
+    if (fresh) {
+        restoreSlices(m_slices);
+    }
+    const core::NodeId existing = volumeNode();
     if (!fresh && existing != core::kNoNode && m_scene.node(existing).boxExtent == extent) {
         return;  // the same box: reopening a scene's volume changes nothing in the scene
     }
@@ -274,6 +297,55 @@ void SceneDocument::restoreRenderSettings(const core::RenderSettings& settings) 
     emit renderSettingsChanged();
 }
 
+core::WindowLevel SceneDocument::sliceWindow() const {
+    if (m_slices.display.window) {
+        return *m_slices.display.window;
+    }
+    return m_loaded.volume ? core::defaultWindowLevel(*m_loaded.volume) : core::WindowLevel{};
+}
+
+void SceneDocument::setSliceDisplay(const core::SliceDisplay& display, MergeKey mergeKey) {
+    if (display == m_slices.display) {
+        return;
+    }
+    const QString text = display.window == m_slices.display.window
+                             ? tr("Show the slices through the transfer function")
+                             : tr("Change the slice window");
+    m_undoStack.push(new SnapshotCommand<core::SliceDisplay>(
+        text, m_slices.display, display, mergeKey,
+        [this](const core::SliceDisplay& d) { restoreSliceDisplay(d); }));
+}
+
+void SceneDocument::restoreSliceDisplay(const core::SliceDisplay& display) {
+    m_slices.display = display;
+    emit sliceDisplayChanged();
+}
+
+void SceneDocument::setSliceView(std::size_t view, const core::SliceViewChoice& choice) {
+    if (view >= m_slices.views.size() || m_slices.views[view] == choice) {
+        return;
+    }
+    m_slices.views[view] = choice;
+    emit sliceViewsChanged();
+}
+
+void SceneDocument::setCrosshair(glm::dvec3 patient) {
+    m_slices.crosshair = patient;
+    emit crosshairChanged();
+}
+
+bool SceneDocument::showsSlices() const {
+    return m_loaded.volume && std::any_of(m_slices.views.begin(), m_slices.views.end(),
+                                          [](const auto& view) { return view.axis.has_value(); });
+}
+
+void SceneDocument::restoreSlices(const core::SliceState& slices) {
+    m_slices = slices;
+    emit sliceDisplayChanged();
+    emit sliceViewsChanged();
+    emit crosshairChanged();
+}
+
 void SceneDocument::clear() {
     m_undoStack.clear();
     restore(core::Scene());
@@ -289,6 +361,7 @@ void SceneDocument::clear() {
     if (m_renderSettings != core::RenderSettings()) {
         restoreRenderSettings(core::RenderSettings());
     }
+    restoreSlices(core::SliceState());
     setFilePath({});
 }
 
@@ -322,6 +395,8 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
         restoreTransferFunction(loaded.volume->transferFunction);
         restoreRenderSettings(loaded.volume->settings);
     }
+    // The views show the scene's slices once its volume has loaded (volumeChanged).
+    restoreSlices(loaded.volume ? loaded.volume->slices : core::SliceState());
     if (views) {
         *views = std::move(loaded.views);
     }
@@ -343,8 +418,9 @@ void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera
             source = QFileInfo(path).absoluteDir().relativeFilePath(
                 QFileInfo(source).absoluteFilePath());
         }
-        document.volume = core::VolumeState{source.toStdString(), m_transferFunction,
-                                            m_renderSettings, m_volumeSeries.toStdString()};
+        document.volume =
+            core::VolumeState{source.toStdString(), m_transferFunction, m_renderSettings,
+                              m_volumeSeries.toStdString(), m_slices};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

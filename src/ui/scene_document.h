@@ -15,6 +15,7 @@
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
+#include "core/volume/slice_state.h"
 #include "core/volume/volume.h"
 #include "ui/merge_key.h"
 
@@ -105,6 +106,23 @@ public:
     /// For the undo commands and for loading only.
     void restoreRenderSettings(const core::RenderSettings& settings);
 
+    /// What the slice views show (issue 17): the display, the crosshair, each 2D view's slice.
+    const core::SliceState& slices() const { return m_slices; }
+    /// The window the slice views use: the display's, or the volume's [min, max].
+    core::WindowLevel sliceWindow() const;
+    /// Undoable like the render settings; successive edits with equal keys (one drag) are one
+    /// step.
+    void setSliceDisplay(const core::SliceDisplay& display, MergeKey mergeKey = {});
+    /// For the undo commands only.
+    void restoreSliceDisplay(const core::SliceDisplay& display);
+    /// Navigation, like the cameras: not undoable, saved with the scene. `view` counts the 2D
+    /// views (0 top, 1 front, 2 side).
+    void setSliceView(std::size_t view, const core::SliceViewChoice& choice);
+    /// The crosshair's patient point (mm); every slice view then shows the slice through it.
+    void setCrosshair(glm::dvec3 patient);
+    /// Whether any 2D view shows a slice of a loaded volume.
+    bool showsSlices() const;
+
     /// What a click along this world ray selects: the nearest primitive, or the volume where
     /// it is visible (its opacity along the ray reaches kPickOpacity), as the picture shows it.
     std::optional<core::PickHit> pick(const core::Ray& worldRay) const;
@@ -135,6 +153,9 @@ signals:
     void volumeChanged();
     void transferFunctionChanged();
     void renderSettingsChanged();
+    void sliceDisplayChanged();
+    void sliceViewsChanged();
+    void crosshairChanged();
     void selectionChanged(core::NodeId id);
     void filePathChanged(const QString& path);
 
@@ -145,6 +166,8 @@ private:
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
     void dropVolumeData();
+    /// Every part of the slice state at once (a load, a fresh volume), with their signals.
+    void restoreSlices(const core::SliceState& slices);
 
     core::Scene m_scene;
     core::NodeId m_selected = core::kNoNode;
@@ -155,6 +178,7 @@ private:
     core::TransferFunction m_transferFunction;
     quint64 m_transferVersion = 1;
     core::RenderSettings m_renderSettings;
+    core::SliceState m_slices;
     QUndoStack m_undoStack;
     QString m_filePath;
 };

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QSignalBlocker>
 #include <QWheelEvent>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -15,6 +16,8 @@
 #include "ui/scene_document.h"
 #include "ui/views/orientation_overlay.h"
 #include "ui/views/slice_canvas.h"
+#include "ui/views/slice_colours.h"
+#include "ui/views/slice_planes_overlay.h"
 #include "ui/views/view_surface.h"
 
 namespace voxscope::ui {
@@ -82,7 +85,13 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     m_cutOverlay = new CutOverlay(this);
     if (kind != core::ViewKind::Perspective) {
         // Over the scene and its overlays, under the title and the selector.
-        m_sliceCanvas = new SliceCanvas(m_document, this);
+        m_sliceCanvas = new SliceCanvas(m_document, std::size_t(kind) - 1, this);
+    } else {
+        m_slicePlanes = new SlicePlanesOverlay(this);
+        for (const auto changed : {&SceneDocument::sliceViewsChanged, &SceneDocument::volumeChanged,
+                                   &SceneDocument::sceneChanged}) {
+            connect(&m_document, changed, this, &ViewportWidget::updateSlicePlanes);
+        }
     }
     m_label = new QLabel(title(), this);
     m_label->setStyleSheet("color: #d0d0d0; background: transparent; padding: 4px;");
@@ -98,14 +107,26 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
               QT_TR_NOOP("i plane"), QT_TR_NOOP("j plane"), QT_TR_NOOP("k plane")}) {
             m_sliceSelector->addItem(tr(name));
         }
-        // Item 1 + n is SliceAxis n.
-        connect(m_sliceSelector, &QComboBox::currentIndexChanged, this, [this](int item) {
-            m_sliceCanvas->setAxis(item == 0 ? std::nullopt
-                                             : std::optional(core::SliceAxis(item - 1)));
+        // Item 1 + n is SliceAxis n. A new plane shows the slice through the crosshair, or
+        // the middle one.
+        connect(m_sliceSelector, &QComboBox::currentIndexChanged, this, [this, kind](int item) {
+            core::SliceViewChoice choice;
+            const auto& volume = m_document.loadedVolume().volume;
+            const auto& crosshair = m_document.slices().crosshair;
+            if (item != 0) {
+                choice.axis = core::SliceAxis(item - 1);
+                if (volume && crosshair) {
+                    choice.positionMm =
+                        core::slicePlaneThrough(*volume, *choice.axis, *crosshair).position;
+                }
+            }
+            m_document.setSliceView(std::size_t(kind) - 1, choice);
             if (item != 0) {
                 m_sliceCanvas->setFocus();
             }
         });
+        connect(&m_document, &SceneDocument::sliceViewsChanged, this,
+                &ViewportWidget::showSliceChoice);
     }
     setMinimumSize(120, 90);
     setFocusPolicy(Qt::StrongFocus);
@@ -139,6 +160,57 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
 
 ViewportWidget::~ViewportWidget() = default;
 
+void ViewportWidget::showSliceChoice() {
+    const auto& axis = m_document.slices().views[std::size_t(m_camera.kind) - 1].axis;
+    const QSignalBlocker blocker(m_sliceSelector);
+    m_sliceSelector->setCurrentIndex(axis ? 1 + int(*axis) : 0);
+}
+
+void ViewportWidget::updateSlicePlanes() {
+    const auto& volume = m_document.loadedVolume().volume;
+    const core::NodeId node = m_document.volumeNode();
+    std::vector<SlicePlanesOverlay::Outline> outlines;
+    if (volume && node != core::kNoNode) {
+        const glm::dmat4 worldFromLocal(m_document.scene().worldMatrix(node));
+        for (const core::SliceViewChoice& view : m_document.slices().views) {
+            if (!view.axis) {
+                continue;
+            }
+            const core::SlicePlane plane = core::slicePlaneAt(*volume, *view.axis, view.positionMm);
+            // The pixels' outer edges, half a pixel beyond the first and last centres.
+            const double right = plane.width - 0.5, bottom = plane.height - 0.5;
+            const std::array<glm::dvec2, 4> corners{
+                {{-0.5, -0.5}, {right, -0.5}, {right, bottom}, {-0.5, bottom}}};
+            SlicePlanesOverlay::Outline outline;
+            outline.colour = sliceColour(plane.normal);
+            for (std::size_t i = 0; i < corners.size(); ++i) {
+                const glm::dvec3 voxel =
+                    core::voxelAtPatient(*volume, core::patientAtPixel(plane, corners[i]));
+                const glm::dvec4 world =
+                    worldFromLocal * glm::dvec4(core::localAtVoxel(*volume, voxel), 1.0);
+                outline.corners[i] = project(glm::vec3(world));
+            }
+            outlines.push_back(outline);
+        }
+    }
+    m_slicePlanes->setOutlines(std::move(outlines));
+}
+
+bool ViewportWidget::moveCrosshairAlong(const core::Ray& ray) {
+    const auto& volume = m_document.loadedVolume().volume;
+    const core::NodeId node = m_document.volumeNode();
+    const auto hit = m_document.pick(ray);
+    if (!volume || !hit || hit->node != node) {
+        return false;
+    }
+    const glm::vec3 world = ray.origin + hit->distance * ray.direction;
+    const glm::vec4 local =
+        glm::inverse(m_document.scene().worldMatrix(node)) * glm::vec4(world, 1.0f);
+    m_document.setCrosshair(
+        core::patientAtVoxel(*volume, core::voxelAtLocal(*volume, glm::dvec3(local))));
+    return true;
+}
+
 void ViewportWidget::setCamera(const core::ViewCamera& camera) {
     m_camera = camera;
     redraw();
@@ -160,6 +232,9 @@ void ViewportWidget::drawFrame() {
     const auto& volume = m_document.loadedVolume().volume;
     m_overlay->setView(m_camera, volume && volume->patient());
     updateCutOverlay();
+    if (m_slicePlanes) {
+        updateSlicePlanes();  // the camera may have moved
+    }
 }
 
 bool ViewportWidget::refinementWanted() const {
@@ -239,6 +314,9 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
     m_surface->setGeometry(rect());
     m_overlay->setGeometry(rect());
     m_cutOverlay->setGeometry(rect());
+    if (m_slicePlanes) {
+        m_slicePlanes->setGeometry(rect());
+    }
     if (m_sliceCanvas) {
         m_sliceCanvas->setGeometry(rect());
         m_sliceSelector->adjustSize();
@@ -450,6 +528,10 @@ void ViewportWidget::dragCut(QPointF position) {
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton && m_tool == Tool::Crop &&
         beginCutDrag(event->position())) {
+        return;
+    }
+    if (event->button() == Qt::LeftButton && m_slicePlanes && m_document.showsSlices() &&
+        (event->modifiers() & Qt::ShiftModifier) && moveCrosshairAlong(rayAt(event->position()))) {
         return;
     }
     if (event->button() == Qt::LeftButton) {

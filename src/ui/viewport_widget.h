@@ -24,6 +24,7 @@ class SceneDocument;
 class CutOverlay;
 class OrientationOverlay;
 class SliceCanvas;
+class SlicePlanesOverlay;
 class ViewSurface;
 
 /// What a left drag does: on a node, nothing (Select), move it (Translate) or turn it
@@ -94,6 +95,8 @@ public:
     /// null in the perspective view.
     SliceCanvas* sliceCanvas() const { return m_sliceCanvas; }
     QComboBox* sliceSelector() const { return m_sliceSelector; }
+    /// The perspective view's outlines of the slices the 2D views show; null in those.
+    const SlicePlanesOverlay* slicePlanes() const { return m_slicePlanes; }
     /// The last full-resolution frame's time in milliseconds.
     double fullFrameMs() const { return m_fullFrameMs; }
 
@@ -149,6 +152,11 @@ private:
     /// loaded volume), and the screen axis of each handle (pixels per unit of its value).
     std::optional<CutOverlay::Shape> cutShape(std::array<QPointF, 7>* axes = nullptr) const;
     void updateCutOverlay();
+    void updateSlicePlanes();
+    /// Shift + click in the perspective view: the crosshair to where the ray first sees the
+    /// volume, as picking finds it; false where it sees none.
+    bool moveCrosshairAlong(const core::Ray& ray);
+    void showSliceChoice();
     bool beginCutDrag(QPointF position);
     void dragCut(QPointF position);
     /// The fraction of the resolution (per side) to draw the next frame at.
@@ -181,6 +189,7 @@ private:
     CutOverlay* m_cutOverlay = nullptr;
     SliceCanvas* m_sliceCanvas = nullptr;
     QComboBox* m_sliceSelector = nullptr;
+    SlicePlanesOverlay* m_slicePlanes = nullptr;
     std::optional<CutDrag> m_cutDrag;
     QString m_drawError;  // why the view cannot draw at all, or empty
     std::optional<NodeDrag> m_nodeDrag;

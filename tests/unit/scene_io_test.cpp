@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/base/input_error.h"
 #include "test_files.h"
 
@@ -118,6 +120,45 @@ TEST(SceneFile, RefusesAnUnknownRenderMode) {
     ASSERT_NE(at, std::string::npos);
     json.replace(at, 9, "\"teapot\"");
     EXPECT_THAT(refusal(json), HasSubstr("mode: expected dvr, mip, minip, average or iso, found"));
+}
+
+TEST(SceneFile, TheSliceViewsStateRoundTrips) {
+    voxscope::test::ScratchDir dir;
+    SceneDocument saved = sampleDocument();
+    SliceState& slices = saved.volume->slices;
+    slices.display = {WindowLevel{80.0, 40.0}, true};
+    slices.crosshair = glm::dvec3(-12.5, 30.25, 101.0);
+    slices.views[0] = {SliceAxis::Axial, 101.0};
+    slices.views[1] = {SliceAxis::Coronal, std::nullopt};  // the middle slice
+    slices.views[2] = {std::nullopt, std::nullopt};        // the scene
+    writeScene(dir.file("scene.json"), saved);
+    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_TRUE(loaded.volume->slices == slices);
+    EXPECT_EQ(loaded.volume->slices.views[0].positionMm, 101.0);
+    EXPECT_EQ(loaded.volume->slices.display.window, (WindowLevel{80.0, 40.0}));
+}
+
+TEST(SceneFile, AVolumeWithoutSliceStateShowsTheSceneInEveryView) {
+    voxscope::test::ScratchDir dir;
+    writeScene(dir.file("scene.json"), sampleDocument());
+    nlohmann::json json = nlohmann::json::parse(voxscope::test::readFile(dir.file("scene.json")));
+    ASSERT_EQ(json["volume"].erase("slices"), 1u);  // as written before the slice views
+    const SceneDocument loaded = parseScene(json.dump(), "older.scene.json");
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_TRUE(loaded.volume->slices == SliceState());
+}
+
+TEST(SceneFile, RefusesAnUnknownSliceAxis) {
+    voxscope::test::ScratchDir dir;
+    SceneDocument document = sampleDocument();
+    document.volume->slices.views[0].axis = SliceAxis::Sagittal;
+    writeScene(dir.file("scene.json"), document);
+    std::string json = voxscope::test::readFile(dir.file("scene.json"));
+    const std::size_t at = json.find("\"sagittal\"");
+    ASSERT_NE(at, std::string::npos);
+    json.replace(at, 10, "\"oblique\"");
+    EXPECT_THAT(refusal(json), HasSubstr("axial, coronal, sagittal, i, j or k"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <sstream>
 #include <string>
 
@@ -62,6 +63,29 @@ TEST(VolumeSlice, AVoxelPlaneIsTheVoxelsAsStored) {
 
 // A raw file's axes stand for L, P, S: the axial plane is the k plane resampled at the smallest
 // spacing (1 mm), so rows fall between the 2 mm voxel rows and interpolate them.
+TEST(VolumeSlice, ThePlaneThroughAPointIsTheNearestSlice) {
+    const Volume volume = rampVolume();  // raw: voxel (i, j, k) at (i, 2 j, 3 k) mm
+    const glm::dvec3 patient = patientAtVoxel(volume, {3.0, 1.0, 2.0});
+    EXPECT_EQ(patient, glm::dvec3(3.0, 2.0, 6.0));
+    EXPECT_EQ(voxelAtPatient(volume, patient), glm::dvec3(3.0, 1.0, 2.0));
+    EXPECT_EQ(slicePlaneThrough(volume, SliceAxis::K, patient).index, 2);
+    EXPECT_EQ(slicePlaneThrough(volume, SliceAxis::J, patient).index, 1);
+    EXPECT_EQ(slicePlaneThrough(volume, SliceAxis::I, patient).index, 3);
+    // 4.4 mm along S is nearest to k = 1 (3 mm); beyond the volume, the last slice.
+    EXPECT_EQ(slicePlaneThrough(volume, SliceAxis::Axial, {0.0, 0.0, 4.4}).index, 1);
+    EXPECT_EQ(slicePlaneThrough(volume, SliceAxis::Axial, {0.0, 0.0, 40.0}).index, 2);
+    // The point lies on the k plane's pixel (3, 1), and that pixel is at the point.
+    const SlicePlane k = slicePlaneThrough(volume, SliceAxis::K, patient);
+    EXPECT_EQ(pixelAtPatient(k, patient), glm::dvec2(3.0, 1.0));
+    EXPECT_EQ(patientAtPixel(k, {3.0, 1.0}), patient);
+    // Local space: the box is [-extent / 2, extent / 2], voxel 0's centre half a voxel in.
+    const glm::dvec3 extent(volume.normalizedExtent());  // 5 x 8 x 9 mm: 5/9, 8/9, 1
+    EXPECT_NEAR(localAtVoxel(volume, {-0.5, -0.5, -0.5}).z, -0.5 * extent.z, 1e-12);
+    EXPECT_NEAR(localAtVoxel(volume, {4.5, 3.5, 2.5}).x, 0.5 * extent.x, 1e-12);
+    const glm::dvec3 back = voxelAtLocal(volume, localAtVoxel(volume, {3.0, 1.0, 2.0}));
+    EXPECT_NEAR(glm::distance(back, glm::dvec3(3.0, 1.0, 2.0)), 0.0, 1e-9);
+}
+
 TEST(VolumeSlice, AnAxialSliceResamplesAtTheSmallestSpacing) {
     const Volume volume = rampVolume();
     const SlicePlane plane = slicePlane(volume, SliceAxis::Axial, {1, {}, {}});

@@ -1,5 +1,6 @@
 #include "core/io/scene_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -219,6 +220,61 @@ RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
     return s;
 }
 
+Json slicesToJson(const SliceState& slices) {
+    Json views = Json::array();
+    for (const SliceViewChoice& view : slices.views) {
+        Json json = {{"axis", view.axis ? Json(sliceAxisName(*view.axis)) : Json(nullptr)}};
+        if (view.positionMm) {
+            json["position"] = *view.positionMm;  // mm along the plane's normal
+        }
+        views.push_back(json);
+    }
+    Json json = {{"through_transfer_function", slices.display.throughTransferFunction},
+                 {"views", views}};
+    if (slices.display.window) {
+        json["window"] = slices.display.window->width;  // data units
+        json["level"] = slices.display.window->level;
+    }
+    if (slices.crosshair) {
+        json["crosshair"] = {slices.crosshair->x, slices.crosshair->y, slices.crosshair->z};
+    }
+    return json;
+}
+
+// Scenes written before the slice views have none of it: every view shows the scene.
+SliceState slicesFromJson(const Json& json, const InputErrorSource& err) {
+    SliceState slices;
+    slices.display.throughTransferFunction = json.value("through_transfer_function", false);
+    if (json.contains("window")) {
+        const double width = json.at("window").get<double>();
+        if (!(width > 0.0) || !std::isfinite(width)) {
+            err.fail("volume slices window", "a positive width", json.at("window").dump());
+        }
+        slices.display.window = WindowLevel{width, json.at("level").get<double>()};
+    }
+    if (json.contains("crosshair")) {
+        const Json& c = json.at("crosshair");
+        slices.crosshair =
+            glm::dvec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>());
+    }
+    const Json& views = json.value("views", Json::array());
+    for (std::size_t i = 0; i < std::min(views.size(), slices.views.size()); ++i) {
+        const Json& axis = views[i].at("axis");
+        if (!axis.is_null()) {
+            const std::string name = axis.get<std::string>();
+            slices.views[i].axis = sliceAxisNamed(name);
+            if (!slices.views[i].axis) {
+                err.fail("volume slices axis", "axial, coronal, sagittal, i, j or k",
+                         quoteFound(name));
+            }
+        }
+        if (views[i].contains("position")) {
+            slices.views[i].positionMm = views[i].at("position").get<double>();
+        }
+    }
+    return slices;
+}
+
 }  // namespace
 
 std::string formatScene(const SceneDocument& document) {
@@ -240,6 +296,7 @@ std::string formatScene(const SceneDocument& document) {
         if (!document.volume->series.empty()) {
             json["volume"]["series"] = document.volume->series;
         }
+        json["volume"]["slices"] = slicesToJson(document.volume->slices);
     }
     return json.dump(2) + "\n";
 }
@@ -274,6 +331,9 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
                 parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
             state.settings = settingsFromJson(volume.at("settings"), err);
             state.series = volume.value("series", std::string());
+            if (volume.contains("slices")) {
+                state.slices = slicesFromJson(volume.at("slices"), err);
+            }
             document.volume = std::move(state);
         }
     } catch (const Json::exception& e) {

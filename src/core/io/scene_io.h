@@ -10,6 +10,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/view_camera.h"
 #include "core/transfer/transfer_function.h"
+#include "core/volume/slice_state.h"
 
 namespace voxscope::core {
 
@@ -19,6 +20,7 @@ struct VolumeState {
     TransferFunction transferFunction;
     RenderSettings settings;
     std::string series;  // a DICOM folder's series UID; empty: the one with the most images
+    SliceState slices;   // what the slice views show (issue 17)
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.

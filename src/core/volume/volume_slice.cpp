@@ -175,6 +175,55 @@ SlicePlane slicePlane(const Volume& volume, SliceAxis axis, const SliceChoice& c
     return plane;
 }
 
+SlicePlane slicePlaneThrough(const Volume& volume, SliceAxis axis, glm::dvec3 patient) {
+    const SlicePlane middle = slicePlane(volume, axis);
+    const double first = middle.position - middle.index * middle.step;
+    const double along = glm::dot(patient, middle.normal);
+    const int index =
+        std::clamp(int(std::lround((along - first) / middle.step)), 0, middle.count - 1);
+    return slicePlane(volume, axis, {index, {}, {}});
+}
+
+SlicePlane slicePlaneAt(const Volume& volume, SliceAxis axis, std::optional<double> positionMm) {
+    if (!positionMm) {
+        return slicePlane(volume, axis);
+    }
+    return slicePlaneThrough(volume, axis, slicePlane(volume, axis).normal * *positionMm);
+}
+
+glm::dvec3 patientAtVoxel(const Volume& volume, glm::dvec3 voxel) {
+    return Placement(volume).patientAt(voxel);
+}
+
+glm::dvec3 voxelAtPatient(const Volume& volume, glm::dvec3 patient) {
+    const Placement placement(volume);
+    return placement.voxelFromPatient() * (patient - placement.origin);
+}
+
+glm::dvec3 localAtVoxel(const Volume& volume, glm::dvec3 voxel) {
+    // Texture coordinate local / extent + 0.5 spans whole voxels: voxel i's centre is at
+    // (i + 0.5) / dims, as both ray marchers sample it.
+    const glm::dvec3 extent(volume.normalizedExtent());
+    return ((voxel + 0.5) / glm::dvec3(volume.dims()) - 0.5) * extent;
+}
+
+glm::dvec3 voxelAtLocal(const Volume& volume, glm::dvec3 local) {
+    const glm::dvec3 extent(volume.normalizedExtent());
+    return (local / extent + 0.5) * glm::dvec3(volume.dims()) - 0.5;
+}
+
+glm::dvec3 patientAtPixel(const SlicePlane& plane, glm::dvec2 pixel) {
+    return plane.origin + pixel.x * plane.column + pixel.y * plane.row;
+}
+
+glm::dvec2 pixelAtPatient(const SlicePlane& plane, glm::dvec3 patient) {
+    // column and row are orthogonal (patient planes: two of L, P, S; voxel planes: two axes
+    // of the direction matrix).
+    const glm::dvec3 offset = patient - plane.origin;
+    return {glm::dot(offset, plane.column) / glm::dot(plane.column, plane.column),
+            glm::dot(offset, plane.row) / glm::dot(plane.row, plane.row)};
+}
+
 std::vector<float> sampleSlice(const Volume& volume, const SlicePlane& plane) {
     const Placement placement(volume);
     const glm::dmat3 voxelFromPatient = placement.voxelFromPatient();

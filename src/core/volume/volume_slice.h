@@ -53,6 +53,27 @@ struct SliceChoice {
 };
 SlicePlane slicePlane(const Volume& volume, SliceAxis axis, const SliceChoice& choice = {});
 
+/// The slice of `axis` nearest to a patient point (LPS, mm): the point's position along the
+/// normal, clamped to the volume's slices and snapped to the nearest one.
+SlicePlane slicePlaneThrough(const Volume& volume, SliceAxis axis, glm::dvec3 patient);
+/// The slice at a position in mm along the normal, clamped and snapped the same way (a view's
+/// saved position, which may come from a scene file of another volume); none: the middle.
+SlicePlane slicePlaneAt(const Volume& volume, SliceAxis axis, std::optional<double> positionMm);
+
+/// A voxel coordinate (voxel centres at whole numbers) in patient mm, and back: the volume's
+/// own placement, or, for raw files and phantoms, voxel axes along L, P, S from 0.
+glm::dvec3 patientAtVoxel(const Volume& volume, glm::dvec3 voxel);
+glm::dvec3 voxelAtPatient(const Volume& volume, glm::dvec3 patient);
+/// A voxel coordinate in the volume node's local space, where the box is
+/// [-extent / 2, extent / 2] (contracts section 1), and back.
+glm::dvec3 localAtVoxel(const Volume& volume, glm::dvec3 voxel);
+glm::dvec3 voxelAtLocal(const Volume& volume, glm::dvec3 local);
+
+/// A pixel position (centres at whole numbers) of the slice in patient mm, and the pixel
+/// position of a patient point projected onto the plane.
+glm::dvec3 patientAtPixel(const SlicePlane& plane, glm::dvec2 pixel);
+glm::dvec2 pixelAtPatient(const SlicePlane& plane, glm::dvec3 patient);
+
 /// The stored value at every pixel centre, x fastest, trilinear with the volume's own clamping
 /// within half a voxel of its border, NaN outside it.
 std::vector<float> sampleSlice(const Volume& volume, const SlicePlane& plane);
@@ -61,6 +82,7 @@ std::vector<float> sampleSlice(const Volume& volume, const SlicePlane& plane);
 struct WindowLevel {
     double width = 1.0;
     double level = 0.5;
+    bool operator==(const WindowLevel&) const = default;
 };
 /// The window covering the volume's [min, max] in data units.
 WindowLevel defaultWindowLevel(const Volume& volume);
