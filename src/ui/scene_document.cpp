@@ -301,7 +301,8 @@ core::WindowLevel SceneDocument::sliceWindow() const {
     if (m_slices.display.window) {
         return *m_slices.display.window;
     }
-    return m_loaded.volume ? core::defaultWindowLevel(*m_loaded.volume) : core::WindowLevel{};
+    return m_loaded.volume ? core::robustWindowLevel(*m_loaded.volume, m_loaded.histogram)
+                           : core::WindowLevel{};
 }
 
 void SceneDocument::setSliceDisplay(const core::SliceDisplay& display, MergeKey mergeKey) {

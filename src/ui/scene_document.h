@@ -108,7 +108,8 @@ public:
 
     /// What the slice views show (issue 17): the display, the crosshair, each 2D view's slice.
     const core::SliceState& slices() const { return m_slices; }
-    /// The window the slice views use: the display's, or the volume's [min, max].
+    /// The window the slice views use: the display's, or the automatic one of the volume's
+    /// histogram (core::robustWindowLevel).
     core::WindowLevel sliceWindow() const;
     /// Undoable like the render settings; successive edits with equal keys (one drag) are one
     /// step.

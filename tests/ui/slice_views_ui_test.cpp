@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 
+#include "core/transfer/value_domain.h"
 #include "orientation_scan.h"
 #include "shown_window.h"
 #include "test_files.h"
@@ -154,28 +155,61 @@ TEST_F(SliceViewsTest, TheStatusBarGivesTheVoxelUnderTheCursor) {
 TEST_F(SliceViewsTest, PresetsAndDragsSetTheWindowOneUndoStepEach) {
     openVolume("phantom:shepp-logan-modified:32");
     showVoxelPlanes();
-    const core::WindowLevel full = m_top->windowLevel();
+    // The automatic window: the phantom's histogram without its extreme half percents.
+    const core::WindowLevel automatic = m_top->windowLevel();
+    EXPECT_EQ(automatic, core::robustWindowLevel(volume(), document().loadedVolume().histogram));
     const int steps = document().undoStack().count();
     m_top->setFocus();
     QTest::keyClick(m_top, Qt::Key_1);
     EXPECT_EQ(m_front->windowLevel(), (core::WindowLevel{80.0, 40.0}));  // one window for all
     QTest::keyClick(m_top, Qt::Key_3);
     EXPECT_EQ(m_top->windowLevel(), (core::WindowLevel{1500.0, -600.0}));
-    // A drag of half the width to the right: half the range wider, one step however many moves.
+    // A drag of half the width to the right: wider by half the volume's range, one step
+    // however many moves.
+    const double range = core::defaultWindowLevel(volume()).width;
     drag(m_top, QPointF(10, 10), QPointF(10 + m_top->width() / 2.0, 10), {});
-    EXPECT_NEAR(m_top->windowLevel().width, 1500.0 + 0.5 * full.width, 0.02 * full.width);
+    EXPECT_NEAR(m_top->windowLevel().width, 1500.0 + 0.5 * range, 0.02 * range);
     EXPECT_EQ(document().undoStack().count(), steps + 3);
     document().undoStack().undo();
     EXPECT_EQ(m_top->windowLevel(), (core::WindowLevel{1500.0, -600.0}));
     document().undoStack().undo();
     document().undoStack().undo();
-    EXPECT_EQ(m_top->windowLevel(), full);
-    // The perspective camera keeps its 1 and 3 where no slice view has focus.
-    EXPECT_EQ(SliceCanvas::ctPresets().size(), 4u);
-    // Through the transfer function: the pixels take the function's colours.
+    EXPECT_EQ(m_top->windowLevel(), automatic);
+    QTest::keyClick(m_top, Qt::Key_0);
+    EXPECT_EQ(m_top->windowLevel(), core::defaultWindowLevel(volume()));
+    // Where no slice view has focus, 1 is the window's again: the perspective camera looks
+    // from the front (azimuth 0), and the slices' window stays.
+    ViewportWidget* perspective = viewOfKind(core::ViewKind::Perspective);
+    core::ViewCamera camera = perspective->camera();
+    camera.orbit.azimuthDeg = 40.0f;
+    perspective->setCamera(camera);
+    perspective->setFocus();
+    QTest::keyClick(perspective, Qt::Key_1);
+    EXPECT_EQ(perspective->camera().orbit.azimuthDeg, 0.0f);
+    EXPECT_EQ(m_top->windowLevel(), core::defaultWindowLevel(volume()));
+}
+
+TEST_F(SliceViewsTest, ThroughTheTransferFunctionAPixelHasItsValuesColour) {
+    openVolume("phantom:shepp-logan-modified:32");
+    showVoxelPlanes();
+    const int steps = document().undoStack().count();
     m_top->setThroughTransferFunction(true);
-    EXPECT_TRUE(document().slices().display.throughTransferFunction);
-    m_top->setThroughTransferFunction(false);
+    EXPECT_EQ(document().undoStack().count(), steps + 1);
+    const core::ValueDomain domain = core::defaultValueDomain(volume());
+    for (const QPoint voxel : {QPoint(16, 16), QPoint(10, 20), QPoint(0, 0)}) {
+        const glm::vec4 colour = document().transferFunction().classify(
+            float(volume().at(voxel.x(), voxel.y(), 15)), domain);
+        const QRgb pixel = m_top->image().pixel(voxel);
+        EXPECT_EQ(qRed(pixel), core::toByte(colour.r));
+        EXPECT_EQ(qGreen(pixel), core::toByte(colour.g));
+        EXPECT_EQ(qBlue(pixel), core::toByte(colour.b));
+    }
+    EXPECT_TRUE(m_top->cornerText().endsWith("\nthrough the transfer function"))
+        << m_top->cornerText().toStdString();
+    document().undoStack().undo();
+    EXPECT_FALSE(document().slices().display.throughTransferFunction);
+    const QRgb grey = m_top->image().pixel(16, 16);
+    EXPECT_EQ(qRed(grey), qGreen(grey));
 }
 
 TEST_F(SliceViewsTest, AMedicalVolumeOpensInAxialCoronalAndSagittalARawOneInTheScene) {
@@ -186,7 +220,8 @@ TEST_F(SliceViewsTest, AMedicalVolumeOpensInAxialCoronalAndSagittalARawOneInTheS
     EXPECT_EQ(viewOfKind(core::ViewKind::Side)->sliceCanvas()->axis(), core::SliceAxis::Sagittal);
     EXPECT_EQ(viewOfKind(core::ViewKind::Side)->sliceSelector()->currentText(), "Sagittal");
     // The marked corner (Right, Anterior, Superior) is top left of the coronal slice through
-    // it; its 250 shows white through the default window [50, 250].
+    // it; its 250 shows white through the automatic window [50, 250] (8 voxels of 240 at 250
+    // are more than the top half percent).
     SliceCanvas* coronal = viewOfKind(core::ViewKind::Front)->sliceCanvas();
     document().setCrosshair(test::orientation::kOrigin);  // voxel (0, 0, 0): R, A, I corner
     EXPECT_EQ(coronal->plane().index, 0);

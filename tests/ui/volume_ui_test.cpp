@@ -294,7 +294,8 @@ TEST_F(VolumeUiTest, ATwoDimensionalViewShowsASliceThatTheWheelStepsThrough) {
     const core::SlicePlane& plane = canvas->plane();
     EXPECT_EQ(plane.count, 32);
     EXPECT_EQ(plane.index, 15);  // the middle
-    // Grey = value / max over the default window [min, max] = [0, max].
+    // Grey = value / max through the full range (key 0) [min, max] = [0, max].
+    QTest::keyClick(canvas, Qt::Key_0);
     const QImage& image = canvas->image();
     ASSERT_EQ(image.width(), 32);
     const double max = volume.valueRange().max;

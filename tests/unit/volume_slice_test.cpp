@@ -117,6 +117,27 @@ TEST(VolumeSlice, GreyIsTheValueThroughWindowAndLevel) {
 
 // A fitted size letterboxes: the sagittal plane of the ramp (y 0..6 mm across, z 0..6 down)
 // in a 40 x 20 image leaves black beside the volume.
+TEST(VolumeSlice, TheRobustWindowLeavesOutTheExtremeVoxels) {
+    Volume volume({10, 10, 10}, {1.0f, 1.0f, 1.0f}, VoxelType::UInt8);
+    Histogram histogram;
+    histogram.domain = {0.0f, 255.0f};  // bin i is value i
+    // 1000 voxels: 10 at 0, 985 at 20 and 5 bright outliers at 250. 0.5 % (5 voxels) is
+    // reached at 0, 99.5 % (995) at 20: the window [0, 20] leaves the outliers out.
+    histogram.counts[0] = 10;
+    histogram.counts[20] = 985;
+    histogram.counts[250] = 5;
+    EXPECT_EQ(robustWindowLevel(volume, histogram), (WindowLevel{20.0, 10.0}));
+    // Data units apply: value = -1024 + 2 x stored.
+    volume.setUnits({-1024.0, 2.0});
+    EXPECT_EQ(robustWindowLevel(volume, histogram), (WindowLevel{40.0, -1004.0}));
+    // One bin holding almost every voxel: the volume's whole range instead.
+    histogram.counts = {};
+    histogram.counts[20] = 1000;
+    volume.voxels8()[0] = 200;
+    volume.updateValueRange();
+    EXPECT_EQ(robustWindowLevel(volume, histogram), defaultWindowLevel(volume));
+}
+
 TEST(VolumeSlice, PixelsOutsideTheVolumeAreBlack) {
     const Volume volume = rampVolume();
     const SlicePlane plane = slicePlane(volume, SliceAxis::Sagittal, {{}, {}, glm::ivec2(40, 20)});

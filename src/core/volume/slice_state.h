@@ -11,7 +11,7 @@ namespace voxscope::core {
 /// How the slice views show the volume's values (issue 17): one window for all of them, as
 /// Slicer keeps one per volume; undoable like the render settings.
 struct SliceDisplay {
-    std::optional<WindowLevel> window;     // data units; none: the volume's [min, max]
+    std::optional<WindowLevel> window;     // data units; none: automatic (robustWindowLevel)
     bool throughTransferFunction = false;  // the function's colours instead of grey
     bool operator==(const SliceDisplay&) const = default;
 };

@@ -258,6 +258,37 @@ WindowLevel defaultWindowLevel(const Volume& volume) {
     return {std::max(std::abs(high - low), 1e-6), 0.5 * (low + high)};
 }
 
+WindowLevel robustWindowLevel(const Volume& volume, const Histogram& histogram) {
+    const std::uint64_t total = histogram.total();
+    if (total == 0) {
+        return defaultWindowLevel(volume);
+    }
+    // The first bin whose running count reaches each fraction of the voxels.
+    const auto binReaching = [&](double fraction) {
+        std::uint64_t running = 0;
+        for (std::size_t bin = 0; bin < histogram.counts.size(); ++bin) {
+            running += histogram.counts[bin];
+            if (double(running) >= fraction * double(total)) {
+                return bin;
+            }
+        }
+        return histogram.counts.size() - 1;
+    };
+    const std::size_t lowBin = binReaching(kRobustLowFraction);
+    const std::size_t highBin = binReaching(kRobustHighFraction);
+    if (highBin <= lowBin) {
+        return defaultWindowLevel(volume);
+    }
+    // Bin i is the transfer-function entry i: its centre is at low + i / 255 of the domain.
+    const ValueDomain& domain = histogram.domain;
+    const auto valueOfBin = [&](std::size_t bin) {
+        return volume.units().value(domain.low + (domain.high - domain.low) * double(bin) /
+                                                     double(kTransferEntryCount - 1));
+    };
+    const double low = valueOfBin(lowBin), high = valueOfBin(highBin);
+    return {std::abs(high - low), 0.5 * (low + high)};
+}
+
 Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
                  WindowLevel window) {
     Image image(plane.width, plane.height, {0.0f, 0.0f, 0.0f, 1.0f});

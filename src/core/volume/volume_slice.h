@@ -7,6 +7,7 @@
 
 #include "core/base/image.h"
 #include "core/transfer/transfer_function.h"
+#include "core/volume/histogram.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {
@@ -86,6 +87,14 @@ struct WindowLevel {
 };
 /// The window covering the volume's [min, max] in data units.
 WindowLevel defaultWindowLevel(const Volume& volume);
+/// The window the application's slice views start with: from the histogram bin below which
+/// kRobustLowFraction of the voxels lie to the one kRobustHighFraction reach, so that a few
+/// extreme voxels (an MR's bright outliers, metal in a CT) do not leave the slices dark, as
+/// Slicer's automatic window does; the volume's [min, max] for an empty histogram or where
+/// the two bins meet.
+inline constexpr double kRobustLowFraction = 0.005;
+inline constexpr double kRobustHighFraction = 0.995;
+WindowLevel robustWindowLevel(const Volume& volume, const Histogram& histogram);
 
 /// Grey through the window (of data values: the volume's units applied), or, with a transfer
 /// function, its colour at each value (defaultValueDomain); opaque; black outside the volume.

@@ -157,6 +157,12 @@ void SliceCanvas::applyFullRange() {
     }
 }
 
+void SliceCanvas::applyAutomatic() {
+    core::SliceDisplay display = m_document.slices().display;
+    display.window.reset();
+    m_document.setSliceDisplay(display);
+}
+
 void SliceCanvas::setThroughTransferFunction(bool through) {
     core::SliceDisplay display = m_document.slices().display;
     display.throughTransferFunction = through;
@@ -239,12 +245,15 @@ QString SliceCanvas::cornerText() const {
         return {};
     }
     const core::WindowLevel window = windowLevel();
-    return tr("%1 %2 of %3, %4 mm\nW %5  L %6")
+    const QString shading = m_document.slices().display.throughTransferFunction
+                                ? tr("through the transfer function")
+                                : tr("W %1  L %2").arg(number(window.width), number(window.level));
+    return tr("%1 %2 of %3, %4 mm\n%5")
         .arg(QString::fromLatin1(core::sliceAxisName(*m_axis)))
         .arg(m_plane.index + 1)
         .arg(m_plane.count)
         .arg(m_plane.position, 0, 'f', 1)
-        .arg(number(window.width), number(window.level));
+        .arg(shading);
 }
 
 void SliceCanvas::moveCrosshairTo(QPointF point) {
@@ -433,6 +442,10 @@ void SliceCanvas::contextMenuEvent(QContextMenuEvent* event) {
         action->setShortcut(kPresetKeys[i]);
     }
     menu.addAction(tr("Full range"), this, &SliceCanvas::applyFullRange)->setShortcut(Qt::Key_0);
+    menu.addAction(tr("Automatic (the histogram's %1 to %2 %)")
+                       .arg(100.0 * core::kRobustLowFraction)
+                       .arg(100.0 * core::kRobustHighFraction),
+                   this, &SliceCanvas::applyAutomatic);
     menu.addSeparator();
     QAction* through = menu.addAction(tr("Show through the transfer function"));
     through->setCheckable(true);

@@ -55,7 +55,7 @@ public:
     /// The ruler's length in mm, while one is drawn.
     std::optional<double> rulerMm() const;
 
-    /// CT windows in Hounsfield units (the four), then the volume's full range.
+    /// CT windows in Hounsfield units (the four).
     struct Preset {
         const char* name;
         core::WindowLevel window;
@@ -63,6 +63,8 @@ public:
     static const std::vector<Preset>& ctPresets();
     void applyPreset(std::size_t index);
     void applyFullRange();
+    /// Back to the window of the volume's histogram (SceneDocument::sliceWindow).
+    void applyAutomatic();
     void setThroughTransferFunction(bool through);
 
 signals:
