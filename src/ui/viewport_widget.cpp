@@ -325,6 +325,9 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
     redraw();
     if (!m_drawError.isEmpty()) {
         m_label->setMaximumWidth(std::max(200, width()));
+    } else if (m_sliceSelector) {
+        // The title stops short of the selector ("Top (drawn on the CPU)" ran under it).
+        m_label->setMaximumWidth(std::max(40, m_sliceSelector->x() - 4));
     }
     m_label->adjustSize();
 }
