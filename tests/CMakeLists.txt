@@ -12,6 +12,9 @@ add_executable(voxscope_unit_tests
     unit/cli_medical_test.cpp
     unit/cli_test.cpp
     unit/cli_transfer_test.cpp
+    unit/transfer_range_test.cpp
+    unit/half_opacity_test.cpp
+    unit/colour_legend_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
     unit/dicom_series_test.cpp
@@ -110,6 +113,7 @@ add_executable(voxscope_ui_tests
     ui/preset_gallery_ui_test.cpp
     ui/scene_volume_ui_test.cpp
     ui/ui_test_main.cpp
+    ui/transfer_edit_ui_test.cpp
     ui/undo_merge_ui_test.cpp
     ui/unsaved_changes_ui_test.cpp
     ui/volume_ui_test.cpp

@@ -54,7 +54,8 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     const core::Volume volume = core::openVolume(options.source, options.series);
     const double loadMs = millisecondsSince(start);
     // After the volume: --tf auto and Slicer presets need its histogram, domain and units.
-    const core::TransferFunction transferFunction = loadTransferFunction(options, volume, job);
+    const TransferLook look = loadTransferFunction(options, volume, job);
+    const core::TransferFunction& transferFunction = look.function;
 
     std::optional<render::HeadlessVolumeRenderer> gpu;
     double uploadMs = 0.0;
@@ -69,8 +70,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         if (core::readsPrecomputedGradients(job.settings)) {
             gradients.emplace(volume);
         }
-        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume),
-                                worldFromLocal};
+        core::VolumeScene scene{volume, transferFunction, look.domain, worldFromLocal};
         scene.bricks = bricks ? &*bricks : nullptr;
         scene.gradients = gradients ? &*gradients : nullptr;
         renderFrame = [&job, scene](const core::OrbitCamera& camera) {
@@ -84,6 +84,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         gpu.emplace(job.width, job.height);
         start = Clock::now();
         gpu->upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
+        gpu->setValueDomain(look.domain);
         gpu->finish();
         uploadMs = millisecondsSince(start);
         renderFrame = [&](const core::OrbitCamera& camera) {

@@ -45,6 +45,9 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     CLI::App* render = app.add_subcommand("render", "Render a volume to a PNG, without a display");
     addRenderOptions(*render, renderOptions);
     render->add_option("-o,--output", renderOutput, "The PNG to write")->required();
+    render->add_flag("--legend", renderOptions.legend,
+                     "Draw the transfer function's colour legend at the right, with values in "
+                     "data units");
 
     RenderOptions benchOptions;
     int benchFrames = 20;

@@ -14,7 +14,9 @@
 #include "core/io/volume_source.h"
 #include "core/scene/patient_placement.h"
 #include "core/transfer/auto_transfer.h"
+#include "core/transfer/colour_legend.h"
 #include "core/volume/brick_grid.h"
+#include "core/volume/histogram.h"
 #include "render/headless_context.h"
 #include "render/headless_volume_renderer.h"
 
@@ -42,26 +44,49 @@ void applySlicerShading(const core::SlicerShading& shading, bool shadingGiven,
 
 }  // namespace
 
-core::TransferFunction loadTransferFunction(const RenderOptions& options,
-                                            const core::Volume& volume, RenderJob& job) {
+namespace {
+
+core::ValueDomain domainOf(const core::TransferRangeChoice& choice, const core::Volume& volume) {
+    return choice.range ? core::domainForDataRange(*choice.range, volume.units())
+                        : core::defaultValueDomain(volume);
+}
+
+}  // namespace
+
+TransferLook loadTransferFunction(const RenderOptions& options, const core::Volume& volume,
+                                  RenderJob& job) {
     const std::string& file = options.transferFunctionFile;
     if ((file.empty() || file == "auto") && !options.preset.empty()) {
         std::string message = "--preset: expected --tf FILE (a file of presets) with it, found ";
         message.append(file.empty() ? "no --tf" : "--tf auto");
         throw core::InputError(message);
     }
+    const core::TransferRangeChoice choice = core::parseTransferRange(options.transferRange);
+    if ((file.empty() || file == "auto") && choice.fromFile) {
+        throw core::InputError(
+            "--tf-range: expected --tf FILE with `file` (a preset's own x values), found " +
+            std::string(file.empty() ? "no --tf" : "--tf auto"));
+    }
+    const core::ValueDomain domain = domainOf(choice, volume);
     if (file.empty()) {
-        return core::TransferFunction();
+        return {core::TransferFunction(), domain};
     }
     if (file == "auto") {
-        return core::automaticTransferFunction(volume);
+        return {core::automaticTransferFunction(core::computeHistogram(volume, domain)), domain};
     }
     if (isSlicerPresetFile(file)) {
         const core::SlicerVolumeProperty preset = core::readSlicerPreset(file, options.preset);
         applySlicerShading(preset.shading, options.shadingGiven, job.settings);
-        return core::sampleSlicerPreset(preset, core::defaultValueDomain(volume), volume.units());
+        // In data units whatever the range: `file` and the default both sample it over the
+        // volume's range, LO,HI over that range.
+        return {core::sampleSlicerPreset(preset, domain, volume.units()), domain};
     }
-    return core::readTransferFunction(file, options.preset).function;
+    if (choice.fromFile) {
+        const core::NamedTransferFunction read =
+            core::readTransferFunction(file, options.preset, core::PresetX::DataUnits);
+        return {read.function, core::domainForDataRange(read.fileRange, volume.units())};
+    }
+    return {core::readTransferFunction(file, options.preset).function, domain};
 }
 
 namespace {
@@ -88,12 +113,13 @@ core::Image averageFrames(
 }  // namespace
 
 core::Image renderImage(const RenderJob& job, const core::Volume& volume,
-                        const core::TransferFunction& transferFunction) {
+                        const core::TransferFunction& transferFunction,
+                        std::optional<core::ValueDomain> domain) {
+    const core::ValueDomain used = domain.value_or(core::defaultValueDomain(volume));
     // A patient volume stands in section 5's world axes; raw files keep the identity.
     const glm::mat4 worldFromLocal = core::patientNodeTransform(volume).matrix();
     if (job.renderer != Renderer::Gpu) {
-        core::VolumeScene scene{volume, transferFunction, core::defaultValueDomain(volume),
-                                worldFromLocal};
+        core::VolumeScene scene{volume, transferFunction, used, worldFromLocal};
         const std::optional<core::BrickGrid> bricks =
             job.settings.emptySpaceSkipping ? std::optional<core::BrickGrid>(volume) : std::nullopt;
         scene.bricks = bricks ? &*bricks : nullptr;
@@ -107,6 +133,7 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
     }
     render::HeadlessVolumeRenderer gpu(job.width, job.height);
     gpu.upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
+    gpu.setValueDomain(used);
     return averageFrames(job, [&](const core::RenderSettings& settings) {
         gpu.draw(job.camera, settings, worldFromLocal);
         return gpu.read();
@@ -116,20 +143,24 @@ core::Image renderImage(const RenderJob& job, const core::Volume& volume,
 void runRender(const RenderOptions& options, const std::string& outputPng, std::ostream& notes) {
     RenderJob job = makeRenderJob(options);
     const core::Volume volume = core::openVolume(options.source, options.series);
-    const core::TransferFunction transferFunction = loadTransferFunction(options, volume, job);
+    const TransferLook look = loadTransferFunction(options, volume, job);
     core::Image image;
     try {
-        image = renderImage(job, volume, transferFunction);
+        image = renderImage(job, volume, look.function, look.domain);
     } catch (const render::NoOpenGlContext& e) {
         // The same picture within 40 dB (the GL tests' bound), rather than none; the fast one,
         // since a machine without OpenGL 3.3 is where speed matters.
         notes << "voxscope: " << e.what() << "; rendered with the fast CPU renderer instead\n";
         RenderJob onCpu = job;
         onCpu.renderer = Renderer::Cpu;
-        image = renderImage(onCpu, volume, transferFunction);
+        image = renderImage(onCpu, volume, look.function, look.domain);
     }
     for (glm::vec4& pixel : image.pixels) {
         pixel.a = 1.0f;  // the picture is composited over an opaque background
+    }
+    if (options.legend) {
+        core::drawColourLegend(image, look.function, core::dataRangeOf(look.domain, volume.units()),
+                               core::unitName(volume));
     }
     core::writePng(outputPng, image);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/base/input_error.h"
+#include "core/transfer/value_domain.h"
 
 namespace voxscope::cli {
 
@@ -126,6 +127,10 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--preset", options.preset,
                        "The preset of the --tf file with this name (default: the first); a "
                        "Slicer preset's shading applies unless --shading is given");
+    command.add_option("--tf-range", options.transferRange,
+                       "The data-unit range the transfer function covers: LO,HI, or file (a "
+                       "ParaView preset's x values as data units, e.g. Hounsfield units); "
+                       "default the volume's [min, max], onto which a preset is stretched");
     command.add_option("--mode", options.mode,
                        "dvr, mip, minip (minimum intensity), average (mean intensity) or iso "
                        "(shaded isosurface)");
@@ -183,6 +188,7 @@ const char* rendererName(Renderer renderer) {
 
 RenderJob makeRenderJob(const RenderOptions& options) {
     RenderJob job;
+    core::parseTransferRange(options.transferRange);  // refused before the volume is read
     core::RenderSettings& s = job.settings;
     s.mode =
         core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average", "iso"}));

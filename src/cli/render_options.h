@@ -15,6 +15,7 @@ struct RenderOptions {
     std::string series;                // a DICOM series UID; empty: the series with the most images
     std::string transferFunctionFile;  // empty: the default ramp; "auto": from the histogram
     std::string preset;                // a preset of the --tf file by name; empty: its first
+    std::string transferRange;         // --tf-range: empty, "file" or "LO,HI" (data units)
     std::string mode = "dvr";
     std::string compositing = "front-to-back";
     std::string shading = "on";
@@ -39,6 +40,7 @@ struct RenderOptions {
     std::string pipeline = "fragment";
     std::string gradients = "precomputed";
     int accumulate = 1;
+    bool legend = false;  // render only: the colour legend in the picture
 };
 
 /// OpenGL, the fast CPU ray caster, or the CPU reference (the oracle); in --renderer's order.

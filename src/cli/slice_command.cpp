@@ -70,9 +70,9 @@ void runSlice(const SliceOptions& options) {
     tfOptions.transferFunctionFile = options.transferFunctionFile;
     tfOptions.preset = options.preset;
     RenderJob unused;  // a preset's shading has no meaning for a slice
-    core::writePng(
-        options.output,
-        core::sliceImage(volume, plane, stored, loadTransferFunction(tfOptions, volume, unused)));
+    core::writePng(options.output,
+                   core::sliceImage(volume, plane, stored,
+                                    loadTransferFunction(tfOptions, volume, unused).function));
 }
 
 }  // namespace voxscope::cli

@@ -37,6 +37,7 @@ add_library(voxscope_core
     scene/view_frame.cpp
     scene/volume_cut.cpp
     transfer/auto_transfer.cpp
+    transfer/colour_legend.cpp
     transfer/transfer_function.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp

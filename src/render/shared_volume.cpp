@@ -33,6 +33,15 @@ std::string SharedVolume::update(const core::ViewFrame& frame) {
         m_transferVersion = frame.transferVersion;
         m_textures->setTransferFunction(frame.transferFunction);
     }
+    // The function's range (contracts section 5), set only when it changed: a plain edit of the
+    // function costs its one 1D-texture upload and nothing more.
+    if (volume.volume) {
+        const core::ValueDomain wanted =
+            frame.valueDomain.value_or(core::defaultValueDomain(*volume.volume));
+        if (!(m_textures->domain() == wanted)) {
+            m_textures->setValueDomain(wanted);
+        }
+    }
     return m_error;
 }
 

@@ -37,6 +37,7 @@ add_library(voxscope_ui
     views/cpu_surface.cpp
     views/cut_overlay.cpp
     views/gl_surface.cpp
+    views/legend_overlay.cpp
     views/orientation_overlay.cpp
     views/slice_canvas.cpp
     views/view_grid.cpp

@@ -24,12 +24,13 @@ constexpr const char* kFirstVolume = "phantom:shepp-logan-modified";
 // --tf and --preset as the document's starting state (no undo step), with a Slicer preset's
 // lighting; false, with one line on stderr, when they cannot be applied.
 bool applyStartupTransferFunction(SceneDocument& document, const QString& option,
-                                  const QString& preset) {
+                                  const QString& preset, const QString& range) {
     const LoadedVolume& loaded = document.loadedVolume();
     try {
         const PresetLook look =
-            lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram);
-        document.restoreTransferFunction(look.function);
+            lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram,
+                           core::parseTransferRange(range.toStdString()));
+        document.restoreTransferState({look.function, look.range});
         if (look.shading) {
             document.restoreRenderSettings(withShading(document.renderSettings(), *look.shading));
         }
@@ -72,6 +73,11 @@ int runApplication(int argc, char** argv) {
         "FILE|auto");
     const QCommandLineOption presetOption(
         "preset", "The preset of the --tf file with this name (default: the first).", "NAME");
+    const QCommandLineOption tfRangeOption(
+        "tf-range",
+        "The data-unit range the transfer function covers: LO,HI (with --tf auto when no --tf "
+        "is given), or file (a ParaView preset's own x values as data units).",
+        "LO,HI|file");
     const QCommandLineOption rendererOption(
         "renderer",
         "How the views draw: gpu (OpenGL 3.3, the default; the CPU where it is missing) or cpu.",
@@ -80,6 +86,7 @@ int runApplication(int argc, char** argv) {
     parser.addOption(screenshotOption);
     parser.addOption(tfOption);
     parser.addOption(presetOption);
+    parser.addOption(tfRangeOption);
     parser.addOption(rendererOption);
     parser.addPositionalArgument("FILE", "A raw volume to open (default: the built-in phantom).");
     parser.process(app);
@@ -109,13 +116,14 @@ int runApplication(int argc, char** argv) {
                      "it, found no --tf\n");
         ok = false;
     }
-    if (parser.isSet(tfOption)) {
+    if (parser.isSet(tfOption) || parser.isSet(tfRangeOption)) {
         // Once the volume (the startup one, or the scene's) is in: the automatic function and a
         // Slicer preset are made for it, and a fresh volume's arrival would replace the function.
         // Connected before the screenshot's wait, so that the picture has it.
         const auto applyTf = [&] {
-            ok = applyStartupTransferFunction(window.document(), parser.value(tfOption),
-                                              parser.value(presetOption)) &&
+            const QString tf = parser.isSet(tfOption) ? parser.value(tfOption) : "auto";
+            ok = applyStartupTransferFunction(window.document(), tf, parser.value(presetOption),
+                                              parser.value(tfRangeOption)) &&
                  ok;
         };
         if (window.volumeLoader()->isRunning()) {

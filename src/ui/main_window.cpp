@@ -162,6 +162,8 @@ void MainWindow::buildDocks() {
     m_transferFunction = new TransferFunctionPanel(*m_document);
     addDock(tr("Transfer function"), "transferFunctionDock", m_transferFunction,
             Qt::RightDockWidgetArea);
+    connect(m_views, &ViewGrid::peakRequested, m_transferFunction,
+            &TransferFunctionPanel::addTransferPeakAt);
     m_renderSettings = new RenderSettingsPanel(*m_document);
     addDock(tr("Render settings"), "renderSettingsDock", m_renderSettings, Qt::LeftDockWidgetArea);
 }
@@ -243,6 +245,10 @@ void MainWindow::buildMenus() {
     single->setCheckable(true);
     single->setShortcut(Qt::Key_F4);
     connect(single, &QAction::toggled, this, &MainWindow::setSingleView);
+    QAction* legend = view->addAction(tr("Colour &legend"));
+    legend->setCheckable(true);
+    legend->setToolTip(tr("The transfer function's colours and opacity by value, in the 3D view"));
+    connect(legend, &QAction::toggled, m_views, &ViewGrid::setLegendVisible);
     view->addAction(tr("&Reset cameras"), QKeySequence(Qt::Key_Home), m_views, &ViewGrid::home);
     view->addAction(tr("&Frame selection"), QKeySequence(Qt::Key_F), m_views,
                     &ViewGrid::frameSelection);

@@ -29,13 +29,15 @@ void applyLook(SceneDocument& document, const PresetLook& look, const QString& t
     const core::RenderSettings settings =
         look.shading ? withShading(document.renderSettings(), *look.shading)
                      : document.renderSettings();
-    const bool functionChanges = look.function != document.transferFunction();
+    // A preset is made for the volume's default range: a range set by hand goes with it.
+    const TransferState state{look.function, std::nullopt};
+    const bool functionChanges = state != document.transferState();
     const bool settingsChange = settings != document.renderSettings();
     // A macro only for two changes: an empty one would still be an undo step of its own.
     if (functionChanges && settingsChange) {
         document.undoStack().beginMacro(text);
     }
-    document.setTransferFunction(look.function, text);
+    document.setTransferState(state, text);
     document.setRenderSettings(settings);
     if (functionChanges && settingsChange) {
         document.undoStack().endMacro();

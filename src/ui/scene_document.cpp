@@ -1,5 +1,6 @@
 #include "ui/scene_document.h"
 
+#include <cmath>
 #include <functional>
 
 #include <QDir>
@@ -21,7 +22,7 @@ constexpr int kCommandId = -1;
 template <>
 constexpr int kCommandId<core::Scene> = 1;
 template <>
-constexpr int kCommandId<core::TransferFunction> = 2;
+constexpr int kCommandId<TransferState> = 2;
 template <>
 constexpr int kCommandId<core::RenderSettings> = 3;
 
@@ -182,13 +183,26 @@ std::optional<core::PickHit> SceneDocument::pick(const core::Ray& worldRay) cons
         return core::pick(m_scene, worldRay);  // a volume node without data: its box
     }
     const core::Volume& volume = *m_loaded.volume;
-    const core::VolumeScene volumeScene{
-        volume, m_transferFunction, core::defaultValueDomain(volume), m_scene.worldMatrix(node)};
+    const core::VolumeScene volumeScene{volume, m_transfer.function, valueDomain(),
+                                        m_scene.worldMatrix(node)};
     const core::VisibleVolume visible{node, [&](const core::Ray& ray) {
                                           return core::visibleDistance(
                                               volumeScene, m_renderSettings, ray, kPickOpacity);
                                       }};
     return core::pick(m_scene, worldRay, &visible);
+}
+
+std::optional<double> SceneDocument::valueShownAlong(const core::Ray& worldRay) const {
+    const core::NodeId node = volumeNode();
+    if (!m_loaded.volume || node == core::kNoNode) {
+        return std::nullopt;
+    }
+    const core::Volume& volume = *m_loaded.volume;
+    const core::VolumeScene volumeScene{volume, m_transfer.function, valueDomain(),
+                                        m_scene.worldMatrix(node)};
+    const std::optional<float> stored =
+        core::halfOpacityValue(volumeScene, m_renderSettings, worldRay);
+    return stored ? std::optional<double>(volume.units().value(*stored)) : std::nullopt;
 }
 
 core::ViewFrame SceneDocument::viewFrame() const {
@@ -197,8 +211,9 @@ core::ViewFrame SceneDocument::viewFrame() const {
     frame.selected = m_selected;
     frame.volumeNode = volumeNode();
     frame.volume = {m_loaded.volume, m_loaded.gradients, m_loaded.bricks, m_volumeVersion};
-    frame.transferFunction = m_transferFunction;
+    frame.transferFunction = m_transfer.function;
     frame.transferVersion = m_transferVersion;
+    frame.valueDomain = valueDomain();
     frame.settings = m_renderSettings;
     return frame;
 }
@@ -239,23 +254,70 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     after.node(id).transform = core::patientNodeTransform(*m_loaded.volume);
     m_undoStack.beginMacro(text);
     apply(text, std::move(after));
-    setTransferFunction(automaticFunction(*m_loaded.volume, &m_loaded.histogram), text);
+    setTransferState({automaticFunction(*m_loaded.volume, &m_loaded.histogram), std::nullopt},
+                     text);
     m_undoStack.endMacro();
     select(id);
 }
 
+core::ValueDomain SceneDocument::valueDomain() const {
+    if (!m_loaded.volume) {
+        return {};
+    }
+    const core::Volume& volume = *m_loaded.volume;
+    return m_transfer.range ? core::domainForDataRange(*m_transfer.range, volume.units())
+                            : core::defaultValueDomain(volume);
+}
+
+core::DataRange SceneDocument::transferRange() const {
+    if (m_transfer.range) {
+        return *m_transfer.range;
+    }
+    const core::DataUnits units = m_loaded.volume ? m_loaded.volume->units() : core::DataUnits{};
+    return core::dataRangeOf(valueDomain(), units);
+}
+
 void SceneDocument::setTransferFunction(const core::TransferFunction& function, const QString& text,
                                         MergeKey mergeKey) {
-    if (function == m_transferFunction) {
+    if (function == m_transfer.function) {
         return;
     }
-    m_undoStack.push(new SnapshotCommand<core::TransferFunction>(
-        text, m_transferFunction, function, mergeKey,
-        [this](const core::TransferFunction& tf) { restoreTransferFunction(tf); }));
+    m_undoStack.push(new SnapshotCommand<TransferState>(
+        text, m_transfer, {function, m_transfer.range}, mergeKey,
+        [this](const TransferState& state) { restoreTransferState(state); }));
+}
+
+void SceneDocument::setTransferState(const TransferState& state, const QString& text) {
+    if (state == m_transfer) {
+        return;
+    }
+    m_undoStack.push(new SnapshotCommand<TransferState>(
+        text, m_transfer, state, {}, [this](const TransferState& s) { restoreTransferState(s); }));
+}
+
+void SceneDocument::addTransferPeak(double dataValue, const glm::vec4& colour, double width) {
+    const core::DataRange range = transferRange();
+    core::TransferFunction function = m_transfer.function;
+    for (int i = 0; i < core::kTransferEntryCount; ++i) {
+        const double x =
+            range.low + (range.high - range.low) * i / double(core::kTransferEntryCount - 1);
+        const float weight = float(std::exp(-0.5 * std::pow((x - dataValue) / width, 2.0)));
+        glm::vec4 entry = function.entry(i);
+        if (weight > 0.5f) {
+            entry = glm::vec4(glm::vec3(colour), entry.a);
+        }
+        entry.a = std::max(entry.a, colour.a * weight);
+        function.setEntry(i, entry);
+    }
+    setTransferFunction(function, tr("Add a peak at %1").arg(dataValue, 0, 'g', 5));
 }
 
 void SceneDocument::restoreTransferFunction(const core::TransferFunction& function) {
-    m_transferFunction = function;
+    restoreTransferState({function, m_transfer.range});
+}
+
+void SceneDocument::restoreTransferState(const TransferState& state) {
+    m_transfer = state;
     ++m_transferVersion;
     emit transferFunctionChanged();
 }
@@ -283,8 +345,8 @@ void SceneDocument::clear() {
     m_volumeSource.clear();
     m_volumeSeries.clear();
     // A new scene starts as the application does: the ramp and the default settings.
-    if (m_transferFunction != core::TransferFunction()) {
-        restoreTransferFunction(core::TransferFunction());
+    if (m_transfer != TransferState()) {
+        restoreTransferState({});
     }
     if (m_renderSettings != core::RenderSettings()) {
         restoreRenderSettings(core::RenderSettings());
@@ -319,7 +381,7 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
         m_volumeSource = source;
         m_volumeSeries = QString::fromStdString(loaded.volume->series);
         loaded.volume->source = source.toStdString();
-        restoreTransferFunction(loaded.volume->transferFunction);
+        restoreTransferState({loaded.volume->transferFunction, loaded.volume->transferRange});
         restoreRenderSettings(loaded.volume->settings);
     }
     if (views) {
@@ -343,8 +405,9 @@ void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera
             source = QFileInfo(path).absoluteDir().relativeFilePath(
                 QFileInfo(source).absoluteFilePath());
         }
-        document.volume = core::VolumeState{source.toStdString(), m_transferFunction,
-                                            m_renderSettings, m_volumeSeries.toStdString()};
+        document.volume =
+            core::VolumeState{source.toStdString(), m_transfer.function, m_renderSettings,
+                              m_volumeSeries.toStdString(), m_transfer.range};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

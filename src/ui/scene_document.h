@@ -4,6 +4,7 @@
 #include <QString>
 #include <QUndoStack>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <memory>
 
 #include "core/io/scene_io.h"
@@ -36,6 +37,14 @@ struct LoadedVolume {
     glm::ivec3 factors{1};
     glm::ivec3 sourceDims{0};
     bool isDownsampled() const { return factors != glm::ivec3(1); }
+};
+
+/// The transfer function with the data-unit range its 256 entries cover (contracts section 5);
+/// no range: the volume's default ([min, max], or [0, 255] for 8-bit raw files).
+struct TransferState {
+    core::TransferFunction function;
+    std::optional<core::DataRange> range;
+    bool operator==(const TransferState&) const = default;
 };
 
 /// The open scene: the node tree, the selection, the volume with its transfer function and
@@ -90,13 +99,28 @@ public:
     /// Bumped whenever the data changes, so GPU copies know when to upload again.
     quint64 volumeVersion() const { return m_volumeVersion; }
 
-    const core::TransferFunction& transferFunction() const { return m_transferFunction; }
-    /// Undoable; successive edits with equal keys (one mouse stroke) are one step.
+    const core::TransferFunction& transferFunction() const { return m_transfer.function; }
+    const TransferState& transferState() const { return m_transfer; }
+    /// The raw stored values the function's entries span: the range turned into the volume's
+    /// storage, or its default domain ([0, 255] without a volume).
+    core::ValueDomain valueDomain() const;
+    /// The data-unit range the entries cover (the default range where none was set).
+    core::DataRange transferRange() const;
+    /// Undoable; successive edits with equal keys (one mouse stroke) are one step. The range
+    /// stays.
     void setTransferFunction(const core::TransferFunction& function, const QString& text,
                              MergeKey mergeKey = {});
+    /// Function and range together, as one undo step.
+    void setTransferState(const TransferState& state, const QString& text);
+    /// One undoable edit: a Gaussian peak centred on `dataValue` (data units), of the given
+    /// colour (alpha: the peak's opacity) and standard deviation `width` (data units), put over
+    /// the function where it is higher (each channel the larger of the two; colour where the
+    /// peak's weight is more than half). Costs the views one transfer-function upload.
+    void addTransferPeak(double dataValue, const glm::vec4& colour, double width);
     quint64 transferVersion() const { return m_transferVersion; }
     /// For the undo commands only.
     void restoreTransferFunction(const core::TransferFunction& function);
+    void restoreTransferState(const TransferState& state);
 
     const core::RenderSettings& renderSettings() const { return m_renderSettings; }
     /// Undoable, so the scene counts as modified (and File > Save keeps the change); successive
@@ -108,6 +132,9 @@ public:
     /// What a click along this world ray selects: the nearest primitive, or the volume where
     /// it is visible (its opacity along the ray reaches kPickOpacity), as the picture shows it.
     std::optional<core::PickHit> pick(const core::Ray& worldRay) const;
+    /// The value (data units) a world ray through the volume shows most, where a click adds a
+    /// transfer-function peak (core::halfOpacityValue); none without a volume or off its box.
+    std::optional<double> valueShownAlong(const core::Ray& worldRay) const;
     /// Opacity at which a ray counts as having met the volume: a clear part of the picture.
     static constexpr float kPickOpacity = 0.25f;
 
@@ -152,7 +179,7 @@ private:
     QString m_volumeSource;
     QString m_volumeSeries;  // with m_volumeSource: the DICOM series, when one was chosen
     quint64 m_volumeVersion = 0;
-    core::TransferFunction m_transferFunction;
+    TransferState m_transfer;
     quint64 m_transferVersion = 1;
     core::RenderSettings m_renderSettings;
     QUndoStack m_undoStack;

@@ -23,8 +23,65 @@ TransferFunctionEditor::TransferFunctionEditor(SceneDocument& document, QWidget*
     setMouseTracking(true);  // the panel's readout follows the mouse
     connect(&m_document, &SceneDocument::transferFunctionChanged, this,
             qOverload<>(&TransferFunctionEditor::update));
-    connect(&m_document, &SceneDocument::volumeChanged, this,
-            qOverload<>(&TransferFunctionEditor::update));
+    connect(&m_document, &SceneDocument::volumeChanged, this, &TransferFunctionEditor::resetZoom);
+}
+
+double TransferFunctionEditor::entryPositionAt(double x) const {
+    return m_viewStart + x * (m_viewEnd - m_viewStart) / kLast;
+}
+
+double TransferFunctionEditor::xOfEntry(double entryPosition) const {
+    return (entryPosition - m_viewStart) * kLast / (m_viewEnd - m_viewStart);
+}
+
+void TransferFunctionEditor::setView(double start, double end) {
+    const double span = std::clamp(end - start, kMinViewEntries, kLastEntry);
+    start = std::clamp(start, 0.0, kLastEntry - span);
+    if (start == m_viewStart && start + span == m_viewEnd) {
+        return;
+    }
+    m_viewStart = start;
+    m_viewEnd = start + span;
+    update();
+    emit viewChanged();
+}
+
+void TransferFunctionEditor::zoomAt(double x, double factor) {
+    const double anchor = entryPositionAt(x);
+    const double span = std::clamp((m_viewEnd - m_viewStart) / factor, kMinViewEntries, kLastEntry);
+    const double start = anchor - x / kLast * span;
+    setView(start, start + span);
+}
+
+void TransferFunctionEditor::pan(double pixels) {
+    const double entries = pixels * (m_viewEnd - m_viewStart) / kLast;
+    setView(m_viewStart + entries, m_viewEnd + entries);
+}
+
+void TransferFunctionEditor::resetZoom() { setView(0.0, kLastEntry); }
+
+const core::Histogram& TransferFunctionEditor::shownHistogram() const {
+    const LoadedVolume& loaded = m_document.loadedVolume();
+    if (!loaded.volume) {
+        return loaded.histogram;
+    }
+    // One bar a pixel: where the view is not the loader's domain (zoomed, or a range set), the
+    // values in view are counted again: one pass over the volume when the view or the data
+    // changed, not at every paint.
+    const core::ValueDomain domain = m_document.valueDomain();
+    const auto storedAt = [&](double entry) {
+        return float(domain.low + (domain.high - domain.low) * entry / kLastEntry);
+    };
+    const core::ValueDomain view =
+        isZoomed() ? core::ValueDomain{storedAt(m_viewStart), storedAt(m_viewEnd)} : domain;
+    if (view == loaded.histogram.domain) {
+        return loaded.histogram;
+    }
+    if (!(m_viewHistogram.domain == view) || m_viewHistogramVolume != m_document.volumeVersion()) {
+        m_viewHistogram = core::computeHistogram(*loaded.volume, view, core::OutsideValues::Skip);
+        m_viewHistogramVolume = m_document.volumeVersion();
+    }
+    return m_viewHistogram;
 }
 
 void TransferFunctionEditor::setLogarithmic(bool logarithmic) {
@@ -33,7 +90,7 @@ void TransferFunctionEditor::setLogarithmic(bool logarithmic) {
 }
 
 double TransferFunctionEditor::histogramScale() const {
-    const auto& counts = m_document.loadedVolume().histogram.counts;
+    const auto& counts = shownHistogram().counts;
     if (counts.empty()) {
         return 0.0;
     }
@@ -57,21 +114,26 @@ int TransferFunctionEditor::barHeight(int bin, double scale) const {
     if (scale == 0.0) {
         return 0;
     }
-    const double count = double(m_document.loadedVolume().histogram.counts[bin]);
+    const double count = double(shownHistogram().counts[bin]);
     // Real CT histograms are dominated by air; log(1 + n) lets the tissue bins show.
     const double fraction = m_logarithmic ? std::log1p(count) / std::log1p(scale) : count / scale;
     return int(std::lround(std::min(fraction, 1.0) * kSize));
 }
 
 bool TransferFunctionEditor::barIsCut(int bin, double scale) const {
-    return scale > 0.0 && double(m_document.loadedVolume().histogram.counts[bin]) > scale;
+    return scale > 0.0 && double(shownHistogram().counts[bin]) > scale;
 }
 
 QPoint TransferFunctionEditor::toWidget(int entry, float value) {
     return {entry, int(std::lround((1.0f - value) * kLast))};
 }
 
-int TransferFunctionEditor::entryAt(QPoint position) { return std::clamp(position.x(), 0, kLast); }
+int TransferFunctionEditor::entryAt(QPoint position) const {
+    const double x = std::clamp(double(position.x()), 0.0, double(kLast));
+    const int first = int(std::ceil(m_viewStart));
+    const int last = int(std::floor(m_viewEnd));
+    return std::clamp(int(std::lround(entryPositionAt(x))), first, last);
+}
 
 float TransferFunctionEditor::valueAt(QPoint position) {
     return std::clamp(float(kLast - position.y()) / float(kLast), 0.0f, 1.0f);
@@ -100,15 +162,20 @@ void TransferFunctionEditor::paintEvent(QPaintEvent*) {
     const core::TransferFunction& function = m_document.transferFunction();
     const QColor colours[4] = {Qt::red, QColor(0, 160, 0), Qt::blue, Qt::black};
     painter.setRenderHint(QPainter::Antialiasing);
-    for (int entry = 0; entry + 1 < kSize; ++entry) {
+    // Zoomed, only the segments that reach into the view, each stretched across it.
+    const int firstSegment = std::max(0, int(std::floor(m_viewStart)));
+    const int lastSegment = std::min(kSize - 2, int(std::ceil(m_viewEnd)) - 1);
+    const auto place = [&](int entry, int channel) {
+        return QPointF(xOfEntry(entry) + 0.5,
+                       toWidget(entry, function.entry(entry)[channel]).y() + 0.5);
+    };
+    for (int entry = firstSegment; entry <= lastSegment; ++entry) {
         for (int channel = 0; channel < 4; ++channel) {
             if (segmentOwner(function, entry, channel) != channel) {
                 continue;
             }
             painter.setPen(QPen(colours[channel], 1.5));
-            painter.drawLine(
-                toWidget(entry, function.entry(entry)[channel]) + QPointF(0.5, 0.5),
-                toWidget(entry + 1, function.entry(entry + 1)[channel]) + QPointF(0.5, 0.5));
+            painter.drawLine(place(entry, channel), place(entry + 1, channel));
         }
     }
 }
@@ -138,6 +205,10 @@ void TransferFunctionEditor::drawTo(QPoint position) {
 }
 
 void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::MiddleButton) {
+        m_panFrom = event->position().x();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         m_strokeKey = MergeKey::transferStroke();
         m_lastPosition.reset();
@@ -152,6 +223,11 @@ void TransferFunctionEditor::leaveEvent(QEvent* event) {
 
 void TransferFunctionEditor::mouseMoveEvent(QMouseEvent* event) {
     emit hovered(entryAt(event->position().toPoint()));
+    if ((event->buttons() & Qt::MiddleButton) && m_panFrom) {
+        pan(*m_panFrom - event->position().x());  // the function follows the mouse
+        m_panFrom = event->position().x();
+        return;
+    }
     if ((event->buttons() & Qt::LeftButton) && m_lastPosition) {
         drawTo(event->position().toPoint());
     }
@@ -161,6 +237,32 @@ void TransferFunctionEditor::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         m_lastPosition.reset();
     }
+    if (event->button() == Qt::MiddleButton) {
+        m_panFrom.reset();
+    }
+}
+
+void TransferFunctionEditor::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (event->button() == Qt::MiddleButton) {
+        resetZoom();
+        return;
+    }
+    mousePressEvent(event);  // a quick second click of a stroke draws as a press does
+}
+
+void TransferFunctionEditor::wheelEvent(QWheelEvent* event) {
+    // Qt turns Shift+wheel into a horizontal wheel on some platforms: either axis counts.
+    const QPoint delta = event->angleDelta();
+    const double notches = (delta.y() != 0 ? delta.y() : delta.x()) / 120.0;
+    if (notches == 0.0) {
+        return;
+    }
+    if (event->modifiers() & Qt::ShiftModifier) {
+        pan(-notches * kSize / 8.0);  // wheel down: towards higher values
+    } else {
+        zoomAt(event->position().x(), std::pow(kWheelZoom, notches));
+    }
+    event->accept();
 }
 
 }  // namespace voxscope::ui

@@ -1,12 +1,15 @@
 #include "ui/transfer_function_panel.h"
 
 #include <QCheckBox>
+#include <QColorDialog>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QIcon>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPixmap>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -31,7 +34,7 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
       m_logarithmic(new QCheckBox(tr("Log histogram"))) {
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(m_editor, 0, Qt::AlignHCenter);
-    m_axis = new ValueAxis(document);
+    m_axis = new ValueAxis(document, *m_editor);
     layout->addWidget(m_axis, 0, Qt::AlignHCenter);
     // What the function says at the mouse, in the volume's data units.
     m_readout = new QLabel;
@@ -62,10 +65,40 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     buttons->addWidget(load, 0, 1);
     buttons->addWidget(smoothButton, 1, 0);
     buttons->addWidget(resetButton, 1, 1);
+    // Zoom is a view (the wheel over the editor, Shift+wheel or a middle drag pans); setting the
+    // range is the edit, as Slicer keeps them apart.
+    m_resetZoomButton = new QPushButton(tr("Reset zoom"));
+    m_resetZoomButton->setToolTip(tr("Show the whole range (or double-click the middle button)"));
+    m_rangeToViewButton = new QPushButton(tr("Set range to view"));
+    m_rangeToViewButton->setToolTip(
+        tr("The function covers only the values in view, with 256 entries over them"));
+    buttons->addWidget(m_resetZoomButton, 2, 0);
+    buttons->addWidget(m_rangeToViewButton, 2, 1);
+    const auto enableZoomButtons = [this] {
+        m_resetZoomButton->setEnabled(m_editor->isZoomed());
+        m_rangeToViewButton->setEnabled(m_editor->isZoomed());
+    };
+    enableZoomButtons();
+    connect(m_editor, &TransferFunctionEditor::viewChanged, this, enableZoomButtons);
+    connect(m_resetZoomButton, &QPushButton::clicked, m_editor, &TransferFunctionEditor::resetZoom);
+    connect(m_rangeToViewButton, &QPushButton::clicked, this,
+            &TransferFunctionPanel::setRangeToView);
+    m_peakColourButton = new QPushButton(tr("Peak colour..."));
+    m_peakColourButton->setToolTip(
+        tr("Ctrl+click on the volume adds a peak of this colour and opacity at the value there"));
+    setPeakColour(m_peakColour);
+    connect(m_peakColourButton, &QPushButton::clicked, this, [this] {
+        const QColor colour = QColorDialog::getColor(m_peakColour, this, tr("Peak colour"),
+                                                     QColorDialog::ShowAlphaChannel);
+        if (colour.isValid()) {
+            setPeakColour(colour);
+        }
+    });
+    buttons->addWidget(m_peakColourButton, 4, 0, 1, 2);
     m_presetsButton = new QPushButton(tr("Presets..."));
     m_presetsButton->setToolTip(
         tr("Automatic, Voxscope's and 3D Slicer's presets, each shown on this volume"));
-    buttons->addWidget(m_presetsButton, 2, 0, 1, 2);
+    buttons->addWidget(m_presetsButton, 3, 0, 1, 2);
     layout->addLayout(buttons);
     layout->addStretch();
 
@@ -122,6 +155,39 @@ void TransferFunctionPanel::reset() {
     m_document.setTransferFunction(function, tr("Reset the transfer function"));
 }
 
+void TransferFunctionPanel::setRangeToView() {
+    const std::optional<double> low = entryDataValue(m_document, m_editor->viewStart());
+    const std::optional<double> high = entryDataValue(m_document, m_editor->viewEnd());
+    if (!m_editor->isZoomed() || !low || !high) {
+        return;
+    }
+    // The same colours at the same values in view, now with all 256 entries over them.
+    const core::TransferFunction& before = m_document.transferFunction();
+    core::TransferFunction function;
+    const double span = m_editor->viewEnd() - m_editor->viewStart();
+    for (int i = 0; i < core::kTransferEntryCount; ++i) {
+        const double position = m_editor->viewStart() + span * i / (core::kTransferEntryCount - 1);
+        function.setEntry(i, before.lookup(float(position)));
+    }
+    m_editor->resetZoom();
+    m_document.setTransferState({function, core::DataRange{*low, *high}},
+                                tr("Set the range to the view"));
+}
+
+void TransferFunctionPanel::setPeakColour(const QColor& colour) {
+    m_peakColour = colour;
+    QPixmap swatch(16, 16);
+    swatch.fill(QColor(colour.red(), colour.green(), colour.blue()));
+    m_peakColourButton->setIcon(QIcon(swatch));
+}
+
+void TransferFunctionPanel::addTransferPeakAt(double dataValue) {
+    const core::DataRange range = m_document.transferRange();
+    const glm::vec4 colour(m_peakColour.redF(), m_peakColour.greenF(), m_peakColour.blueF(),
+                           m_peakColour.alphaF());
+    m_document.addTransferPeak(dataValue, colour, kPeakWidth * (range.high - range.low));
+}
+
 PresetGallery* TransferFunctionPanel::openPresetGallery() {
     if (!m_gallery) {
         m_gallery = new PresetGallery(m_document, this);
@@ -134,8 +200,10 @@ PresetGallery* TransferFunctionPanel::openPresetGallery() {
 
 bool TransferFunctionPanel::saveTo(const QString& path) {
     try {
+        // x in data units over the function's range (contracts section 5).
         core::writeTransferFunction(path.toStdString(), m_document.transferFunction(),
-                                    QFileInfo(path).completeBaseName().toStdString());
+                                    QFileInfo(path).completeBaseName().toStdString(),
+                                    m_document.transferRange());
         return true;
     } catch (const core::InputError& e) {
         QMessageBox::warning(this, tr("Cannot save transfer function"),

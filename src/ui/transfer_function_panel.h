@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QWidget>
 #include <array>
 
@@ -43,6 +44,18 @@ public:
     /// Presets...: shows the gallery (made at the first call, then kept with its loaded files).
     PresetGallery* openPresetGallery();
     QPushButton* presetsButton() const { return m_presetsButton; }
+    /// The function over the editor's zoomed view only, resampled there, as one undo step; the
+    /// zoom goes back to the whole (new) range. Nothing unzoomed.
+    void setRangeToView();
+    /// One undoable edit: a Gaussian peak at dataValue (data units) in the peak colour, its
+    /// standard deviation kPeakWidth of the range (what a Ctrl+click on the volume asks for; a
+    /// slice view can call it with the value under its cursor).
+    void addTransferPeakAt(double dataValue);
+    static constexpr double kPeakWidth = 0.02;
+    QColor peakColour() const { return m_peakColour; }
+    void setPeakColour(const QColor& colour);
+    QPushButton* resetZoomButton() const { return m_resetZoomButton; }
+    QPushButton* rangeToViewButton() const { return m_rangeToViewButton; }
 
 private:
     void showEntry(int entry);
@@ -54,6 +67,12 @@ private:
     ValueAxis* m_axis = nullptr;
     QLabel* m_readout = nullptr;
     QPushButton* m_presetsButton = nullptr;
+    QPushButton* m_resetZoomButton = nullptr;
+    QPushButton* m_peakColourButton = nullptr;
+    // A light blue, apart from the automatic function's reds and whites, so that a first peak
+    // stands out; 0.6 opaque a voxel, so that it shows without hiding all behind it.
+    QColor m_peakColour = QColor::fromRgbF(0.35f, 0.8f, 1.0f, 0.6f);
+    QPushButton* m_rangeToViewButton = nullptr;
     PresetGallery* m_gallery = nullptr;
 };
 

@@ -61,15 +61,15 @@ PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
                       const core::Histogram* histogram) {
     switch (preset.kind) {
         case TransferPreset::Kind::Automatic:
-            return {automaticFunction(volume, histogram), std::nullopt};
+            return {automaticFunction(volume, histogram), std::nullopt, std::nullopt};
         case TransferPreset::Kind::Ramp:
-            return {core::TransferFunction(), std::nullopt};
+            return {core::TransferFunction(), std::nullopt, std::nullopt};
         case TransferPreset::Kind::Slicer:
             break;
     }
     return {
         core::sampleSlicerPreset(preset.property, core::defaultValueDomain(volume), volume.units()),
-        preset.property.shading};
+        preset.property.shading, std::nullopt};
 }
 
 core::RenderSettings withShading(core::RenderSettings settings,
@@ -83,26 +83,50 @@ core::RenderSettings withShading(core::RenderSettings settings,
 }
 
 PresetLook lookFromOption(const QString& option, const QString& presetName,
-                          const core::Volume* volume, const core::Histogram* histogram) {
+                          const core::Volume* volume, const core::Histogram* histogram,
+                          const core::TransferRangeChoice& rangeChoice) {
     const bool automatic = option == "auto";
     if (automatic && !presetName.isEmpty()) {
         throw core::InputError(
             "--preset: expected --tf FILE (a file of presets) with it, found --tf auto");
     }
-    if ((automatic || endsWithXml(option)) && !volume) {
+    if (automatic && rangeChoice.fromFile) {
+        throw core::InputError(
+            "--tf-range: expected --tf FILE with `file` (a preset's own x values), found --tf "
+            "auto");
+    }
+    if ((automatic || endsWithXml(option) || rangeChoice.range) && !volume) {
         throw core::InputError("--tf " + option.toStdString() +
                                ": expected a volume to make it for, found none loaded");
     }
+    const std::optional<core::DataRange>& range = rangeChoice.range;
     if (automatic) {
-        return {automaticFunction(*volume, histogram), std::nullopt};
+        if (!range) {
+            return {automaticFunction(*volume, histogram), std::nullopt, std::nullopt};
+        }
+        const core::ValueDomain domain = core::domainForDataRange(*range, volume->units());
+        return {core::automaticTransferFunction(core::computeHistogram(*volume, domain)),
+                std::nullopt, range};
     }
     if (endsWithXml(option)) {
         const core::SlicerVolumeProperty preset =
             core::readSlicerPreset(option.toStdString(), presetName.toStdString());
-        return presetLook({TransferPreset::Kind::Slicer, {}, {}, preset}, *volume);
+        // Slicer's x values are data units already; `file` and the default both keep them over
+        // the volume's range, LO,HI samples them over that range instead.
+        if (!range) {
+            return presetLook({TransferPreset::Kind::Slicer, {}, {}, preset}, *volume);
+        }
+        return {core::sampleSlicerPreset(preset, core::domainForDataRange(*range, volume->units()),
+                                         volume->units()),
+                preset.shading, range};
+    }
+    if (rangeChoice.fromFile) {
+        const core::NamedTransferFunction read = core::readTransferFunction(
+            option.toStdString(), presetName.toStdString(), core::PresetX::DataUnits);
+        return {read.function, std::nullopt, read.fileRange};
     }
     return {core::readTransferFunction(option.toStdString(), presetName.toStdString()).function,
-            std::nullopt};
+            std::nullopt, range};
 }
 
 }  // namespace voxscope::ui

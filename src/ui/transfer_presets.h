@@ -27,6 +27,7 @@ struct TransferPreset {
 struct PresetLook {
     core::TransferFunction function;
     std::optional<core::SlicerShading> shading;
+    std::optional<core::DataRange> range;  // none: the volume's default range
 };
 
 /// The gallery's first entries: Automatic, the default ramp, then presets/voxscope-presets.xml
@@ -46,9 +47,12 @@ PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
 core::RenderSettings withShading(core::RenderSettings settings, const core::SlicerShading& shading);
 
 /// The application's --tf: "auto", a Slicer presets.xml (the preset named presetName, or the
-/// first), or a ParaView preset (.json; presetName picks one of several). `volume` may be null
-/// for a ParaView preset only. Throws core::InputError, also for a presetName with "auto".
+/// first), or a ParaView preset (.json; presetName picks one of several), over the range
+/// --tf-range chooses (as `voxscope render` reads them: LO,HI, or `file` for a preset's own x
+/// values in data units). `volume` may be null for a ParaView preset without a range only.
+/// Throws core::InputError, also for a presetName with "auto".
 PresetLook lookFromOption(const QString& option, const QString& presetName,
-                          const core::Volume* volume, const core::Histogram* histogram = nullptr);
+                          const core::Volume* volume, const core::Histogram* histogram = nullptr,
+                          const core::TransferRangeChoice& rangeChoice = {});
 
 }  // namespace voxscope::ui

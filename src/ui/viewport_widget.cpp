@@ -1,5 +1,7 @@
 #include "ui/viewport_widget.h"
 
+#include "ui/views/legend_overlay.h"
+
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -7,6 +9,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
@@ -79,6 +82,9 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     m_refine.setInterval(0);
     connect(&m_refine, &QTimer::timeout, this, &ViewportWidget::refine);
     m_overlay = new OrientationOverlay(this);  // over the canvas, under the title
+    if (kind == core::ViewKind::Perspective) {
+        m_legend = new LegendOverlay(m_document, this);  // the 3D view's, when shown
+    }
     m_cutOverlay = new CutOverlay(this);
     if (kind != core::ViewKind::Perspective) {
         // Over the scene and its overlays, under the title and the selector.
@@ -238,6 +244,9 @@ void ViewportWidget::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     m_surface->setGeometry(rect());
     m_overlay->setGeometry(rect());
+    if (m_legend) {
+        m_legend->setGeometry(rect());
+    }
     m_cutOverlay->setGeometry(rect());
     if (m_sliceCanvas) {
         m_sliceCanvas->setGeometry(rect());
@@ -261,6 +270,13 @@ float ViewportWidget::frameScale() const {
 
 void ViewportWidget::frameDrawn(float scale, double milliseconds) {
     m_lastScale = scale;
+    if (m_peakClock.isValid()) {
+        // The click's picture: its one TF upload and the frame with it (issue 19's figure).
+        m_lastPeakMs = double(m_peakClock.nsecsElapsed()) / 1e6;
+        m_peakClock.invalidate();
+        std::fprintf(stderr, "voxscope: peak added: %.1f ms from the click to the new picture\n",
+                     *m_lastPeakMs);
+    }
     if (scale == 1.0f) {
         m_fullFrameMs = milliseconds;
     }
@@ -447,7 +463,31 @@ void ViewportWidget::dragCut(QPointF position) {
     m_document.setRenderSettings(settings, m_cutDrag->mergeKey);
 }
 
+void ViewportWidget::setLegendVisible(bool visible) {
+    if (m_legend) {
+        m_legend->setVisible(visible);
+    }
+}
+
+bool ViewportWidget::legendVisible() const { return m_legend && m_legend->isVisible(); }
+
+bool ViewportWidget::requestPeakAt(QPointF point) {
+    QElapsedTimer clock;
+    clock.start();
+    const std::optional<double> value = m_document.valueShownAlong(rayAt(point));
+    if (!value) {
+        return false;
+    }
+    m_peakClock = clock;
+    emit peakRequested(*value);
+    return true;
+}
+
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier) &&
+        requestPeakAt(event->position())) {
+        return;
+    }
     if (event->button() == Qt::LeftButton && m_tool == Tool::Crop &&
         beginCutDrag(event->position())) {
         return;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QPoint>
 #include <QTimer>
@@ -22,6 +23,7 @@ namespace voxscope::ui {
 
 class SceneDocument;
 class CutOverlay;
+class LegendOverlay;
 class OrientationOverlay;
 class SliceCanvas;
 class ViewSurface;
@@ -111,9 +113,19 @@ public:
         return m_interacting || framePending() || m_refine.isActive() || refinementWanted();
     }
 
+    /// Milliseconds from the last Ctrl+click's peak to the first frame drawn after it; none
+    /// before one was drawn.
+    std::optional<double> lastPeakMs() const { return m_lastPeakMs; }
+    /// The colour legend over the view (the perspective view has one; the others ignore it).
+    void setLegendVisible(bool visible);
+    bool legendVisible() const;
+
 signals:
     /// Milliseconds the last frame took, GPU work included.
     void frameTimed(double milliseconds);
+    /// Ctrl+click on the volume: the value its ray shows most (core::halfOpacityValue), in data
+    /// units, for a transfer-function peak there.
+    void peakRequested(double dataValue);
     void cameraChanged();
 
 protected:
@@ -158,6 +170,8 @@ private:
     /// Gives the surface the frame the view's state asks for, once per burst of redraw().
     void drawFrame();
     void frameDrawn(float scale, double milliseconds);
+    /// Ctrl+click: asks for a peak at the value under the point; false where the ray misses.
+    bool requestPeakAt(QPointF point);
     /// The next jittered frame of a still view, averaged into its picture, while worthwhile.
     void refine();
     bool refinementWanted() const;
@@ -190,6 +204,9 @@ private:
     double m_fullFrameMs = 0.0;  // the last full-resolution frame's time
     double m_smoothFrameMs = 30.0;
     float m_lastScale = 1.0f;
+    LegendOverlay* m_legend = nullptr;
+    QElapsedTimer m_peakClock;  // runs from a Ctrl+click until its frame is drawn
+    std::optional<double> m_lastPeakMs;
     unsigned m_refineFrames = kDefaultRefineFrames;
     unsigned m_framesAveraged = 0;  // full frames of the still picture given to the surface
     QTimer m_refine;                // the next refinement frame, after the event loop ran

@@ -55,6 +55,17 @@ TEST(Histogram, ValuesOutsideAUserWindowCountInTheEndBins) {
     EXPECT_EQ(histogram.counts[255], 2u);
 }
 
+TEST(Histogram, AZoomedViewSkipsTheValuesOutsideIt) {
+    // Domain [100, 355]: entry i is value 100 + i; 99.5 and 355.5 are the bins' outer edges.
+    const Volume volume = volume16({0, 50, 99, 100, 101, 355, 356, 5000});
+    const Histogram histogram =
+        computeHistogram(volume, ValueDomain{100.0f, 355.0f}, OutsideValues::Skip);
+    EXPECT_EQ(histogram.counts[0], 1u);  // 100 only
+    EXPECT_EQ(histogram.counts[1], 1u);
+    EXPECT_EQ(histogram.counts[255], 1u);  // 355 only
+    EXPECT_EQ(histogram.total(), 3u);
+}
+
 TEST(Histogram, ConstantVolumeFallsInTheFirstBin) {
     const Volume volume = volume16({42, 42, 42});
     const Histogram histogram = computeHistogram(volume, defaultValueDomain(volume));

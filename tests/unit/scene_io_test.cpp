@@ -40,6 +40,10 @@ SceneDocument sampleDocument() {
     return document;
 }
 
+SceneDocument readSceneText(const SceneDocument& document) {
+    return parseScene(formatScene(document), "scene.json");
+}
+
 TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     voxscope::test::ScratchDir dir;
     const SceneDocument saved = sampleDocument();
@@ -71,6 +75,17 @@ TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     EXPECT_EQ(loaded.volume->settings.shading, saved.volume->settings.shading);
     EXPECT_EQ(loaded.volume->settings.isoValue, -512.5f);
     EXPECT_TRUE(loaded.volume->settings == saved.volume->settings);
+}
+
+TEST(SceneFile, ATransferRangeComesBackWithItsFunction) {
+    SceneDocument saved = sampleDocument();
+    EXPECT_FALSE(readSceneText(saved).volume->transferRange);  // none set: none read
+    saved.volume->transferRange = DataRange{-1000.0, 3000.0};
+    const std::string text = formatScene(saved);
+    EXPECT_THAT(text, HasSubstr("\"transfer_range\": [\n      -1000.0,\n      3000.0\n    ]"));
+    const SceneDocument loaded = parseScene(text, "ranged.scene.json");
+    EXPECT_EQ(loaded.volume->transferRange, saved.volume->transferRange);
+    EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);
 }
 
 std::string refusal(std::string_view json) {

@@ -480,4 +480,38 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
     return std::nullopt;
 }
 
+std::optional<float> halfOpacityValue(const VolumeScene& scene, const RenderSettings& settings,
+                                      const Ray& worldRay) {
+    VolumeScene plain = scene;
+    plain.bricks = nullptr;
+    const MarchContext context = makeContext(plain, settings);
+    const glm::vec3 directionLocal = glm::mat3(context.localFromWorld) * worldRay.direction;
+    const Ray ray{glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f)),
+                  glm::normalize(directionLocal)};
+    glm::vec2 span = intersectBox(ray, context);
+    span.x = std::max(span.x, 0.0f);
+    if (!(span.x < span.y)) {
+        return std::nullopt;
+    }
+    const int count = sampleCount(span, context.stepLocal);
+    std::vector<float> values(std::size_t(std::max(count, 0)));
+    std::vector<float> accumulated(values.size());
+    float opacity = 0.0f;
+    for (int k = 0; k < count; ++k) {
+        const float t = span.x + (float(k) + 0.5f) * context.stepLocal;
+        values[k] = sampleVolume(context, ray.origin + t * ray.direction);
+        const float alpha = correctOpacity(classify(context, values[k]).a, settings.stepVoxels);
+        opacity += (1.0f - opacity) * alpha;
+        accumulated[k] = opacity;
+    }
+    if (values.empty()) {
+        return std::nullopt;
+    }
+    if (settings.mode == RenderMode::MaximumIntensityProjection || opacity < kSeenOpacity) {
+        return *std::max_element(values.begin(), values.end());
+    }
+    const auto half = std::lower_bound(accumulated.begin(), accumulated.end(), 0.5f * opacity);
+    return values[std::size_t(half - accumulated.begin())];
+}
+
 }  // namespace voxscope::core

@@ -18,7 +18,8 @@ public:
 
     void drawVolumeOverScene(const ViewFrame& frame) override {
         const Volume& volume = *frame.volume.volume;
-        VolumeScene volumeScene{volume, frame.transferFunction, defaultValueDomain(volume),
+        VolumeScene volumeScene{volume, frame.transferFunction,
+                                frame.valueDomain.value_or(defaultValueDomain(volume)),
                                 frame.scene.worldMatrix(frame.volumeNode)};
         volumeScene.bricks =
             frame.settings.emptySpaceSkipping ? frame.volume.bricks.get() : nullptr;

@@ -232,11 +232,17 @@ std::string formatScene(const SceneDocument& document) {
     }
     Json json = {{"format", kFormat}, {"version", kVersion}, {"nodes", nodes}, {"views", views}};
     if (document.volume) {
-        // The transfer function as the ParaView preset its own files hold (contracts section 2).
+        // The transfer function as the ParaView preset its own files hold (contracts section 2),
+        // with x in data units over its range where one was set (section 5).
+        const std::optional<DataRange>& range = document.volume->transferRange;
         json["volume"] = {{"source", document.volume->source},
                           {"transfer_function", Json::parse(formatTransferFunction(
-                                                    document.volume->transferFunction, "scene"))},
+                                                    document.volume->transferFunction, "scene",
+                                                    range.value_or(DataRange{})))},
                           {"settings", settingsToJson(document.volume->settings)}};
+        if (range) {
+            json["volume"]["transfer_range"] = {range->low, range->high};
+        }
         if (!document.volume->series.empty()) {
             json["volume"]["series"] = document.volume->series;
         }
@@ -270,8 +276,15 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
             const Json& volume = json.at("volume");
             VolumeState state;
             state.source = volume.at("source").get<std::string>();
-            state.transferFunction =
-                parseTransferFunction(volume.at("transfer_function").dump(), sourceName).function;
+            // With a range the x values are data units, and they are the range.
+            const bool ranged = volume.contains("transfer_range");
+            const NamedTransferFunction read =
+                parseTransferFunction(volume.at("transfer_function").dump(), sourceName, {},
+                                      ranged ? PresetX::DataUnits : PresetX::Stretched);
+            state.transferFunction = read.function;
+            if (ranged) {
+                state.transferRange = read.fileRange;
+            }
             state.settings = settingsFromJson(volume.at("settings"), err);
             state.series = volume.value("series", std::string());
             document.volume = std::move(state);

@@ -19,6 +19,8 @@ struct VolumeState {
     TransferFunction transferFunction;
     RenderSettings settings;
     std::string series;  // a DICOM folder's series UID; empty: the one with the most images
+    /// The data-unit range the transfer function covers; none: the volume's default.
+    std::optional<DataRange> transferRange;
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.

@@ -88,17 +88,24 @@ std::vector<ControlPoint> readControlPoints(const Json& list, const std::string&
     return points;
 }
 
-// The values at x, linear between the surrounding points. Computing x as
-// front + (back - front) * i / 255 keeps x exact for integer point positions, and std::lerp is
-// exact at both ends, so a 256-point file reads back bit for bit.
-std::array<double, 3> sampleAt(const std::vector<ControlPoint>& points, int entry) {
-    const double x0 = points.front().x, x1 = points.back().x;
-    const double x = x0 + (x1 - x0) * entry / double(kTransferEntryCount - 1);
+// The x of entry i over [x0, x1]. Computing it as x0 + (x1 - x0) * i / 255 keeps x exact for
+// integer point positions, and formatTransferFunction writes x the same way, so that the sampled
+// x is exactly the point's x and a 256-point file reads back bit for bit.
+double entryX(double x0, double x1, int entry) {
+    return x0 + (x1 - x0) * entry / double(kTransferEntryCount - 1);
+}
+
+// The values at x, linear between the surrounding points (std::lerp is exact at both ends), the
+// end values outside them.
+std::array<double, 3> sampleAt(const std::vector<ControlPoint>& points, double x) {
     const auto after =
         std::upper_bound(points.begin(), points.end(), x,
                          [](double value, const ControlPoint& p) { return value < p.x; });
     if (after == points.end()) {
         return points.back().values;
+    }
+    if (after == points.begin()) {
+        return points.front().values;
     }
     const ControlPoint& right = *after;
     const ControlPoint& left = *(after - 1);
@@ -110,13 +117,22 @@ std::array<double, 3> sampleAt(const std::vector<ControlPoint>& points, int entr
     return values;
 }
 
+// The x range a list's entries are sampled over: its own (stretched), or the file's.
+DataRange sampledRange(const std::vector<ControlPoint>& points, PresetX x, DataRange fileRange) {
+    return x == PresetX::Stretched ? DataRange{points.front().x, points.back().x} : fileRange;
+}
+
 TransferFunction sampleTransferFunction(const std::vector<ControlPoint>& colours,
-                                        const std::vector<ControlPoint>* alphas) {
+                                        const std::vector<ControlPoint>* alphas, PresetX x,
+                                        DataRange fileRange) {
+    const DataRange colourRange = sampledRange(colours, x, fileRange);
+    const DataRange alphaRange = alphas ? sampledRange(*alphas, x, fileRange) : DataRange{};
     TransferFunction function;
     for (int i = 0; i < kTransferEntryCount; ++i) {
-        const auto rgb = sampleAt(colours, i);
+        const auto rgb = sampleAt(colours, entryX(colourRange.low, colourRange.high, i));
         const float alpha =
-            alphas ? float(sampleAt(*alphas, i)[0]) : TransferFunction::rampEntry(i).a;
+            alphas ? float(sampleAt(*alphas, entryX(alphaRange.low, alphaRange.high, i))[0])
+                   : TransferFunction::rampEntry(i).a;
         function.setEntry(i, {float(rgb[0]), float(rgb[1]), float(rgb[2]), alpha});
     }
     return function;
@@ -131,7 +147,7 @@ void appendNumber(std::string& out, double value) {
 }  // namespace
 
 NamedTransferFunction parseTransferFunction(std::string_view json, std::string_view sourceName,
-                                            std::string_view presetName) {
+                                            std::string_view presetName, PresetX x) {
     const InputErrorSource err(sourceName);
     const Json root = parseJsonOrRefuse(json, err, "a JSON ParaView preset");
     const Json& preset = selectPreset(root, presetName, err);
@@ -150,28 +166,37 @@ NamedTransferFunction parseTransferFunction(std::string_view json, std::string_v
     if (name != preset.end() && name->is_string()) {
         result.name = name->get<std::string>();
     }
-    result.function = sampleTransferFunction(colours, alphas.empty() ? nullptr : &alphas);
+    result.fileRange = {colours.front().x, colours.back().x};
+    if (!alphas.empty()) {
+        result.fileRange = {std::min(result.fileRange.low, alphas.front().x),
+                            std::max(result.fileRange.high, alphas.back().x)};
+    }
+    result.function =
+        sampleTransferFunction(colours, alphas.empty() ? nullptr : &alphas, x, result.fileRange);
     return result;
 }
 
 NamedTransferFunction readTransferFunction(const std::filesystem::path& path,
-                                           std::string_view presetName) {
+                                           std::string_view presetName, PresetX x) {
     return parseTransferFunction(readWholeFile(path, kMaxPresetFileBytes), path.string(),
-                                 presetName);
+                                 presetName, x);
 }
 
-std::string formatTransferFunction(const TransferFunction& function, std::string_view name) {
+std::string formatTransferFunction(const TransferFunction& function, std::string_view name,
+                                   DataRange range) {
     std::string rgb, alpha;
     for (int i = 0; i < kTransferEntryCount; ++i) {
         const glm::vec4 e = function.entry(i);
         const char* separator = i + 1 < kTransferEntryCount ? ",\n" : "\n";
-        rgb += "      " + std::to_string(i);
+        std::string x;
+        appendNumber(x, entryX(range.low, range.high, i));
+        rgb += "      " + x;
         for (int c = 0; c < 3; ++c) {
             rgb += ", ";
             appendNumber(rgb, double(e[c]));
         }
         rgb += separator;
-        alpha += "      " + std::to_string(i) + ", ";
+        alpha += "      " + x + ", ";
         appendNumber(alpha, double(e.a));
         alpha += std::string(", 0.5, 0") + separator;
     }
@@ -181,8 +206,8 @@ std::string formatTransferFunction(const TransferFunction& function, std::string
 }
 
 void writeTransferFunction(const std::filesystem::path& path, const TransferFunction& function,
-                           std::string_view name) {
-    writeFileAtomically(path, formatTransferFunction(function, name));
+                           std::string_view name, DataRange range) {
+    writeFileAtomically(path, formatTransferFunction(function, name, range));
 }
 
 }  // namespace voxscope::core

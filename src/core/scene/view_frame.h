@@ -5,10 +5,12 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 
 #include "core/scene/render_settings.h"
 #include "core/scene/scene.h"
 #include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/volume.h"
@@ -37,6 +39,8 @@ struct ViewFrame {
     ViewVolume volume;
     TransferFunction transferFunction;
     std::uint64_t transferVersion = 0;
+    /// The raw values the function's entries span; none: the volume's defaultValueDomain.
+    std::optional<ValueDomain> valueDomain;
     RenderSettings settings;
 
     glm::mat4 view{1.0f};

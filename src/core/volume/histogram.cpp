@@ -22,15 +22,23 @@ namespace {
 // Counts through a table from every representable value to its bin, so the per-voxel work is
 // one load and one increment. Four interleaved count arrays keep runs of equal values (air in CT)
 // from serialising on one counter.
+// Values that OutsideValues::Skip leaves out go to this extra bin, which is then dropped.
+constexpr int kSkippedBin = kTransferEntryCount;
+
 template <class Voxel>
 std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> voxels,
-                                                         ValueDomain domain) {
+                                                         ValueDomain domain,
+                                                         OutsideValues outside) {
     constexpr std::size_t kValueCount = std::size_t{1} << (8 * sizeof(Voxel));
-    std::vector<std::uint8_t> binOfValue(kValueCount);
+    std::vector<std::uint16_t> binOfValue(kValueCount);
     for (std::size_t value = 0; value < kValueCount; ++value) {
-        binOfValue[value] = static_cast<std::uint8_t>(domain.nearestEntry(float(value)));
+        const float position = domain.entryPosition(float(value));
+        const bool inside = position > -0.5f && position < kTransferEntryCount - 0.5f;
+        binOfValue[value] = outside == OutsideValues::Skip && !inside
+                                ? std::uint16_t(kSkippedBin)
+                                : std::uint16_t(domain.nearestEntry(float(value)));
     }
-    std::array<std::array<std::uint64_t, kTransferEntryCount>, 4> partial{};
+    std::array<std::array<std::uint64_t, kTransferEntryCount + 1>, 4> partial{};
     const std::size_t whole = voxels.size() / 4 * 4;
     for (std::size_t i = 0; i < whole; i += 4) {
         ++partial[0][binOfValue[voxels[i]]];
@@ -50,10 +58,11 @@ std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> 
 
 }  // namespace
 
-Histogram computeHistogram(const Volume& volume, ValueDomain domain) {
+Histogram computeHistogram(const Volume& volume, ValueDomain domain, OutsideValues outside) {
     Histogram histogram;
     histogram.domain = domain;
-    histogram.counts = volume.visitVoxels([&](auto voxels) { return countBins(voxels, domain); });
+    histogram.counts =
+        volume.visitVoxels([&](auto voxels) { return countBins(voxels, domain, outside); });
     return histogram;
 }
 

@@ -20,7 +20,14 @@ struct Histogram {
     std::uint64_t largestCount() const;
 };
 
-/// One pass over the voxels. Values outside the domain count in the end bins.
-Histogram computeHistogram(const Volume& volume, ValueDomain domain);
+/// What becomes of values outside the domain (beyond half an entry past either end).
+enum class OutsideValues {
+    ClampToEnds,  // counted in the end bins, as the transfer function classifies them
+    Skip,         // not counted: a zoomed view's histogram of the values in view
+};
+
+/// One pass over the voxels.
+Histogram computeHistogram(const Volume& volume, ValueDomain domain,
+                           OutsideValues outside = OutsideValues::ClampToEnds);
 
 }  // namespace voxscope::core

@@ -27,6 +27,7 @@ ViewGrid::ViewGrid(SceneDocument& document, const QString& cpuReason, QWidget* p
         m_viewports[i] = new ViewportWidget(document, surface, kinds[i]);
         layout->addWidget(m_viewports[i], i / 2, i % 2);
         connect(m_viewports[i], &ViewportWidget::frameTimed, this, &ViewGrid::frameTimed);
+        connect(m_viewports[i], &ViewportWidget::peakRequested, this, &ViewGrid::peakRequested);
     }
     m_viewports[0]->setFocus();
 }
@@ -43,6 +44,12 @@ ViewportWidget* ViewGrid::activeViewport() const {
 void ViewGrid::setTool(Tool tool) {
     for (ViewportWidget* viewport : m_viewports) {
         viewport->setTool(tool);
+    }
+}
+
+void ViewGrid::setLegendVisible(bool visible) {
+    for (ViewportWidget* viewport : m_viewports) {
+        viewport->setLegendVisible(visible);
     }
 }
 

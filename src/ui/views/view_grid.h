@@ -52,9 +52,14 @@ public:
     /// drawn on the CPU), answering events meanwhile.
     void waitForFrames();
 
+    /// View > Colour legend: the transfer function's legend in the perspective views.
+    void setLegendVisible(bool visible);
+
 signals:
     /// Milliseconds a view's last frame took.
     void frameTimed(double milliseconds);
+    /// A view's Ctrl+click on the volume (ViewportWidget::peakRequested).
+    void peakRequested(double dataValue);
 
 private:
     /// Every view on this sphere.
