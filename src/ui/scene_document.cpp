@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QUndoCommand>
+#include <glm/common.hpp>
 
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/scene/patient_placement.h"
@@ -302,12 +303,9 @@ void SceneDocument::addTransferPeak(double dataValue, const glm::vec4& colour, d
         const double x =
             range.low + (range.high - range.low) * i / double(core::kTransferEntryCount - 1);
         const float weight = float(std::exp(-0.5 * std::pow((x - dataValue) / width, 2.0)));
-        glm::vec4 entry = function.entry(i);
-        if (weight > 0.5f) {
-            entry = glm::vec4(glm::vec3(colour), entry.a);
-        }
-        entry.a = std::max(entry.a, colour.a * weight);
-        function.setEntry(i, entry);
+        const glm::vec4 entry = function.entry(i);
+        function.setEntry(i, glm::vec4(glm::mix(glm::vec3(entry), glm::vec3(colour), weight),
+                                       std::max(entry.a, colour.a * weight)));
     }
     setTransferFunction(function, tr("Add a peak at %1").arg(dataValue, 0, 'g', 5));
 }

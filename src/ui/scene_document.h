@@ -113,9 +113,9 @@ public:
     /// Function and range together, as one undo step.
     void setTransferState(const TransferState& state, const QString& text);
     /// One undoable edit: a Gaussian peak centred on `dataValue` (data units), of the given
-    /// colour (alpha: the peak's opacity) and standard deviation `width` (data units), put over
-    /// the function where it is higher (each channel the larger of the two; colour where the
-    /// peak's weight is more than half). Costs the views one transfer-function upload.
+    /// colour (alpha: the peak's opacity) and standard deviation `width` (data units): each
+    /// entry's colour moves towards the peak's by the Gaussian's weight there, and its opacity
+    /// becomes the larger of its own and the peak's. Costs the views one transfer-function upload.
     void addTransferPeak(double dataValue, const glm::vec4& colour, double width);
     quint64 transferVersion() const { return m_transferVersion; }
     /// For the undo commands only.

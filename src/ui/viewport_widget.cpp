@@ -478,8 +478,13 @@ bool ViewportWidget::requestPeakAt(QPointF point) {
     if (!value) {
         return false;
     }
-    m_peakClock = clock;
+    const quint64 versionBefore = m_document.transferVersion();
     emit peakRequested(*value);
+    // A peak that changes nothing (the same colour and opacity already there) draws no frame:
+    // then there is nothing to time.
+    if (m_document.transferVersion() != versionBefore) {
+        m_peakClock = clock;
+    }
     return true;
 }
 

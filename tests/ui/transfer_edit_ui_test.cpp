@@ -165,21 +165,44 @@ TEST_F(TransferEditUiTest, CtrlClickOnTheVolumeAddsAPeakAtTheValueItShows) {
 
     QTest::mouseClick(view, Qt::LeftButton, Qt::ControlModifier, centre);
     EXPECT_EQ(document().undoStack().count(), undoSteps + 1);
-    // The entry nearest the value has the peak's colour and at least its opacity.
+    // The entry nearest the value has the peak's colour and opacity.
     const core::DataRange range = document().transferRange();
     const int entry = int(std::lround((*value - range.low) / (range.high - range.low) * 255.0));
     const glm::vec4 peak = document().transferFunction().entry(entry);
     const QColor colour = panel()->peakColour();
-    EXPECT_FLOAT_EQ(peak.r, float(colour.redF()));
-    EXPECT_FLOAT_EQ(peak.g, float(colour.greenF()));
-    EXPECT_FLOAT_EQ(peak.b, float(colour.blueF()));
-    EXPECT_GE(peak.a, float(colour.alphaF()) - 1e-3f);
+    // Within half an entry of the centre the Gaussian (2% of the range wide, 5.1 entries)
+    // weighs more than exp(-0.5 (0.5 / 5.1)^2) = 0.995.
+    EXPECT_NEAR(peak.r, float(colour.redF()), 0.005f);
+    EXPECT_NEAR(peak.g, float(colour.greenF()), 0.005f);
+    EXPECT_NEAR(peak.b, float(colour.blueF()), 0.005f);
+    EXPECT_GE(peak.a, 0.995f * float(colour.alphaF()));
     // The next frame carries it, and says how long from the click.
     QTRY_VERIFY_WITH_TIMEOUT(view->lastPeakMs().has_value(), 20000);
     EXPECT_GT(*view->lastPeakMs(), 0.0);
 
     document().undoStack().undo();
     EXPECT_EQ(document().transferState(), before);
+}
+
+TEST_F(TransferEditUiTest, APeakIsAGaussianInDataUnits) {
+    openVolume("phantom:shepp-logan:32");  // 16-bit, raw = data units
+    document().setTransferFunction(core::TransferFunction(), "ramp");
+    const core::DataRange range = document().transferRange();
+    const double centre = range.low + (range.high - range.low) * 100.0 / 255.0;  // entry 100
+    const double width = (range.high - range.low) * 10.0 / 255.0;                // 10 entries
+    const glm::vec4 colour(0.0f, 1.0f, 0.0f, 0.8f);
+    const int undoSteps = document().undoStack().count();
+    document().addTransferPeak(centre, colour, width);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);
+    const core::TransferFunction& function = document().transferFunction();
+    EXPECT_NEAR(function.entry(100).g, 1.0f, 1e-6f);  // the centre: the peak's colour
+    EXPECT_NEAR(function.entry(100).a, 0.8f, 1e-6f);
+    // One standard deviation away the weight is exp(-1/2) = 0.6065: green moves from the
+    // ramp's 110/255 that far towards 1, opacity is the larger of 110/255 and 0.8 * 0.6065.
+    const float weight = std::exp(-0.5f);
+    EXPECT_NEAR(function.entry(110).g, 110.0f / 255.0f + (1.0f - 110.0f / 255.0f) * weight, 1e-5f);
+    EXPECT_NEAR(function.entry(110).a, 0.8f * weight, 1e-5f);
+    EXPECT_EQ(function.entry(200), core::TransferFunction::rampEntry(200));  // 10 sd away
 }
 
 TEST_F(TransferEditUiTest, TheViewMenuShowsTheLegendInThe3DView) {
