@@ -274,8 +274,10 @@ void ViewportWidget::frameDrawn(float scale, double milliseconds) {
         // The click's picture: its one TF upload and the frame with it (issue 19's figure).
         m_lastPeakMs = double(m_peakClock.nsecsElapsed()) / 1e6;
         m_peakClock.invalidate();
-        std::fprintf(stderr, "voxscope: peak added: %.1f ms from the click to the new picture\n",
-                     *m_lastPeakMs);
+        std::fprintf(stderr,
+                     "voxscope: peak added: %.1f ms from the click to the new picture (%dx%d "
+                     "pixels at scale %.2f)\n",
+                     *m_lastPeakMs, width(), height(), double(scale));
     }
     if (scale == 1.0f) {
         m_fullFrameMs = milliseconds;

@@ -68,6 +68,14 @@ TEST(HalfOpacityValue, MipAndATransparentFunctionGiveTheLargestValue) {
     EXPECT_EQ(valueOf(volume, clear, kFromBelow), 250.0f);
 }
 
+TEST(HalfOpacityValue, AFaintRayGivesItsLargestValue) {
+    // Opacity 0.001 a voxel everywhere: the ray's final opacity is 1 - 0.999^32 = 0.03, under
+    // kSeenOpacity. Half of it would be reached half way, in the faint slab (about 150); the
+    // picture there is mostly background, so the click means the ray's largest value.
+    TransferFunction haze = test::constantFunction(glm::vec4(1.0f, 1.0f, 1.0f, 0.001f));
+    EXPECT_EQ(valueOf(threeLayers(), haze, kFromBelow), 250.0f);
+}
+
 TEST(HalfOpacityValue, ARayThatMissesTheBoxFindsNothing) {
     const Volume volume = threeLayers();
     EXPECT_FALSE(valueOf(volume, layerFunction(), {{2.0f, 0.0f, 5.0f}, {0.0f, 0.0f, -1.0f}}));

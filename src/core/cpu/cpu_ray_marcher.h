@@ -87,12 +87,13 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
 
 /// The value a world ray shows most (raw stored units), for a click that adds a transfer-function
 /// peak: in DVR the sampled value where the opacity composited front to back first reaches half
-/// of the ray's final opacity; in MIP the ray's largest value; where the ray stays transparent
-/// (final opacity under kSeenOpacity), its largest value too, so that a click on a structure the
-/// function hides still finds it. Samples as visibleDistance does; nullopt where the ray misses
-/// the (cut) box.
+/// of the ray's final opacity; in MIP the ray's largest value; where the ray shows little (final
+/// opacity under kSeenOpacity: the picture there is mostly background), its largest value too,
+/// so that a click on a structure the function hides still finds it, and a click beside the
+/// object does not pick the faint haze of air. Samples as visibleDistance does; nullopt where
+/// the ray misses the (cut) box.
 std::optional<float> halfOpacityValue(const VolumeScene& scene, const RenderSettings& settings,
                                       const Ray& worldRay);
-inline constexpr float kSeenOpacity = 1.0f / 256.0f;
+inline constexpr float kSeenOpacity = 0.1f;
 
 }  // namespace voxscope::core
