@@ -20,6 +20,8 @@ struct VolumeState {
     TransferFunction transferFunction;
     RenderSettings settings;
     std::string series;  // a DICOM folder's series UID; empty: the one with the most images
+    /// The data-unit range the transfer function covers; none: the volume's default.
+    std::optional<DataRange> transferRange;
     SliceState slices;   // what the slice views show (issue 17)
 };
 
