@@ -480,8 +480,8 @@ void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera
                 QFileInfo(source).absoluteFilePath());
         }
         document.volume =
-            core::VolumeState{source.toStdString(), m_transfer.function, m_renderSettings,
-                              m_volumeSeries.toStdString(), m_transfer.range, m_slices};
+            core::VolumeState{source.toStdString(),         m_transfer.function, m_renderSettings,
+                              m_volumeSeries.toStdString(), m_transfer.range,    m_slices};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

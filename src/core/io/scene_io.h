@@ -22,7 +22,7 @@ struct VolumeState {
     std::string series;  // a DICOM folder's series UID; empty: the one with the most images
     /// The data-unit range the transfer function covers; none: the volume's default.
     std::optional<DataRange> transferRange;
-    SliceState slices;   // what the slice views show (issue 17)
+    SliceState slices;  // what the slice views show (issue 17)
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
