@@ -116,8 +116,8 @@ MainWindow::DrawingChoice MainWindow::chooseDrawing(ViewDrawing drawing) {
     }
     if (drawing == ViewDrawing::Automatic && gl.software) {
         const QString name = gl.renderer.section(" (", 0, 0);
-        return {tr("OpenGL is %1, a software rasteriser: the CPU ray caster is faster").arg(name),
-                gl.renderer};
+        // Short: the status bar holds it beside the volume's facts and the frame time.
+        return {tr("faster than %1, software OpenGL").arg(name), gl.renderer};
     }
     return {{}, gl.renderer};
 }

@@ -298,7 +298,7 @@ TEST(CpuViews, AutomaticDrawingTakesTheCpuCasterOverSoftwareOpenGl) {
             << "view " << i << " over " << qPrintable(support.renderer);
     }
     if (support.software) {
-        EXPECT_TRUE(window->cpuReason().contains("software rasteriser"))
+        EXPECT_TRUE(window->cpuReason().contains("software OpenGL"))
             << window->cpuReason().toStdString();
         EXPECT_TRUE(window->cpuReason().contains(support.renderer.section(" (", 0, 0)))
             << window->cpuReason().toStdString();
