@@ -115,9 +115,9 @@ MainWindow::DrawingChoice MainWindow::chooseDrawing(ViewDrawing drawing) {
         return {gl.reason, gl.renderer};
     }
     if (drawing == ViewDrawing::Automatic && gl.software) {
-        const QString name = gl.renderer.section(" (", 0, 0);
         // Short: the status bar holds it beside the volume's facts and the frame time.
-        return {tr("faster than %1, software OpenGL").arg(name), gl.renderer};
+        return {tr("faster than %1, software OpenGL").arg(shortRendererName(gl.renderer)),
+                gl.renderer};
     }
     return {{}, gl.renderer};
 }
@@ -135,10 +135,9 @@ void MainWindow::buildStatusBar() {
         note->setStyleSheet("color: #b35c00;");
         statusBar()->addPermanentWidget(note);
     } else {
-        // The driver's name without its details ("llvmpipe", "NVIDIA H100 80GB HBM3"): the
-        // whole string is in the tooltip.
+        // The driver's name without its details: the whole string is in the tooltip.
         const QString& renderer = m_drawing.glRenderer;
-        const QString name = renderer.section('/', 0, 0).section(" (", 0, 0);
+        const QString name = shortRendererName(renderer);
         auto* note = new QLabel(isSoftwareRenderer(renderer) ? tr("OpenGL: %1 (software)").arg(name)
                                                              : tr("OpenGL: %1").arg(name));
         note->setToolTip(renderer);

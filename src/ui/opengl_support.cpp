@@ -51,4 +51,8 @@ bool isSoftwareRenderer(const QString& renderer) {
     return false;
 }
 
+QString shortRendererName(const QString& renderer) {
+    return renderer.section('/', 0, 0).section(" (", 0, 0);
+}
+
 }  // namespace voxscope::ui

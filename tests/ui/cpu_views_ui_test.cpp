@@ -261,6 +261,8 @@ TEST(SoftwareOpenGl, IsKnownByItsRendererString) {
     EXPECT_TRUE(isSoftwareRenderer("Software Rasterizer"));
     EXPECT_FALSE(isSoftwareRenderer("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
     EXPECT_FALSE(isSoftwareRenderer("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.7)"));
+    EXPECT_EQ(shortRendererName("llvmpipe (LLVM 15.0.6, 256 bits)"), "llvmpipe");
+    EXPECT_EQ(shortRendererName("NVIDIA H100 80GB HBM3/PCIe/SSE2"), "NVIDIA H100 80GB HBM3");
 }
 
 // The status bar says which renderer draws the views: the OpenGL driver, and that it is
@@ -300,7 +302,7 @@ TEST(CpuViews, AutomaticDrawingTakesTheCpuCasterOverSoftwareOpenGl) {
     if (support.software) {
         EXPECT_TRUE(window->cpuReason().contains("software OpenGL"))
             << window->cpuReason().toStdString();
-        EXPECT_TRUE(window->cpuReason().contains(support.renderer.section(" (", 0, 0)))
+        EXPECT_TRUE(window->cpuReason().contains(shortRendererName(support.renderer)))
             << window->cpuReason().toStdString();
         const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
         ASSERT_NE(note, nullptr);
