@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/transfer/value_domain.h"
+#include "main_window_fixture.h"
 #include "orientation_scan.h"
 #include "shown_window.h"
 #include "test_files.h"
@@ -32,27 +33,9 @@
 namespace voxscope::ui {
 namespace {
 
-class SliceViewsTest : public testing::Test {
-public:
-    void SetUp() override { m_window = test::showMainWindow({1400, 1000}); }
-    void TearDown() override { test::closeWithoutAsking(m_window); }
-
-    void openVolume(const QString& source) {
-        QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
-        m_window->openVolume(source);
-        ASSERT_TRUE(finished.wait(30000));
-        ASSERT_TRUE(document().loadedVolume().volume);
-    }
-    SceneDocument& document() { return m_window->document(); }
+class SliceViewsTest : public test::MainWindowTest {
+public:  // measureWheelSteps below drives the views through it
     const core::Volume& volume() { return *document().loadedVolume().volume; }
-    ViewportWidget* viewOfKind(core::ViewKind kind) {
-        for (int index = 0; index < 4; ++index) {
-            if (m_window->viewport(index)->camera().kind == kind) {
-                return m_window->viewport(index);
-            }
-        }
-        return nullptr;
-    }
     SliceCanvas* show(core::ViewKind kind, core::SliceAxis axis) {
         ViewportWidget* view = viewOfKind(kind);
         view->sliceSelector()->setCurrentIndex(1 + int(axis));
@@ -79,7 +62,6 @@ public:
         sendMouse(widget, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
     }
 
-    std::unique_ptr<MainWindow> m_window;
     SliceCanvas* m_top = nullptr;
     SliceCanvas* m_front = nullptr;
     SliceCanvas* m_side = nullptr;

@@ -11,6 +11,7 @@
 #include <QTest>
 #include <QWheelEvent>
 
+#include "main_window_fixture.h"
 #include "shown_window.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
@@ -23,28 +24,9 @@
 namespace voxscope::ui {
 namespace {
 
-class TransferEditUiTest : public testing::Test {
+class TransferEditUiTest : public test::MainWindowTest {
 protected:
-    void SetUp() override { m_window = test::showMainWindow({1400, 1000}); }
-    void TearDown() override { test::closeWithoutAsking(m_window); }
-
-    void openVolume(const QString& source) {
-        QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
-        m_window->openVolume(source);
-        ASSERT_TRUE(finished.wait(30000));
-        ASSERT_TRUE(document().loadedVolume().volume);
-    }
-    SceneDocument& document() { return m_window->document(); }
-    TransferFunctionPanel* panel() { return m_window->transferFunctionPanel(); }
-    TransferFunctionEditor* editor() { return panel()->editor(); }
-    ViewportWidget* perspectiveView() {
-        for (int index = 0; index < 4; ++index) {
-            if (m_window->viewport(index)->camera().kind == core::ViewKind::Perspective) {
-                return m_window->viewport(index);
-            }
-        }
-        return nullptr;
-    }
+    ViewportWidget* perspectiveView() { return viewOfKind(core::ViewKind::Perspective); }
 
     void wheel(int x, int notches, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
         const QPointF at(x, 128);
@@ -52,19 +34,6 @@ protected:
                           Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
         QApplication::sendEvent(editor(), &event);
     }
-    void stroke(QPoint from, QPoint to) {
-        QMouseEvent press(QEvent::MouseButtonPress, from, editor()->mapToGlobal(from),
-                          Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &press);
-        QMouseEvent move(QEvent::MouseMove, to, editor()->mapToGlobal(to), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &move);
-        QMouseEvent release(QEvent::MouseButtonRelease, to, editor()->mapToGlobal(to),
-                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &release);
-    }
-
-    std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(TransferEditUiTest, ZoomIsAViewThatLeavesTheFunctionAsItWas) {
@@ -107,7 +76,7 @@ TEST_F(TransferEditUiTest, AStrokeWhileZoomedEditsOnlyTheEntriesInView) {
     wheel(128, 4);
     const int first = int(std::ceil(editor()->viewStart()));
     const int last = int(std::floor(editor()->viewEnd()));
-    stroke({0, 0}, {255, 0});  // the top edge across the whole editor: opacity and colour 1
+    strokeEditor({0, 0}, {255, 0});  // the top edge across the whole editor: opacity and colour 1
     const core::TransferFunction& after = document().transferFunction();
     for (int i = 0; i < core::kTransferEntryCount; ++i) {
         if (i < first || i > last) {

@@ -25,6 +25,7 @@
 #include "core/volume/phantom.h"
 #include "grabbed_image.h"
 #include "image_compare.h"
+#include "main_window_fixture.h"
 #include "orientation_scan.h"
 #include "shown_window.h"
 #include "ui/iso_value_slider.h"
@@ -45,51 +46,13 @@
 namespace voxscope::ui {
 namespace {
 
-class VolumeUiTest : public testing::Test {
+class VolumeUiTest : public test::MainWindowTest {
 protected:
-    void SetUp() override { m_window = test::showMainWindow({1400, 1000}); }
-    void TearDown() override { test::closeWithoutAsking(m_window); }
-
-    // Opens through the same code path as Add > Volume (the dialog itself bypassed) and waits.
-    void openVolume(const QString& source) {
-        QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
-        m_window->openVolume(source);
-        ASSERT_TRUE(finished.wait(30000));
-        ASSERT_TRUE(document().loadedVolume().volume);
-    }
-
-    SceneDocument& document() { return m_window->document(); }
-    // The view of this kind among the four (which index holds which is the grid's business).
-    ViewportWidget* viewOfKind(core::ViewKind kind) {
-        for (int index = 0; index < 4; ++index) {
-            if (m_window->viewport(index)->camera().kind == kind) {
-                return m_window->viewport(index);
-            }
-        }
-        return nullptr;
-    }
-    TransferFunctionPanel* panel() { return m_window->transferFunctionPanel(); }
-    TransferFunctionEditor* editor() { return panel()->editor(); }
-
-    void strokeEditor(QPoint from, QPoint to) {
-        QMouseEvent press(QEvent::MouseButtonPress, from, editor()->mapToGlobal(from),
-                          Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &press);
-        QMouseEvent move(QEvent::MouseMove, to, editor()->mapToGlobal(to), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &move);  // one big jump: the line must fill the gap
-        QMouseEvent release(QEvent::MouseButtonRelease, to, editor()->mapToGlobal(to),
-                            Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
-        QApplication::sendEvent(editor(), &release);
-    }
-
     void checkOnly(int channel) {
         for (int c = 0; c < 4; ++c) {
             panel()->channelBox(c)->setChecked(c == channel);
         }
     }
-
-    std::unique_ptr<MainWindow> m_window;
 };
 
 TEST_F(VolumeUiTest, TheLoaderMakesTheGradientsSoTheFirstShadedFrameDoesNotWaitForThem) {
