@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 #include <string>
 
@@ -198,6 +199,37 @@ TEST(FastRayCaster, ANodeTransformIsFollowed) {
     expectClose(
         renderBoth(volume, TransferFunction(), OrbitCamera(), RenderSettings(), 40, worldFromLocal),
         "rotated, scaled, moved");
+}
+
+// The fast caster draws only the pixels inside the rectangle around the (cropped) box's
+// projected corners and gives the rest the background: a box cut down to a corner of the
+// volume, moved off centre by the node and seen obliquely, in both projections, must still
+// match the reference pixel for pixel, its edge pixels included, and cover only part of the
+// picture (so that the rectangle cuts).
+TEST(FastRayCaster, PixelsOutsideTheProjectedBoxAreTheBackgroundAsInTheReference) {
+    const Volume volume = constantVolume({16, 16, 16}, 200);
+    const TransferFunction opaque = constantFunction({0.9f, 0.6f, 0.3f, 1.0f});
+    RenderSettings settings = unshaded();
+    settings.background = {0.1f, 0.2f, 0.3f};
+    settings.crop = {{0.5f, 0.0f, 0.25f}, {1.0f, 0.5f, 0.75f}};
+    const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, -0.1f, 0.0f));
+    OrbitCamera camera;
+    camera.azimuthDeg = 33.0f;
+    camera.elevationDeg = -21.0f;
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        camera.projection = projection;
+        SCOPED_TRACE(projection == Projection::Perspective ? "perspective" : "orthographic");
+        const Pair pair = renderBoth(volume, opaque, camera, settings, 48, moved);
+        expectSamePixels(pair);
+        int background = 0;
+        for (int row = 0; row < 48; ++row) {
+            for (int column = 0; column < 48; ++column) {
+                background += pair.reference.at(column, row).a == 0.0f ? 1 : 0;
+            }
+        }
+        EXPECT_GT(background, 48 * 48 / 2);  // the corner box covers less than half
+        EXPECT_LT(background, 48 * 48);      // and something
+    }
 }
 
 TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {

@@ -117,6 +117,18 @@ public:
         return int(std::ceil(std::max(exit, 0.0f)));
     }
 
+    /// Advances to the brick that holds sample k, k at or past this brick's samples, if that
+    /// takes at most maxSteps bricks; false (the cursor somewhere on the way) if it takes more.
+    bool advanceTo(int k, int maxSteps) {
+        for (int steps = 0; std::min({m_exit.x, m_exit.y, m_exit.z}) <= float(k); ++steps) {
+            if (steps == maxSteps) {
+                return false;
+            }
+            advance();
+        }
+        return true;
+    }
+
     void advance() {
         const int axis =
             m_exit.x <= m_exit.y ? (m_exit.x <= m_exit.z ? 0 : 2) : (m_exit.y <= m_exit.z ? 1 : 2);

@@ -17,6 +17,9 @@ namespace {
 
 using shader::kMinGradientLength;
 
+// The most bricks a cursor steps through to follow a leap before a new cursor is cheaper.
+constexpr int kLeapSteps = 6;
+
 // Decoded precomputed gradients are in fractions of the volume's value range: this makes them
 // fractions of the domain, as the reference's are.
 float precomputedGradientScale(const GradientVolume& gradients, ValueDomain domain) {
@@ -390,7 +393,10 @@ glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) c
         if (empty > 1) {
             // Past the whole cube of empty bricks around this one, then walk on from there.
             k = m_bricks->nextSampleAfter(ray, cursor.brick(), k, empty - 1);
-            cursor = BrickCursor(*m_bricks, ray, k);
+            // Stepping brick by brick is cheaper than a new cursor for a short leap.
+            if (!cursor.advanceTo(k, kLeapSteps)) {
+                cursor = BrickCursor(*m_bricks, ray, k);
+            }
             continue;
         }
         cursor.advance();

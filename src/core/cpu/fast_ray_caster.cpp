@@ -9,10 +9,12 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <limits>
 #include <optional>
 
 #include "core/cpu/fast_march.h"
 #include "core/cpu/ray_steps.h"
+#include "core/scene/volume_cut.h"
 #include "core/volume/gradient_volume.h"
 
 namespace voxscope::core {
@@ -22,6 +24,46 @@ namespace {
 // Rays per tile side: 16 x 16 rays share bricks and cache lines, and a 512 x 512 frame makes
 // 1024 tiles, plenty for TBB to balance cores whose tiles differ in cost.
 constexpr int kTileSize = 16;
+
+// The pixels whose rays may meet a box, columns [left, right) and rows [top, bottom): the
+// rectangle around its projected corners, with a margin for rounding. Every pixel where the box
+// lies partly behind the eye (or on its plane), since there projected corners bound nothing.
+struct PixelBounds {
+    int left, top, right, bottom;
+
+    bool holds(int column, int row) const {
+        return column >= left && column < right && row >= top && row < bottom;
+    }
+};
+
+PixelBounds boxPixelBounds(const glm::mat4& clipFromLocal, const LocalBox& box, int width,
+                           int height) {
+    const PixelBounds everything{0, 0, width, height};
+    glm::vec2 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 local((corner & 1) ? box.high.x : box.low.x,
+                              (corner & 2) ? box.high.y : box.low.y,
+                              (corner & 4) ? box.high.z : box.low.z);
+        const glm::vec4 clip = clipFromLocal * glm::vec4(local, 1.0f);
+        constexpr float kInFront = 1e-4f;  // of the camera's distance unit
+        if (!(clip.w > kInFront)) {
+            return everything;
+        }
+        // rayThroughPoint's pixel from normalised device coordinates, y down.
+        const glm::vec2 pixel((clip.x / clip.w + 1.0f) * 0.5f * float(width),
+                              (1.0f - clip.y / clip.w) * 0.5f * float(height));
+        low = glm::min(low, pixel);
+        high = glm::max(high, pixel);
+    }
+    // Two pixels of margin cover the rounding of the corners' projection and of the rays.
+    constexpr float kMargin = 2.0f;
+    const auto clampTo = [](float value, int size) {
+        return int(std::clamp(value, 0.0f, float(size)));
+    };
+    return {
+        clampTo(std::floor(low.x - kMargin), width), clampTo(std::floor(low.y - kMargin), height),
+        clampTo(std::ceil(high.x + kMargin), width), clampTo(std::ceil(high.y + kMargin), height)};
+}
 
 // What every pixel's ray setup shares: the matrices, in the reference's spaces.
 struct FrameSetup {
@@ -33,6 +75,7 @@ struct FrameSetup {
     int width;
     int height;
     const OpaqueLayer* under;
+    PixelBounds volumeBounds;  // no ray outside them meets the (cut) box
 };
 
 FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, const glm::mat4& view,
@@ -40,6 +83,9 @@ FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, cons
                           int height, const OpaqueLayer* under) {
     const VolumeGeometry& geometry = march.geometry();
     const glm::vec3 voxelPerLocal = geometry.dims / geometry.extent;
+    const PixelBounds bounds =
+        boxPixelBounds(projection * view * scene.worldFromLocal,
+                       croppedBox(geometry.extent, settings.crop), width, height);
     return {glm::inverse(projection * view),
             glm::inverse(scene.worldFromLocal),
             voxelPerLocal,
@@ -47,7 +93,8 @@ FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, cons
             settings.stepVoxels * geometry.voxelLocal,
             width,
             height,
-            under};
+            under,
+            bounds};
 }
 
 // The reference's sample count and positions (sampleCount, tOf), as a ray in voxel coordinates.
@@ -58,8 +105,19 @@ VoxelRay voxelRay(const FrameSetup& frame, const Ray& ray, glm::vec2 span, float
     return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin, step, 1.0f / step, count};
 }
 
+// What a pixel whose ray meets no volume shows.
+glm::vec4 backgroundPixel(const FrameSetup& frame, const RenderSettings& settings, int column,
+                          int row) {
+    const glm::vec3 behind =
+        frame.under ? glm::vec3(frame.under->colour.at(column, row)) : settings.background;
+    return {behind, 0.0f};
+}
+
 glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
                       const RenderSettings& settings, int column, int row) {
+    if (!frame.volumeBounds.holds(column, row)) {
+        return backgroundPixel(frame, settings, column, row);  // saves the ray set-up
+    }
     const Ray worldRay =
         rayThroughPixel(frame.worldFromClip, column, row, frame.width, frame.height);
     const glm::vec3 origin = glm::vec3(frame.localFromWorld * glm::vec4(worldRay.origin, 1.0f));

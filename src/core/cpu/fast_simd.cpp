@@ -227,7 +227,8 @@ HWY_INLINE void shade(const Shading& shading, const Gradient& g, Quad& colour) {
 
 // StepTransferTable::classify, one channel at a time: the node pair and the weight between.
 struct Lookup {
-    VI at;  // the first float of the lower node
+    VI node;  // the lower node
+    VI at;    // its first float
     VF f;
 };
 
@@ -238,7 +239,17 @@ HWY_INLINE Lookup lookupOf(const Table& table, VF value) {
         hn::Mul(hn::Sub(value, hn::Set(df, table.low)), hn::Set(df, table.nodesPerValue));
     const VF clamped = hn::Min(hn::Max(position, hn::Zero(df)), hn::Set(df, table.lastNode));
     const VI node = hn::ConvertTo(di, clamped);
-    return {hn::ShiftLeft<2>(node), hn::Sub(clamped, hn::ConvertTo(df, node))};  // 4 floats a node
+    return {node, hn::ShiftLeft<2>(node),
+            hn::Sub(clamped, hn::ConvertTo(df, node))};  // 4 floats a node
+}
+
+// The opacity channel from the table's opacities alone (the same floats as the nodes').
+HWY_INLINE VF tableAlpha(const Table& table, const Lookup& lookup) {
+    const DF df;
+    const DI di;
+    const VF a = hn::GatherIndex(df, table.alpha, lookup.node);
+    const VF b = hn::GatherIndex(df, table.alpha, hn::Add(lookup.node, hn::Set(di, 1)));
+    return lerp(a, b, lookup.f);
 }
 
 HWY_INLINE VF tableChannel(const Table& table, const Lookup& lookup, int channel) {
@@ -284,7 +295,7 @@ bool ClassifySamples(const Voxels& voxels, const Table& table, const Shading* sh
         const Lookup lookup = lookupOf(table, trilinear(voxels, cell));
         // The opacity first: most samples in an occupied brick are often transparent (85 % on
         // the foot under the bench ramp), and then neither colour nor gradient is needed.
-        const VF alpha = tableChannel(table, lookup, 3);
+        const VF alpha = tableAlpha(table, lookup);
         const auto visible = hn::Gt(alpha, hn::Zero(df));
         if (hn::AllFalse(df, hn::And(visible, hn::FirstN(df, std::size_t(count - i))))) {
             const VF zero = hn::Zero(df);

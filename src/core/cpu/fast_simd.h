@@ -26,6 +26,8 @@ struct Voxels {
 /// StepTransferTable's nodes and mapping.
 struct Table {
     const float* nodes;  // RGBA per node, with the padding node
+    const float* alpha;  // the nodes' opacities alone: a quarter of the bytes, so the
+                         // opacity-first test's gathers stay in the first-level cache
     float low;
     float nodesPerValue;
     float lastNode;

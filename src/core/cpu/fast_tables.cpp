@@ -18,6 +18,10 @@ StepTransferTable::StepTransferTable(const TransferFunction& function, ValueDoma
         m_nodes[std::size_t(node)] = rgba;
     }
     m_nodes.back() = m_nodes[std::size_t(kNodeCount) - 1];
+    m_alpha.reserve(m_nodes.size());
+    for (const glm::vec4& node : m_nodes) {
+        m_alpha.push_back(node.a);
+    }
 }
 
 SpecularPower::SpecularPower(float shininess)

@@ -37,13 +37,14 @@ public:
     /// The same table for the SIMD lanes (simd::Table).
     simd::Table lanes() const {
         static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "nodes read as RGBA floats");
-        return {&m_nodes.front().r, m_domain.low, m_nodesPerValue, kLastNode};
+        return {&m_nodes.front().r, m_alpha.data(), m_domain.low, m_nodesPerValue, kLastNode};
     }
 
 private:
     static constexpr int kNodeCount = (kTransferEntryCount - 1) * kSubEntries + 1;
     static constexpr float kLastNode = float(kNodeCount - 1);
     std::vector<glm::vec4> m_nodes;  // kNodeCount nodes and a copy of the last
+    std::vector<float> m_alpha;      // m_nodes' opacities, for the lanes
     ValueDomain m_domain;
     float m_nodesPerValue;  // one division per frame instead of one per sample
 };
