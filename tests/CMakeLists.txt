@@ -45,6 +45,7 @@ add_executable(voxscope_unit_tests
     unit/slicer_presets_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
+    unit/transfer_peaks_test.cpp
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
     unit/volume_cut_test.cpp

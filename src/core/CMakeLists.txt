@@ -40,6 +40,7 @@ add_library(voxscope_core
     transfer/auto_transfer.cpp
     transfer/colour_legend.cpp
     transfer/transfer_function.cpp
+    transfer/transfer_peaks.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp
     volume/downsample.cpp

@@ -29,6 +29,7 @@ add_library(voxscope_ui
     series_chooser.cpp
     transfer_function_editor.cpp
     transfer_function_panel.cpp
+    transfer_peak_handles.cpp
     transfer_presets.cpp
     user_messages.cpp
     value_axis.cpp

@@ -30,7 +30,7 @@ bool applyStartupTransferFunction(SceneDocument& document, const QString& option
         const PresetLook look =
             lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram,
                            core::parseTransferRange(range.toStdString()));
-        document.restoreTransferState({look.function, look.range});
+        document.restoreTransferState({look.function, look.range, {}});
         if (look.shading) {
             document.restoreRenderSettings(withShading(document.renderSettings(), *look.shading));
         }

@@ -48,6 +48,12 @@ public:
         return {Source::TransferStroke, core::kNoNode, 0, nextSerial()};
     }
 
+    /// One drag (or one wheel burst) of a transfer-function peak's handle in the editor; call it
+    /// at the press.
+    static MergeKey transferPeakDrag() {
+        return {Source::TransferPeak, core::kNoNode, 0, nextSerial()};
+    }
+
     bool isNone() const { return m_source == Source::None; }
     /// Whether an edit with this key merges with the previous edit's `other`.
     bool mergesWith(const MergeKey& other) const { return !isNone() && *this == other; }
@@ -60,6 +66,7 @@ private:
         PropertyField,
         RenderSetting,
         TransferStroke,
+        TransferPeak,
         SliceWindow
     };
 

@@ -30,7 +30,7 @@ void applyLook(SceneDocument& document, const PresetLook& look, const QString& t
         look.shading ? withShading(document.renderSettings(), *look.shading)
                      : document.renderSettings();
     // A preset is made for the volume's default range: a range set by hand goes with it.
-    const TransferState state{look.function, std::nullopt};
+    const TransferState state{look.function, std::nullopt, {}};  // a preset starts clean
     const bool functionChanges = state != document.transferState();
     const bool settingsChange = settings != document.renderSettings();
     // A macro only for two changes: an empty one would still be an undo step of its own.

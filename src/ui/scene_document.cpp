@@ -201,7 +201,7 @@ std::optional<core::PickHit> SceneDocument::pick(const core::Ray& worldRay) cons
         return core::pick(m_scene, worldRay);  // a volume node without data: its box
     }
     const core::Volume& volume = *m_loaded.volume;
-    const core::VolumeScene volumeScene{volume, m_transfer.function, valueDomain(),
+    const core::VolumeScene volumeScene{volume, m_shownFunction, valueDomain(),
                                         m_scene.worldMatrix(node)};
     const core::VisibleVolume visible{node, [&](const core::Ray& ray) {
                                           return core::visibleDistance(
@@ -216,7 +216,7 @@ std::optional<double> SceneDocument::valueShownAlong(const core::Ray& worldRay) 
         return std::nullopt;
     }
     const core::Volume& volume = *m_loaded.volume;
-    const core::VolumeScene volumeScene{volume, m_transfer.function, valueDomain(),
+    const core::VolumeScene volumeScene{volume, m_shownFunction, valueDomain(),
                                         m_scene.worldMatrix(node)};
     const std::optional<float> stored =
         core::halfOpacityValue(volumeScene, m_renderSettings, worldRay);
@@ -229,7 +229,7 @@ core::ViewFrame SceneDocument::viewFrame() const {
     frame.selected = m_selected;
     frame.volumeNode = volumeNode();
     frame.volume = {m_loaded.volume, m_loaded.gradients, m_loaded.bricks, m_volumeVersion};
-    frame.transferFunction = m_transfer.function;
+    frame.transferFunction = m_shownFunction;
     frame.transferVersion = m_transferVersion;
     frame.valueDomain = valueDomain();
     frame.settings = m_renderSettings;
@@ -243,11 +243,15 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     m_volumeSeries = loaded.series;
     m_loaded = std::move(loaded);
     ++m_volumeVersion;
+    const bool shownChanged = updateShownFunction();
     const bool fresh = arrival == VolumeArrival::Fresh;
     if (fresh) {
         m_slices = freshSlices(*m_loaded.volume);  // the views hear of it with the volume
     }
     emit volumeChanged();
+    if (shownChanged) {
+        emit transferFunctionChanged();  // after the volume: listeners see the new data
+    }
     if (fresh) {
         restoreSlices(m_slices);
     }
@@ -278,7 +282,7 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     after.node(id).transform = core::patientNodeTransform(*m_loaded.volume);
     m_undoStack.beginMacro(text);
     apply(text, std::move(after));
-    setTransferState({automaticFunction(*m_loaded.volume, &m_loaded.histogram), std::nullopt},
+    setTransferState({automaticFunction(*m_loaded.volume, &m_loaded.histogram), std::nullopt, {}},
                      text);
     m_undoStack.endMacro();
     select(id);
@@ -306,8 +310,10 @@ void SceneDocument::setTransferFunction(const core::TransferFunction& function, 
     if (function == m_transfer.function) {
         return;
     }
+    TransferState after = m_transfer;
+    after.function = function;
     m_undoStack.push(new SnapshotCommand<TransferState>(
-        text, m_transfer, {function, m_transfer.range}, mergeKey,
+        text, m_transfer, std::move(after), mergeKey,
         [this](const TransferState& state) { restoreTransferState(state); }));
 }
 
@@ -321,26 +327,61 @@ void SceneDocument::setTransferState(const TransferState& state, const QString& 
 
 void SceneDocument::addTransferPeak(double dataValue, const glm::vec4& colour, double width) {
     const core::DataRange range = transferRange();
-    core::TransferFunction function = m_transfer.function;
-    for (int i = 0; i < core::kTransferEntryCount; ++i) {
-        const double x =
-            range.low + (range.high - range.low) * i / double(core::kTransferEntryCount - 1);
-        const float weight = float(std::exp(-0.5 * std::pow((x - dataValue) / width, 2.0)));
-        const glm::vec4 entry = function.entry(i);
-        function.setEntry(i, glm::vec4(glm::mix(glm::vec3(entry), glm::vec3(colour), weight),
-                                       std::max(entry.a, colour.a * weight)));
+    TransferState after = m_transfer;
+    after.peaks.push_back({dataValue,
+                           std::max(width, core::kMinPeakWidthFraction * (range.high - range.low)),
+                           glm::clamp(colour, 0.0f, 1.0f)});
+    setTransferState(after, tr("Add a peak at %1").arg(dataValue, 0, 'g', 5));
+}
+
+void SceneDocument::setTransferPeak(std::size_t index, core::TransferPeak peak, MergeKey mergeKey) {
+    if (index >= m_transfer.peaks.size()) {
+        return;
     }
-    setTransferFunction(function, tr("Add a peak at %1").arg(dataValue, 0, 'g', 5));
+    const core::DataRange range = transferRange();
+    peak.width = std::max(peak.width, core::kMinPeakWidthFraction * (range.high - range.low));
+    peak.colour = glm::clamp(peak.colour, 0.0f, 1.0f);
+    if (peak == m_transfer.peaks[index]) {
+        return;
+    }
+    TransferState after = m_transfer;
+    after.peaks[index] = peak;
+    m_undoStack.push(new SnapshotCommand<TransferState>(
+        tr("Change the peak at %1").arg(m_transfer.peaks[index].centre, 0, 'g', 5), m_transfer,
+        std::move(after), mergeKey,
+        [this](const TransferState& state) { restoreTransferState(state); }));
+}
+
+void SceneDocument::removeTransferPeak(std::size_t index) {
+    if (index >= m_transfer.peaks.size()) {
+        return;
+    }
+    TransferState after = m_transfer;
+    after.peaks.erase(after.peaks.begin() + std::ptrdiff_t(index));
+    setTransferState(after,
+                     tr("Remove the peak at %1").arg(m_transfer.peaks[index].centre, 0, 'g', 5));
 }
 
 void SceneDocument::restoreTransferFunction(const core::TransferFunction& function) {
-    restoreTransferState({function, m_transfer.range});
+    restoreTransferState({function, m_transfer.range, m_transfer.peaks});
 }
 
 void SceneDocument::restoreTransferState(const TransferState& state) {
     m_transfer = state;
+    m_shownFunction = core::applyPeaks(m_transfer.function, m_transfer.peaks, transferRange());
     ++m_transferVersion;
     emit transferFunctionChanged();
+}
+
+bool SceneDocument::updateShownFunction() {
+    core::TransferFunction shown =
+        core::applyPeaks(m_transfer.function, m_transfer.peaks, transferRange());
+    if (shown == m_shownFunction) {
+        return false;
+    }
+    m_shownFunction = shown;
+    ++m_transferVersion;
+    return true;
 }
 
 void SceneDocument::setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey) {
@@ -430,7 +471,11 @@ void SceneDocument::dropVolumeData() {
     if (m_loaded.volume) {
         m_loaded = {};
         ++m_volumeVersion;
+        const bool shownChanged = updateShownFunction();
         emit volumeChanged();
+        if (shownChanged) {
+            emit transferFunctionChanged();
+        }
     }
 }
 
@@ -453,7 +498,8 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
         m_volumeSource = source;
         m_volumeSeries = QString::fromStdString(loaded.volume->series);
         loaded.volume->source = source.toStdString();
-        restoreTransferState({loaded.volume->transferFunction, loaded.volume->transferRange});
+        restoreTransferState({loaded.volume->transferFunction, loaded.volume->transferRange,
+                              loaded.volume->transferPeaks});
         restoreRenderSettings(loaded.volume->settings);
     }
     // The views show the scene's slices once its volume has loaded (volumeChanged).
@@ -479,9 +525,11 @@ void SceneDocument::save(const QString& path, const std::vector<core::ViewCamera
             source = QFileInfo(path).absoluteDir().relativeFilePath(
                 QFileInfo(source).absoluteFilePath());
         }
-        document.volume =
-            core::VolumeState{source.toStdString(),         m_transfer.function, m_renderSettings,
-                              m_volumeSeries.toStdString(), m_transfer.range,    m_slices};
+        // The base and the peaks apart, so that the peaks can still be dragged after reopening.
+        document.volume = core::VolumeState{source.toStdString(), m_transfer.function,
+                                            m_renderSettings,     m_volumeSeries.toStdString(),
+                                            m_transfer.range,     m_slices,
+                                            m_transfer.peaks};
     }
     core::writeScene(path.toStdString(), document);
     m_undoStack.setClean();

@@ -13,6 +13,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/view_frame.h"
 #include "core/transfer/transfer_function.h"
+#include "core/transfer/transfer_peaks.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
@@ -41,10 +42,13 @@ struct LoadedVolume {
 };
 
 /// The transfer function with the data-unit range its 256 entries cover (contracts section 5);
-/// no range: the volume's default ([min, max], or [0, 255] for 8-bit raw files).
+/// no range: the volume's default ([min, max], or [0, 255] for 8-bit raw files). `function` is
+/// the base that freehand strokes, Smooth and presets edit; the peaks (issue 19) lie over it
+/// as objects that can be dragged, and the views get the two flattened (core::applyPeaks).
 struct TransferState {
     core::TransferFunction function;
     std::optional<core::DataRange> range;
+    core::TransferPeaks peaks;
     bool operator==(const TransferState&) const = default;
 };
 
@@ -100,24 +104,32 @@ public:
     /// Bumped whenever the data changes, so GPU copies know when to upload again.
     quint64 volumeVersion() const { return m_volumeVersion; }
 
-    const core::TransferFunction& transferFunction() const { return m_transfer.function; }
+    /// What the views show and a saved file holds: the base with the peaks laid over it.
+    const core::TransferFunction& transferFunction() const { return m_shownFunction; }
+    /// The entries under the peaks, which freehand strokes and Smooth edit.
+    const core::TransferFunction& baseTransferFunction() const { return m_transfer.function; }
+    const core::TransferPeaks& transferPeaks() const { return m_transfer.peaks; }
     const TransferState& transferState() const { return m_transfer; }
     /// The raw stored values the function's entries span: the range turned into the volume's
     /// storage, or its default domain ([0, 255] without a volume).
     core::ValueDomain valueDomain() const;
     /// The data-unit range the entries cover (the default range where none was set).
     core::DataRange transferRange() const;
-    /// Undoable; successive edits with equal keys (one mouse stroke) are one step. The range
-    /// stays.
+    /// Sets the base; undoable; successive edits with equal keys (one mouse stroke) are one
+    /// step. The range and the peaks stay.
     void setTransferFunction(const core::TransferFunction& function, const QString& text,
                              MergeKey mergeKey = {});
     /// Function and range together, as one undo step.
     void setTransferState(const TransferState& state, const QString& text);
     /// One undoable edit: a Gaussian peak centred on `dataValue` (data units), of the given
-    /// colour (alpha: the peak's opacity) and standard deviation `width` (data units): each
-    /// entry's colour moves towards the peak's by the Gaussian's weight there, and its opacity
-    /// becomes the larger of its own and the peak's. Costs the views one transfer-function upload.
+    /// colour (alpha: the peak's opacity) and standard deviation `width` (data units), laid over
+    /// the function as core::applyPeaks says. Costs the views one transfer-function upload.
     void addTransferPeak(double dataValue, const glm::vec4& colour, double width);
+    /// Peak `index` changed (a drag of its handle: successive edits with equal keys are one
+    /// step); its width is kept at least kMinPeakWidthFraction of the range.
+    void setTransferPeak(std::size_t index, core::TransferPeak peak, MergeKey mergeKey = {});
+    /// One undoable edit; nothing for an index out of range.
+    void removeTransferPeak(std::size_t index);
     quint64 transferVersion() const { return m_transferVersion; }
     /// For the undo commands only.
     void restoreTransferFunction(const core::TransferFunction& function);
@@ -194,6 +206,10 @@ private:
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
     void dropVolumeData();
+    /// Flattens the base and the peaks over the current range into m_shownFunction (a new
+    /// volume moves the default range under the peaks); true where that changed it, and the
+    /// caller then emits transferFunctionChanged once the rest of its change is in place.
+    bool updateShownFunction();
     /// Every part of the slice state at once (a load, a fresh volume), with their signals.
     void restoreSlices(const core::SliceState& slices);
 
@@ -204,6 +220,7 @@ private:
     QString m_volumeSeries;  // with m_volumeSource: the DICOM series, when one was chosen
     quint64 m_volumeVersion = 0;
     TransferState m_transfer;
+    core::TransferFunction m_shownFunction;  // m_transfer flattened (transferFunction())
     quint64 m_transferVersion = 1;
     core::RenderSettings m_renderSettings;
     core::SliceState m_slices;

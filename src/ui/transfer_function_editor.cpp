@@ -1,5 +1,6 @@
 #include "ui/transfer_function_editor.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -20,7 +21,8 @@ TransferFunctionEditor::TransferFunctionEditor(SceneDocument& document, QWidget*
     : QWidget(parent), m_document(document) {
     setFixedSize(kSize, kSize);
     setCursor(Qt::CrossCursor);
-    setMouseTracking(true);  // the panel's readout follows the mouse
+    setMouseTracking(true);          // the panel's readout follows the mouse
+    setFocusPolicy(Qt::ClickFocus);  // Delete over a peak's handle
     connect(&m_document, &SceneDocument::transferFunctionChanged, this,
             qOverload<>(&TransferFunctionEditor::update));
     connect(&m_document, &SceneDocument::volumeChanged, this, &TransferFunctionEditor::resetZoom);
@@ -178,6 +180,7 @@ void TransferFunctionEditor::paintEvent(QPaintEvent*) {
             painter.drawLine(place(entry, channel), place(entry + 1, channel));
         }
     }
+    m_peaks.paint(painter);  // over the curves: the handles are what the mouse grabs
 }
 
 int TransferFunctionEditor::segmentOwner(const core::TransferFunction& function, int entry,
@@ -197,7 +200,7 @@ int TransferFunctionEditor::segmentOwner(const core::TransferFunction& function,
 
 void TransferFunctionEditor::drawTo(QPoint position) {
     const QPoint from = m_lastPosition.value_or(position);
-    core::TransferFunction function = m_document.transferFunction();
+    core::TransferFunction function = m_document.baseTransferFunction();
     function.drawLine(entryAt(from), valueAt(from), entryAt(position), valueAt(position),
                       m_channels);
     m_lastPosition = position;
@@ -209,6 +212,15 @@ void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
         m_panFrom = event->position().x();
         return;
     }
+    if (event->button() == Qt::RightButton) {
+        m_peaks.removeAt(event->position());
+        return;
+    }
+    if (event->button() == Qt::LeftButton &&
+        m_peaks.press(event->position(), event->modifiers().testFlag(Qt::ShiftModifier))) {
+        update();  // the grabbed handle's outline
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         m_strokeKey = MergeKey::transferStroke();
         m_lastPosition.reset();
@@ -218,11 +230,18 @@ void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
 
 void TransferFunctionEditor::leaveEvent(QEvent* event) {
     QWidget::leaveEvent(event);
+    m_hoverAt.reset();
     emit hovered(-1);
 }
 
 void TransferFunctionEditor::mouseMoveEvent(QMouseEvent* event) {
     emit hovered(entryAt(event->position().toPoint()));
+    m_hoverAt = event->position();
+    if (m_peaks.dragging()) {
+        m_peaks.drag(event->position());
+        return;
+    }
+    setCursor(m_peaks.hit(event->position()) ? Qt::SizeAllCursor : Qt::CrossCursor);
     if ((event->buttons() & Qt::MiddleButton) && m_panFrom) {
         pan(*m_panFrom - event->position().x());  // the function follows the mouse
         m_panFrom = event->position().x();
@@ -236,6 +255,10 @@ void TransferFunctionEditor::mouseMoveEvent(QMouseEvent* event) {
 void TransferFunctionEditor::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton) {
         m_lastPosition.reset();
+        if (m_peaks.dragging()) {
+            m_peaks.release();
+            update();
+        }
     }
     if (event->button() == Qt::MiddleButton) {
         m_panFrom.reset();
@@ -257,12 +280,37 @@ void TransferFunctionEditor::wheelEvent(QWheelEvent* event) {
     if (notches == 0.0) {
         return;
     }
+    if (!(event->modifiers() & Qt::ShiftModifier) && m_peaks.wheel(event->position(), notches)) {
+        event->accept();  // the width of the peak under the mouse, not the zoom
+        return;
+    }
     if (event->modifiers() & Qt::ShiftModifier) {
         pan(-notches * kSize / 8.0);  // wheel down: towards higher values
     } else {
         zoomAt(event->position().x(), std::pow(kWheelZoom, notches));
     }
     event->accept();
+}
+
+bool TransferFunctionEditor::event(QEvent* event) {
+    // Delete over a peak's handle is the editor's, not the window's (which deletes the node).
+    if (event->type() == QEvent::ShortcutOverride) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        const bool deletes = key->key() == Qt::Key_Delete || key->key() == Qt::Key_Backspace;
+        if (deletes && m_hoverAt && m_peaks.hit(*m_hoverAt)) {
+            event->accept();
+            return true;
+        }
+    }
+    return QWidget::event(event);
+}
+
+void TransferFunctionEditor::keyPressEvent(QKeyEvent* event) {
+    const bool deletes = event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace;
+    if (deletes && m_hoverAt && m_peaks.removeAt(*m_hoverAt)) {
+        return;
+    }
+    QWidget::keyPressEvent(event);
 }
 
 }  // namespace voxscope::ui

@@ -7,6 +7,7 @@
 #include "core/transfer/transfer_function.h"
 #include "core/volume/histogram.h"
 #include "ui/merge_key.h"
+#include "ui/transfer_peak_handles.h"
 
 namespace voxscope::ui {
 
@@ -17,7 +18,11 @@ class SceneDocument;
 /// the top. The red, green, blue and alpha curves are drawn in red, green, blue and black over
 /// the volume's histogram, normalised so that its largest bin reaches the full height (or on a
 /// logarithmic scale). A left press or drag at (x, y) sets the chosen curves at x to y, with
-/// straight lines between successive mouse positions; each stroke is one undo step.
+/// straight lines between successive mouse positions; each stroke is one undo step. Strokes
+/// edit the base under the document's peaks; the curves drawn are the function the views get
+/// (the peaks laid over the base), and each peak has a handle (TransferPeakHandles) that a left
+/// drag moves (Shift+drag or the wheel over it: its width) and a right-click or Delete over it
+/// removes.
 ///
 /// The view can zoom into a sub-range of the entries (the wheel, centred on the cursor) and pan
 /// (Shift+wheel, or a middle drag); a middle double-click or resetZoom() shows all 256 again.
@@ -70,6 +75,7 @@ public:
 
     /// The histogram drawn: the document's (unzoomed) or counted over the view's values.
     const core::Histogram& shownHistogram() const;
+    const TransferPeakHandles& peakHandles() const { return m_peaks; }
 
     QSize sizeHint() const override { return {kSize, kSize}; }
     QSize minimumSizeHint() const override { return {kSize, kSize}; }
@@ -88,6 +94,8 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
+    bool event(QEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
 
 private:
     void drawTo(QPoint position);
@@ -95,6 +103,11 @@ private:
     static constexpr double kLastEntry = core::kTransferEntryCount - 1;
 
     SceneDocument& m_document;
+    TransferPeakHandles m_peaks{
+        m_document,
+        {[this](double entry) { return xOfEntry(entry); },
+         [this](double x) { return entryPositionAt(x); }, double(kSize - 1)}};
+    std::optional<QPointF> m_hoverAt;  // the mouse over the editor: where Delete removes a peak
     core::Channels m_channels = core::Channels::all();
     /// The count a full-height bar stands for.
     double histogramScale() const;

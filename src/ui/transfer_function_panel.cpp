@@ -144,15 +144,18 @@ core::Channels TransferFunctionPanel::checkedChannels() const {
 }
 
 void TransferFunctionPanel::smooth() {
-    core::TransferFunction function = m_document.transferFunction();
+    core::TransferFunction function = m_document.baseTransferFunction();  // peaks stay Gaussian
     function.smooth(checkedChannels());
     m_document.setTransferFunction(function, tr("Smooth the transfer function"));
 }
 
 void TransferFunctionPanel::reset() {
-    core::TransferFunction function = m_document.transferFunction();
-    function.reset(checkedChannels());
-    m_document.setTransferFunction(function, tr("Reset the transfer function"));
+    // Reset starts clean: the checked channels of the base go back to the ramp, and the peaks
+    // go (they are not per channel).
+    TransferState state = m_document.transferState();
+    state.function.reset(checkedChannels());
+    state.peaks.clear();
+    m_document.setTransferState(state, tr("Reset the transfer function"));
 }
 
 void TransferFunctionPanel::setRangeToView() {
@@ -162,7 +165,8 @@ void TransferFunctionPanel::setRangeToView() {
         return;
     }
     // The same colours at the same values in view, now with all 256 entries over them.
-    const core::TransferFunction& before = m_document.transferFunction();
+    // The base is resampled; the peaks, in data units, stay where they are.
+    const core::TransferFunction& before = m_document.baseTransferFunction();
     core::TransferFunction function;
     const double span = m_editor->viewEnd() - m_editor->viewStart();
     for (int i = 0; i < core::kTransferEntryCount; ++i) {
@@ -170,8 +174,9 @@ void TransferFunctionPanel::setRangeToView() {
         function.setEntry(i, before.lookup(float(position)));
     }
     m_editor->resetZoom();
-    m_document.setTransferState({function, core::DataRange{*low, *high}},
-                                tr("Set the range to the view"));
+    m_document.setTransferState(
+        {function, core::DataRange{*low, *high}, m_document.transferPeaks()},
+        tr("Set the range to the view"));
 }
 
 void TransferFunctionPanel::setPeakColour(const QColor& colour) {
@@ -215,7 +220,9 @@ bool TransferFunctionPanel::saveTo(const QString& path) {
 bool TransferFunctionPanel::loadFrom(const QString& path) {
     try {
         const auto loaded = core::readTransferFunction(path.toStdString());
-        m_document.setTransferFunction(loaded.function, tr("Load transfer function"));
+        // A loaded file starts clean: its entries, no peaks over them, the range kept.
+        m_document.setTransferState({loaded.function, m_document.transferState().range, {}},
+                                    tr("Load transfer function"));
         return true;
     } catch (const core::InputError& e) {
         QMessageBox::warning(this, tr("Cannot load transfer function"),

@@ -35,6 +35,8 @@ public:
     QLabel* readout() const { return m_readout; }
     core::Channels checkedChannels() const;
 
+    /// Smooth changes the base under the peaks; Reset sets the checked channels of the base
+    /// back to the ramp and removes the peaks, as a loaded file starts without any.
     void smooth();
     void reset();
     /// false (with a message) when the file cannot be written or read; a failed load keeps

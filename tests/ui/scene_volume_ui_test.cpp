@@ -35,7 +35,7 @@ protected:
     QString writeSceneOfVolume(const std::string& source) {
         core::SceneDocument scene;
         scene.scene.add(core::NodeKind::Volume, "head");
-        core::VolumeState volume{source, {}, {}, {}, std::nullopt, {}};
+        core::VolumeState volume{source, {}, {}, {}, std::nullopt, {}, {}};
         volume.transferFunction.setEntry(200, {1.0f, 0.5f, 0.25f, 0.75f});
         scene.volume = volume;
         const QString path = m_scratch.filePath("scene.json");

@@ -1,5 +1,6 @@
 // Issue 19's editor: zoom and pan over the transfer function's range in data units, "Set range
-// to view", Ctrl+click on the volume to add a peak, and the colour legend in the 3D view.
+// to view", Ctrl+click on the volume to add a peak, the peaks' handles (drag, width, removal,
+// undo), and the colour legend in the 3D view.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 #include "main_window_fixture.h"
 #include "shown_window.h"
+#include "test_files.h"
 #include "ui/main_window.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
@@ -33,6 +35,32 @@ protected:
         QWheelEvent event(at, editor()->mapToGlobal(at), QPoint(), QPoint(0, 120 * notches),
                           Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
         QApplication::sendEvent(editor(), &event);
+    }
+    void sendMouse(QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+                   Qt::KeyboardModifiers modifiers = {}) {
+        QMouseEvent event(type, at, editor()->mapToGlobal(at), button, buttons, modifiers);
+        QApplication::sendEvent(editor(), &event);
+    }
+    // A left drag in four moves, as a hand makes it.
+    void dragEditor(QPointF from, QPointF to, Qt::KeyboardModifiers modifiers = {}) {
+        sendMouse(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
+        for (int step = 1; step <= 4; ++step) {
+            sendMouse(QEvent::MouseMove, from + (to - from) * (step / 4.0), Qt::NoButton,
+                      Qt::LeftButton, modifiers);
+        }
+        sendMouse(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
+    }
+    // The data value of entry position `entry` over the function's range.
+    double valueOfEntry(double entry) {
+        const core::DataRange range = document().transferRange();
+        return range.low + (range.high - range.low) * entry / 255.0;
+    }
+    // On the ramp, a green peak half opaque at entry 100, 10 entries wide.
+    void addGreenPeakAtEntry100() {
+        document().setTransferFunction(core::TransferFunction(), "ramp");
+        document().addTransferPeak(valueOfEntry(100.0), glm::vec4(0.0f, 1.0f, 0.0f, 0.5f),
+                                   valueOfEntry(10.0) - valueOfEntry(0.0));
+        ASSERT_EQ(document().transferPeaks().size(), 1u);
     }
 };
 
@@ -172,6 +200,134 @@ TEST_F(TransferEditUiTest, APeakIsAGaussianInDataUnits) {
     EXPECT_NEAR(function.entry(110).g, 110.0f / 255.0f + (1.0f - 110.0f / 255.0f) * weight, 1e-5f);
     EXPECT_NEAR(function.entry(110).a, 0.8f * weight, 1e-5f);
     EXPECT_EQ(function.entry(200), core::TransferFunction::rampEntry(200));  // 10 sd away
+}
+
+TEST_F(TransferEditUiTest, APeaksHandleSitsAtItsCentreAndOpacity) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    // Entry 100 at x 100 (+ half a pixel to its centre), opacity 0.5 half way down 255 rows.
+    const QPointF handle = editor()->peakHandles().position(0);
+    EXPECT_NEAR(handle.x(), 100.5, 1e-9);
+    EXPECT_NEAR(handle.y(), 128.0, 1e-9);
+    EXPECT_EQ(editor()->peakHandles().hit(handle + QPointF(3, 3)), 0u);
+    EXPECT_FALSE(editor()->peakHandles().hit(handle + QPointF(12, 0)));
+}
+
+TEST_F(TransferEditUiTest, DraggingAPeakMovesItInOneUndoStepThatRestoresItExactly) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const TransferState before = document().transferState();
+    const int undoSteps = document().undoStack().count();
+    const QPointF handle = editor()->peakHandles().position(0);
+    // Grabbed 2 pixels off its centre; 40 pixels right is entry 140, 51 up is opacity 0.7.
+    const QPointF grab = handle + QPointF(2, -1);
+    dragEditor(grab, grab + QPointF(40, -51));
+    ASSERT_EQ(document().transferPeaks().size(), 1u);
+    const core::TransferPeak& moved = document().transferPeaks()[0];
+    EXPECT_NEAR(moved.centre, valueOfEntry(140.0), 1e-6 * valueOfEntry(255.0));
+    EXPECT_NEAR(moved.colour.a, 0.7f, 1e-6f);
+    EXPECT_EQ(moved.width, before.peaks[0].width);
+    EXPECT_EQ(moved.colour.g, 1.0f);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);  // four moves, one step
+    // The function the views get has it there: the peak's colour and its opacity over the
+    // ramp's 140 / 255 = 0.55; the base under it is still the ramp.
+    EXPECT_NEAR(document().transferFunction().entry(140).a, 0.7f, 1e-5f);
+    EXPECT_NEAR(document().transferFunction().entry(140).g, 1.0f, 1e-5f);
+    EXPECT_EQ(document().baseTransferFunction(), core::TransferFunction());
+
+    document().undoStack().undo();
+    EXPECT_EQ(document().transferState(), before);
+    document().undoStack().redo();
+    EXPECT_EQ(document().transferPeaks()[0], moved);
+}
+
+TEST_F(TransferEditUiTest, ShiftDragAndTheWheelOverAHandleChangeTheWidth) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const core::TransferPeak start = document().transferPeaks()[0];
+    const QPointF handle = editor()->peakHandles().position(0);
+    const int undoSteps = document().undoStack().count();
+    dragEditor(handle, handle + QPointF(20, 30), Qt::ShiftModifier);  // 20 entries wider
+    const core::TransferPeak widened = document().transferPeaks()[0];
+    EXPECT_NEAR(widened.width, valueOfEntry(30.0) - valueOfEntry(0.0), 1e-9 * valueOfEntry(255));
+    EXPECT_EQ(widened.centre, start.centre);  // the centre and opacity stay
+    EXPECT_EQ(widened.colour, start.colour);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);
+    // Two notches up over the dot (the fixture's wheel is at y 128, the dot's row): 1.25^2
+    // wider, one step, and the view is not zoomed.
+    ASSERT_NEAR(handle.y(), 128.0, 1e-9);
+    wheel(int(handle.x()), 1);
+    wheel(int(handle.x()), 1);
+    EXPECT_FALSE(editor()->isZoomed());
+    EXPECT_NEAR(document().transferPeaks()[0].width, widened.width * 1.25 * 1.25, 1e-9);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 2);
+}
+
+TEST_F(TransferEditUiTest, RightClickOrDeleteOverAHandleRemovesThePeak) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const TransferState withPeak = document().transferState();
+    const QPointF handle = editor()->peakHandles().position(0);
+    sendMouse(QEvent::MouseButtonPress, handle, Qt::RightButton, Qt::RightButton);
+    sendMouse(QEvent::MouseButtonRelease, handle, Qt::RightButton, Qt::NoButton);
+    EXPECT_TRUE(document().transferPeaks().empty());
+    EXPECT_EQ(document().transferFunction(), core::TransferFunction());  // the ramp again
+    document().undoStack().undo();
+    EXPECT_EQ(document().transferState(), withPeak);
+
+    editor()->setFocus();
+    sendMouse(QEvent::MouseMove, handle + QPointF(1, 1), Qt::NoButton, Qt::NoButton);
+    QTest::keyClick(editor(), Qt::Key_Delete);
+    EXPECT_TRUE(document().transferPeaks().empty());
+    // Delete with the mouse elsewhere removes nothing.
+    document().undoStack().undo();
+    sendMouse(QEvent::MouseMove, QPointF(10, 10), Qt::NoButton, Qt::NoButton);
+    QTest::keyClick(editor(), Qt::Key_Delete);
+    EXPECT_EQ(document().transferState(), withPeak);
+}
+
+TEST_F(TransferEditUiTest, AStrokeAwayFromTheHandlesDrawsTheBaseUnderThePeaks) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const core::TransferPeaks peaks = document().transferPeaks();
+    strokeEditor({200, 250}, {230, 250});  // entries 200 to 230 at row 250: (255 - 250) / 255
+    EXPECT_EQ(document().transferPeaks(), peaks);
+    EXPECT_FLOAT_EQ(document().baseTransferFunction().entry(215).a, 5.0f / 255.0f);
+    EXPECT_EQ(document().transferFunction(), core::applyPeaks(document().baseTransferFunction(),
+                                                              peaks, document().transferRange()));
+}
+
+TEST_F(TransferEditUiTest, ResetAndLoadStartCleanAndASavedFileHoldsThePeaksInItsEntries) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const core::TransferFunction flattened = document().transferFunction();
+    test::ScratchDir dir;
+    const QString path = QString::fromStdString(dir.file("with-peak.json").string());
+    ASSERT_TRUE(panel()->saveTo(path));
+    panel()->reset();
+    EXPECT_TRUE(document().transferPeaks().empty());
+    EXPECT_EQ(document().transferFunction(), core::TransferFunction());
+    document().undoStack().undo();
+    ASSERT_EQ(document().transferPeaks().size(), 1u);
+    ASSERT_TRUE(panel()->loadFrom(path));
+    EXPECT_TRUE(document().transferPeaks().empty());
+    EXPECT_EQ(document().transferFunction(), flattened);  // the 256 entries, peak baked in
+}
+
+TEST_F(TransferEditUiTest, ASavedSceneKeepsThePeaksAsObjects) {
+    openVolume("phantom:shepp-logan:32");
+    addGreenPeakAtEntry100();
+    const TransferState saved = document().transferState();
+    test::ScratchDir dir;
+    const QString path = QString::fromStdString(dir.file("peaks.scene.json").string());
+    document().save(path, {});
+    document().clear();
+    ASSERT_TRUE(document().transferPeaks().empty());
+    std::optional<core::VolumeState> volume;
+    document().load(path, nullptr, &volume);
+    EXPECT_EQ(document().transferState(), saved);
+    ASSERT_TRUE(volume);
+    EXPECT_EQ(volume->transferPeaks, saved.peaks);
 }
 
 TEST_F(TransferEditUiTest, TheViewMenuShowsTheLegendInThe3DView) {

@@ -176,5 +176,29 @@ TEST(SceneFile, RefusesAnUnknownSliceAxis) {
     EXPECT_THAT(refusal(json), HasSubstr("axial, coronal, sagittal, i, j or k"));
 }
 
+TEST(SceneFile, PeaksComeBackAsObjectsOverTheirBase) {
+    SceneDocument saved = sampleDocument();
+    saved.volume->transferRange = DataRange{-1000.0, 3000.0};
+    // Values that need every digit: a centre of 1/3 HU, a width of 0.1, colours as floats.
+    saved.volume->transferPeaks = {{1.0 / 3.0, 0.1, glm::vec4(0.35f, 0.8f, 1.0f, 0.6f)},
+                                   {-420.0, 80.0, glm::vec4(1.0f, 0.0f, 0.0f, 0.25f)}};
+    const SceneDocument loaded = readSceneText(saved);
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_EQ(loaded.volume->transferPeaks, saved.volume->transferPeaks);            // bit-exact
+    EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);  // the base
+    EXPECT_TRUE(readSceneText(sampleDocument()).volume->transferPeaks.empty());      // none: none
+}
+
+TEST(SceneFile, RefusesAPeakWithoutAPositiveWidthOrWithAColourOutOfRange) {
+    SceneDocument document = sampleDocument();
+    document.volume->transferPeaks = {{10.0, 5.0, glm::vec4(0.5f)}};
+    nlohmann::json json = nlohmann::json::parse(formatScene(document));
+    json["volume"]["transfer_peaks"][0]["width"] = 0.0;
+    EXPECT_THAT(refusal(json.dump()), HasSubstr("positive width"));
+    json["volume"]["transfer_peaks"][0]["width"] = 5.0;
+    json["volume"]["transfer_peaks"][0]["colour"][3] = 1.5;
+    EXPECT_THAT(refusal(json.dump()), HasSubstr("components in [0, 1]"));
+}
+
 }  // namespace
 }  // namespace voxscope::core

@@ -275,6 +275,40 @@ SliceState slicesFromJson(const Json& json, const InputErrorSource& err) {
     return slices;
 }
 
+Json peaksToJson(const TransferPeaks& peaks) {
+    Json json = Json::array();
+    for (const TransferPeak& peak : peaks) {
+        const glm::vec4& c = peak.colour;
+        json.push_back({{"centre", peak.centre},  // data units
+                        {"width", peak.width},    // standard deviation, data units
+                        {"colour", Json::array({c.r, c.g, c.b, c.a})}});
+    }
+    return json;
+}
+
+// Scenes written before peaks were objects have none: their peaks are in the entries.
+TransferPeaks peaksFromJson(const Json& json, const InputErrorSource& err) {
+    TransferPeaks peaks;
+    for (const Json& item : json) {
+        TransferPeak peak;
+        peak.centre = item.at("centre").get<double>();
+        peak.width = item.at("width").get<double>();
+        if (!std::isfinite(peak.centre) || !(peak.width > 0.0) || !std::isfinite(peak.width)) {
+            err.fail("volume transfer_peaks", "a finite centre and a positive width", item.dump());
+        }
+        const Json& colour = item.at("colour");
+        for (int c = 0; c < 4; ++c) {
+            const float value = colour.at(c).get<float>();
+            if (!(value >= 0.0f && value <= 1.0f)) {
+                err.fail("volume transfer_peaks colour", "components in [0, 1]", colour.dump());
+            }
+            peak.colour[c] = value;
+        }
+        peaks.push_back(peak);
+    }
+    return peaks;
+}
+
 }  // namespace
 
 std::string formatScene(const SceneDocument& document) {
@@ -303,6 +337,9 @@ std::string formatScene(const SceneDocument& document) {
             json["volume"]["series"] = document.volume->series;
         }
         json["volume"]["slices"] = slicesToJson(document.volume->slices);
+        if (!document.volume->transferPeaks.empty()) {
+            json["volume"]["transfer_peaks"] = peaksToJson(document.volume->transferPeaks);
+        }
     }
     return json.dump(2) + "\n";
 }
@@ -346,6 +383,9 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
             state.series = volume.value("series", std::string());
             if (volume.contains("slices")) {
                 state.slices = slicesFromJson(volume.at("slices"), err);
+            }
+            if (volume.contains("transfer_peaks")) {
+                state.transferPeaks = peaksFromJson(volume.at("transfer_peaks"), err);
             }
             document.volume = std::move(state);
         }

@@ -10,6 +10,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/view_camera.h"
 #include "core/transfer/transfer_function.h"
+#include "core/transfer/transfer_peaks.h"
 #include "core/volume/slice_state.h"
 
 namespace voxscope::core {
@@ -23,6 +24,9 @@ struct VolumeState {
     /// The data-unit range the transfer function covers; none: the volume's default.
     std::optional<DataRange> transferRange;
     SliceState slices;  // what the slice views show (issue 17)
+    /// The peaks laid over transferFunction (issue 19), stored apart so that they can still be
+    /// dragged after reopening; transferFunction is the base under them.
+    TransferPeaks transferPeaks;
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
