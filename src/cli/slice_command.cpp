@@ -28,6 +28,9 @@ void addSliceOptions(CLI::App& command, SliceOptions& options) {
     command.add_option("--tf", options.transferFunctionFile,
                        "Show the transfer function's colours (a preset file, or auto)");
     command.add_option("--preset", options.preset, "The preset's name in a file of several");
+    command.add_option("--tf-range", options.transferRange,
+                       "With --tf, as render takes it: LO,HI in data units, or file (the "
+                       "preset's x values as data units); default the volume's [min, max]");
     command.add_option("--size", options.size, "Image size WxH (default: one pixel a voxel)");
     command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
 }
@@ -37,6 +40,12 @@ void runSlice(const SliceOptions& options) {
     if (!axis) {
         throw core::InputError("--axis: expected axial, coronal, sagittal, i, j or k, found '" +
                                options.axis + "'");
+    }
+    core::parseTransferRange(options.transferRange);  // refused before the volume is read
+    if (!options.transferRange.empty() && options.transferFunctionFile.empty()) {
+        throw core::InputError(
+            "--tf-range: expected --tf FILE or --tf auto with it (without one the slice is grey "
+            "through --window and --level), found no --tf");
     }
     core::SliceChoice choice{options.index, options.position, std::nullopt};
     if (!options.size.empty()) {
@@ -69,10 +78,11 @@ void runSlice(const SliceOptions& options) {
     RenderOptions tfOptions;
     tfOptions.transferFunctionFile = options.transferFunctionFile;
     tfOptions.preset = options.preset;
+    tfOptions.transferRange = options.transferRange;  // render's parsing and refusals
     RenderJob unused;  // a preset's shading has no meaning for a slice
+    const TransferLook look = loadTransferFunction(tfOptions, volume, unused);
     core::writePng(options.output,
-                   core::sliceImage(volume, plane, stored,
-                                    loadTransferFunction(tfOptions, volume, unused).function));
+                   core::sliceImage(volume, plane, stored, look.function, look.domain));
 }
 
 }  // namespace voxscope::cli

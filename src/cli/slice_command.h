@@ -18,13 +18,15 @@ struct SliceOptions {
     std::optional<double> level;
     std::string transferFunctionFile;  // empty: grey through the window
     std::string preset;
-    std::string size;  // empty: the natural size (one pixel per smallest spacing)
+    std::string transferRange;  // --tf-range as render takes it: empty, "file" or "LO,HI"
+    std::string size;           // empty: the natural size (one pixel per smallest spacing)
 };
 
 void addSliceOptions(CLI::App& command, SliceOptions& options);
 
 /// `voxscope slice FILE -o OUT.png --axis A [--index N | --position MM] [--window W --level L]
-/// [--tf FILE] [--size WxH]`: writes one slice. Throws core::InputError on bad input.
+/// [--tf FILE [--tf-range file|LO,HI]] [--size WxH]`: writes one slice. Throws core::InputError on
+/// bad input.
 void runSlice(const SliceOptions& options);
 
 }  // namespace voxscope::cli

@@ -92,6 +92,8 @@ ViewportWidget::ViewportWidget(SceneDocument& document, ViewSurface* surface, co
     if (kind != core::ViewKind::Perspective) {
         // Over the scene and its overlays, under the title and the selector.
         m_sliceCanvas = new SliceCanvas(m_document, std::size_t(kind) - 1, this);
+        connect(m_sliceCanvas, &SliceCanvas::peakRequested, this,
+                &ViewportWidget::slicePeakRequested);
     } else {
         m_slicePlanes = new SlicePlanesOverlay(this);
         for (const auto changed : {&SceneDocument::sliceViewsChanged, &SceneDocument::volumeChanged,
@@ -553,6 +555,8 @@ void ViewportWidget::setLegendVisible(bool visible) {
 }
 
 bool ViewportWidget::legendVisible() const { return m_legend && m_legend->isVisible(); }
+
+bool ViewportWidget::showsSlice() const { return m_sliceCanvas && m_sliceCanvas->axis(); }
 
 bool ViewportWidget::requestPeakAt(QPointF point) {
     QElapsedTimer clock;

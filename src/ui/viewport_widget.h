@@ -119,6 +119,11 @@ public:
     /// Milliseconds from the last Ctrl+click's peak to the first frame drawn after it; none
     /// before one was drawn.
     std::optional<double> lastPeakMs() const { return m_lastPeakMs; }
+    /// Times the next frame from `clock` (started at a click elsewhere: a slice view's peak),
+    /// as a Ctrl+click in this view is timed: lastPeakMs and a line on stderr.
+    void timeNextFrameFrom(const QElapsedTimer& clock) { m_peakClock = clock; }
+    /// A slice of the volume covers the view (its 3D picture is hidden).
+    bool showsSlice() const;
     /// The colour legend over the view (the perspective view has one; the others ignore it).
     void setLegendVisible(bool visible);
     bool legendVisible() const;
@@ -129,6 +134,8 @@ signals:
     /// Ctrl+click on the volume: the value its ray shows most (core::halfOpacityValue), in data
     /// units, for a transfer-function peak there.
     void peakRequested(double dataValue);
+    /// Ctrl+click on this view's slice (SliceCanvas::peakRequested), in data units.
+    void slicePeakRequested(double dataValue);
     void cameraChanged();
 
 protected:

@@ -249,9 +249,32 @@ TEST_F(SliceViewsTest, TheRulerMeasuresInMillimetres) {
     drag(canvas, canvas->widgetAt({0.0, 0.0}), canvas->widgetAt({3.0, 2.0}), Qt::ControlModifier);
     ASSERT_TRUE(canvas->rulerMm().has_value());
     EXPECT_NEAR(*canvas->rulerMm(), 5.0, 1e-6);
+    EXPECT_TRUE(document().transferPeaks().empty());  // a drag measures, it adds no peak
     canvas->setFocus();
     QTest::keyClick(canvas, Qt::Key_Escape);
     EXPECT_FALSE(canvas->rulerMm().has_value());
+}
+
+TEST_F(SliceViewsTest, ACtrlClickAddsAPeakAtTheValueUnderTheCursor) {
+    // 8-bit, 100 everywhere: whatever pixel the click lands on, the value is 100.
+    test::ScratchDir dir;
+    const std::string bytes = "6 5 4\n1 1 1\n" + std::string(6 * 5 * 4, char(100));
+    openVolume(QString::fromStdString(dir.write("hundred.raw", bytes).string()));
+    SliceCanvas* canvas = show(core::ViewKind::Top, core::SliceAxis::K);
+    const int undoSteps = document().undoStack().count();
+    const QPointF at = canvas->widgetAt({2.0, 3.0});
+    // Press and release in place, the mouse trembling by one pixel.
+    drag(canvas, at, at + QPointF(1, 0), Qt::ControlModifier);
+    ASSERT_EQ(document().transferPeaks().size(), 1u);
+    EXPECT_EQ(document().transferPeaks()[0].centre, 100.0);
+    EXPECT_EQ(document().undoStack().count(), undoSteps + 1);
+    EXPECT_FALSE(canvas->rulerMm().has_value());  // no ruler of length 0 left behind
+    // The 3D view's next frame shows it, timed from the click.
+    ViewportWidget* perspective = viewOfKind(core::ViewKind::Perspective);
+    QTRY_VERIFY_WITH_TIMEOUT(perspective->lastPeakMs().has_value(), 20000);
+    EXPECT_GT(*perspective->lastPeakMs(), 0.0);
+    document().undoStack().undo();
+    EXPECT_TRUE(document().transferPeaks().empty());
 }
 
 // A measurement, not a check (run with --gtest_also_run_disabled_tests): one wheel step of a

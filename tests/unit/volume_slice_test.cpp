@@ -231,6 +231,52 @@ TEST(CliSlice, WritesTheSliceAtItsNaturalSizeOrTheOneAsked) {
     EXPECT_EQ(core::readPng(png).height, 40);
 }
 
+// A 4^3 8-bit raw volume of value 100 everywhere and a preset from blue at x = 0 to red at
+// x = 200: where 100 lands on the preset says which range the slice used.
+struct ConstantSliceFiles {
+    test::ScratchDir dir;
+    std::string volume =
+        dir.write("hundred.raw", "4 4 4\n1 1 1\n" + std::string(64, '\x64')).string();
+    std::string preset =
+        dir.write("blue-red.json", R"([{"Name": "br", "RGBPoints": [0, 0, 0, 1, 200, 1, 0, 0]}])")
+            .string();
+    std::string png = dir.file("slice.png").string();
+};
+
+float redOfSlice(const ConstantSliceFiles& files, std::vector<std::string> extra) {
+    std::vector<std::string> all{"slice",  files.volume, "-o",   files.png,
+                                 "--axis", "k",          "--tf", files.preset};
+    all.insert(all.end(), extra.begin(), extra.end());
+    const test::CliRun result = run(all);
+    EXPECT_EQ(result.status, 0) << result.err;
+    return float(core::readPng(files.png).at(1, 1).r);
+}
+
+TEST(CliSlice, TfRangeMapsThePresetAsRenderDoes) {
+    const ConstantSliceFiles files;
+    // Stretched onto an 8-bit file's default 0..255: 100 is x = 100 / 255 * 200, red 0.392.
+    EXPECT_NEAR(redOfSlice(files, {}), 100.0f / 255.0f, 1.0f / 255.0f);
+    // `file`: the preset's x are data units, 100 is half way from 0 to 200.
+    EXPECT_NEAR(redOfSlice(files, {"--tf-range", "file"}), 0.5f, 1.0f / 255.0f);
+    // 0..400: the preset stretched onto it, 100 a quarter of the way.
+    EXPECT_NEAR(redOfSlice(files, {"--tf-range", "0,400"}), 0.25f, 1.0f / 255.0f);
+}
+
+TEST(CliSlice, TfRangeWithoutTfOrMalformedIsRefused) {
+    const ConstantSliceFiles files;
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {"--tf-range", "0,400"},                        // no --tf: the slice is grey
+             {"--tf", files.preset, "--tf-range", "400,0"},  // LO above HI
+             {"--tf", "auto", "--tf-range", "file"}}) {      // auto has no x values
+        std::vector<std::string> all{"slice", files.volume, "-o", files.png, "--axis", "k"};
+        all.insert(all.end(), args.begin(), args.end());
+        const test::CliRun result = run(all);
+        EXPECT_EQ(result.status, 1) << args.back();
+        EXPECT_THAT(result.err, HasSubstr("--tf-range")) << result.err;
+        EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    }
+}
+
 TEST(CliSlice, BadOptionsAreOneLineNamingTheProblem) {
     test::ScratchDir dir;
     const auto png = dir.file("slice.png").string();

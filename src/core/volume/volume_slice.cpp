@@ -304,10 +304,10 @@ Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vecto
     return image;
 }
 
-Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
-                 const TransferFunction& function) {
+Image sliceImage(const Volume& /*volume: the domain carries its range*/, const SlicePlane& plane,
+                 const std::vector<float>& stored, const TransferFunction& function,
+                 ValueDomain domain) {
     Image image(plane.width, plane.height, {0.0f, 0.0f, 0.0f, 1.0f});
-    const ValueDomain domain = defaultValueDomain(volume);
     for (std::size_t i = 0; i < stored.size(); ++i) {
         if (!std::isnan(stored[i])) {
             image.pixels[i] = glm::vec4(glm::vec3(function.classify(stored[i], domain)), 1.0f);

@@ -97,10 +97,11 @@ inline constexpr double kRobustHighFraction = 0.995;
 WindowLevel robustWindowLevel(const Volume& volume, const Histogram& histogram);
 
 /// Grey through the window (of data values: the volume's units applied), or, with a transfer
-/// function, its colour at each value (defaultValueDomain); opaque; black outside the volume.
+/// function, its colour at each value with its entries over `domain` (raw stored values: the
+/// function's range, see domainForDataRange); opaque; black outside the volume.
 Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
                  WindowLevel window);
 Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
-                 const TransferFunction& function);
+                 const TransferFunction& function, ValueDomain domain);
 
 }  // namespace voxscope::core

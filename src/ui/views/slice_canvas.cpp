@@ -107,7 +107,8 @@ void SliceCanvas::remap() {
     const core::SliceDisplay& display = m_document.slices().display;
     const core::Image picture =
         display.throughTransferFunction
-            ? core::sliceImage(*volume, m_plane, m_stored, m_document.transferFunction())
+            ? core::sliceImage(*volume, m_plane, m_stored, m_document.transferFunction(),
+                               m_document.valueDomain())
             : core::sliceImage(*volume, m_plane, m_stored, windowLevel());
     m_image = QImage(picture.width, picture.height, QImage::Format_RGB32);
     for (int row = 0; row < picture.height; ++row) {
@@ -418,6 +419,14 @@ void SliceCanvas::mouseReleaseEvent(QMouseEvent* event) {
     }
     if (m_drag == Drag::Window && !m_moved) {
         moveCrosshairTo(event->position());  // a click, not a drag
+    }
+    if (m_drag == Drag::Ruler && !m_moved) {
+        // A Ctrl + click, not a measurement: a peak at the value there, and no ruler of length 0.
+        m_ruler.reset();
+        update();
+        if (const std::optional<double> value = valueAt(event->position())) {
+            emit peakRequested(*value);
+        }
     }
     m_drag = Drag::None;
 }

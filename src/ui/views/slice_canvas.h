@@ -25,7 +25,8 @@ class SceneDocument;
 ///   undo step per drag; keys 1-4 and the context menu give the CT presets;
 /// - a click (press and release in place) or a Shift + left drag moves the crosshair there,
 ///   and the other slice views step to the slices through it;
-/// - a Ctrl + left drag measures a line in mm (Escape clears it).
+/// - a Ctrl + left drag measures a line in mm (Escape clears it); a Ctrl + click (press and
+///   release in place) asks for a transfer-function peak at the value under it (issue 19).
 class SliceCanvas final : public QWidget {
     Q_OBJECT
 public:
@@ -70,6 +71,8 @@ public:
 signals:
     /// The status bar's line for the point under the cursor (probeText); empty on leaving.
     void probed(const QString& text);
+    /// Ctrl+click on the slice: the value under the cursor (valueAt), in data units.
+    void peakRequested(double dataValue);
 
 protected:
     bool event(QEvent* event) override;

@@ -28,6 +28,8 @@ ViewGrid::ViewGrid(SceneDocument& document, const QString& cpuReason, QWidget* p
         layout->addWidget(m_viewports[i], i / 2, i % 2);
         connect(m_viewports[i], &ViewportWidget::frameTimed, this, &ViewGrid::frameTimed);
         connect(m_viewports[i], &ViewportWidget::peakRequested, this, &ViewGrid::peakRequested);
+        connect(m_viewports[i], &ViewportWidget::slicePeakRequested, this,
+                &ViewGrid::addPeakFromSlice);
     }
     m_viewports[0]->setFocus();
 }
@@ -39,6 +41,21 @@ ViewportWidget* ViewGrid::activeViewport() const {
         }
     }
     return m_viewports[0];
+}
+
+void ViewGrid::addPeakFromSlice(double dataValue) {
+    QElapsedTimer clock;
+    clock.start();
+    const quint64 versionBefore = m_document.transferVersion();
+    emit peakRequested(dataValue);
+    if (m_document.transferVersion() == versionBefore) {
+        return;  // nothing changed, no frame to time
+    }
+    for (ViewportWidget* viewport : m_viewports) {
+        if (viewport->isVisible() && !viewport->showsSlice()) {
+            viewport->timeNextFrameFrom(clock);
+        }
+    }
 }
 
 void ViewGrid::setTool(Tool tool) {

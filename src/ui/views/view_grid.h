@@ -58,10 +58,14 @@ public:
 signals:
     /// Milliseconds a view's last frame took.
     void frameTimed(double milliseconds);
-    /// A view's Ctrl+click on the volume (ViewportWidget::peakRequested).
+    /// A view's Ctrl+click on the volume (ViewportWidget::peakRequested) or on a slice
+    /// (slicePeakRequested).
     void peakRequested(double dataValue);
 
 private:
+    /// A slice view's Ctrl+click: the peak, and each visible 3D view times its next frame from
+    /// the click (the picture that shows the peak; the slice shows it only through the function).
+    void addPeakFromSlice(double dataValue);
     /// Every view on this sphere.
     void frame(glm::vec3 centre, float radius);
 
