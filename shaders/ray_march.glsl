@@ -27,6 +27,10 @@ uniform vec3 cropHigh;
 uniform bool clipEnabled;
 uniform vec4 clipPlane;              // keep normal . p >= distance: (normal, distance), local
 uniform float isoValue;              // the isosurface's raw value
+// core::GradientOpacity's factors, four to a vec4, and its lookup scale: the table position
+// of a gradient (gradientAt's units) is its length times gradientOpacityEntries.
+uniform vec4 gradientOpacityFactors[kGradientOpacityEntryCount / 4];
+uniform float gradientOpacityEntries;
 
 // Compile-time switches: render::VolumeRenderer builds one program per combination, defining
 // each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
@@ -37,6 +41,7 @@ const int mode = VOXSCOPE_MODE;  // kModeDvr, kModeMip, kModeMinip, kModeAverage
 const int compositing = VOXSCOPE_COMPOSITING;  // kCompositingFrontToBack or ...BackToFront
 const bool skipping = VOXSCOPE_SKIPPING != 0;  // leap over bricks that cannot change the picture
 const bool gradientsPrecomputed = VOXSCOPE_PRECOMPUTED_GRADIENTS != 0;
+const bool gradientOpacity = VOXSCOPE_GRADIENT_OPACITY != 0;  // DVR only
 
 struct Ray {
     vec3 origin;
@@ -113,15 +118,32 @@ vec3 shade(vec3 colour, vec3 gradient, vec3 rayDirection) {
     return min(lit, vec3(1.0));
 }
 
+float gradientOpacityEntry(int index) { return gradientOpacityFactors[index / 4][index % 4]; }
+
+// core::GradientOpacity::factorAtEntry: linear between entries, clamped at the ends.
+float gradientOpacityFactor(vec3 gradient) {
+    float position = clamp(length(gradient) * gradientOpacityEntries, 0.0,
+                           kLastGradientOpacityEntry);
+    int low = min(int(position), kGradientOpacityEntryCount - 2);
+    float a = gradientOpacityEntry(low);
+    return a + (position - float(low)) * (gradientOpacityEntry(low + 1) - a);
+}
+
+// Gradient opacity scales the per-voxel opacity before the step correction.
 vec4 sampleColour(vec3 local, vec3 direction) {
     vec4 rgba = classify(sampleVolume(local));
+    vec3 gradient = vec3(0.0);
+    if (gradientOpacity && rgba.a > 0.0) {
+        gradient = gradientAt(local);
+        rgba.a *= gradientOpacityFactor(gradient);
+    }
     float alpha = correctOpacity(rgba.a);
     if (alpha <= 0.0) {
         return vec4(0.0);
     }
     vec3 colour = rgba.rgb;
     if (shading) {
-        colour = shade(colour, gradientAt(local), direction);
+        colour = shade(colour, gradientOpacity ? gradient : gradientAt(local), direction);
     }
     return vec4(colour, alpha);
 }

@@ -20,6 +20,11 @@ const int kTransferEntryCount = 256;
 const float kTransferEntries = float(kTransferEntryCount);
 const float kLastTransferEntry = float(kTransferEntryCount - 1);
 
+// Entries of the gradient-opacity table (core::GradientOpacity::kEntryCount), which the shader
+// holds as kGradientOpacityEntryCount / 4 vec4s of uniforms.
+const int kGradientOpacityEntryCount = 256;
+const float kLastGradientOpacityEntry = float(kGradientOpacityEntryCount - 1);
+
 // Voxels per side of an empty-space-skipping brick (core::BrickGrid::kBrickSize).
 const int kBrickSize = 8;
 const float kBrickVoxels = float(kBrickSize);

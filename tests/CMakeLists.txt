@@ -23,6 +23,7 @@ add_executable(voxscope_unit_tests
     unit/downsample_test.cpp
     unit/framing_test.cpp
     unit/gl_object_test.cpp
+    unit/gradient_opacity_test.cpp
     unit/gradient_volume_test.cpp
     unit/gpu_limits_test.cpp
     unit/histogram_test.cpp
@@ -69,6 +70,7 @@ add_executable(voxscope_gl_tests
     gl/compute_pipeline_test.cpp
     gl/context_test.cpp
     gl/gpu_limits_test.cpp
+    gl/gradient_opacity_gpu_test.cpp
     gl/orientation_gpu_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
@@ -109,6 +111,7 @@ add_executable(voxscope_ui_tests
     ui/cpu_views_ui_test.cpp
     ui/downsample_ui_test.cpp
     ui/first_minutes_ui_test.cpp
+    ui/gradient_opacity_ui_test.cpp
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
     ui/preset_gallery_ui_test.cpp

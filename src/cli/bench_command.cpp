@@ -117,6 +117,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"size", {job.width, job.height}},
         {"mode", core::renderModeName(job.settings.mode)},
         {"shading", core::shades(job.settings)},
+        {"gradient_opacity", core::appliesGradientOpacity(job.settings)},
         {"step", job.settings.stepVoxels},
         {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},
         {"frames", frames},

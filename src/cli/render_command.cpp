@@ -77,6 +77,9 @@ TransferLook loadTransferFunction(const RenderOptions& options, const core::Volu
     if (isSlicerPresetFile(file)) {
         const core::SlicerVolumeProperty preset = core::readSlicerPreset(file, options.preset);
         applySlicerShading(preset.shading, options.shadingGiven, job.settings);
+        if (options.gradientOpacity != "off") {
+            job.settings.gradientOpacity = core::slicerGradientOpacity(preset);
+        }
         // In data units whatever the range: `file` and the default both sample it over the
         // volume's range, LO,HI over that range.
         return {core::sampleSlicerPreset(preset, domain, volume.units()), domain};

@@ -139,6 +139,10 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
     command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr, iso)")
         ->each([&options](const std::string&) { options.shadingGiven = true; });
+    command.add_option("--gradient-opacity", options.gradientOpacity,
+                       "preset or off: a Slicer preset's gradientOpacity (opacity times a "
+                       "factor of the gradient magnitude, data units per mm) applies in dvr, "
+                       "or it is switched off");
     command.add_option("--step", options.step, "Sample distance in voxels");
     command.add_option("--gradient-step", options.gradientStep,
                        "Central-difference step h in voxels");
@@ -202,6 +206,8 @@ RenderJob makeRenderJob(const RenderOptions& options) {
             : core::Compositing::BackToFront;
     s.shading = choice("shading", options.shading, {"on", "off"}) == 0;
     s.jitter = choice("jitter", options.jitter, {"on", "off"}) == 0;
+    choice("gradient-opacity", options.gradientOpacity,
+           {"preset", "off"});  // applied with the --tf
     requireRange("threads", float(options.threads), 0.0f, 1024.0f);
     job.threads = options.threads;
     requireRange("step", options.step, 0.01f, 16.0f);

@@ -20,6 +20,8 @@ struct RenderOptions {
     std::string compositing = "front-to-back";
     std::string shading = "on";
     bool shadingGiven = false;  // --shading was on the command line: it overrides a preset's
+    // "preset": a Slicer preset's gradientOpacity applies (none without one); "off": never.
+    std::string gradientOpacity = "preset";
     float step = 0.5f;
     float gradientStep = 1.0f;
     std::string size = "512x512";

@@ -39,6 +39,7 @@ add_library(voxscope_core
     scene/volume_cut.cpp
     transfer/auto_transfer.cpp
     transfer/colour_legend.cpp
+    transfer/gradient_opacity.cpp
     transfer/transfer_function.cpp
     transfer/value_domain.cpp
     volume/brick_grid.cpp

@@ -149,6 +149,21 @@ void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
     setUniform(p, "gradientScale", m_textures->gradientValueRange() / (domain.high - domain.low));
     glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
                  glm::value_ptr(m_textures->brickCount()));
+    if (core::appliesGradientOpacity(settings)) {
+        setGradientOpacityUniforms(p, settings.gradientOpacity);
+    }
+}
+
+// Only the programs that apply gradient opacity have these uniforms.
+void VolumeRenderer::setGradientOpacityUniforms(GLuint p,
+                                                const core::GradientOpacity& function) const {
+    const float dataPerGradient = core::dataGradientPerRendererGradient(
+        m_textures->domain(), m_textures->units().scale, m_textures->geometry().minSpacing);
+    setUniform(p, "gradientOpacityEntries",
+               core::gradientOpacityEntriesPerRendererGradient(function, dataPerGradient));
+    static_assert(core::GradientOpacity::kEntryCount % 4 == 0, "whole vec4s of factors");
+    glUniform4fv(glGetUniformLocation(p, "gradientOpacityFactors"),
+                 core::GradientOpacity::kEntryCount / 4, function.factors().data());
 }
 
 GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
@@ -165,6 +180,7 @@ GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
         define("VOXSCOPE_SHADING", core::shades(settings) ? 1 : 0) +
         define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
         define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
+        define("VOXSCOPE_GRADIENT_OPACITY", core::appliesGradientOpacity(settings) ? 1 : 0) +
         define("VOXSCOPE_COMPUTE", compute ? 1 : 0);
     auto found = m_programs.find(defines);
     if (found == m_programs.end()) {

@@ -52,6 +52,7 @@ private:
     void bindTextures(const VolumeView& view) const;
     void setUniforms(GLuint program, const VolumeView& view,
                      const core::RenderSettings& settings) const;
+    void setGradientOpacityUniforms(GLuint program, const core::GradientOpacity& function) const;
     bool nearPlaneCutsBox(const VolumeView& view) const;
     bool useSkipping(const core::RenderSettings& settings) const;
     bool usePrecomputedGradients(const core::RenderSettings& settings) const;

@@ -15,6 +15,7 @@ add_custom_command(
     VERBATIM)
 add_library(voxscope_ui
     application.cpp
+    gradient_opacity_editor.cpp
     load_workflow.cpp
     main_window.cpp
     opengl_support.cpp

@@ -22,7 +22,7 @@ namespace {
 constexpr const char* kFirstVolume = "phantom:shepp-logan-modified";
 
 // --tf and --preset as the document's starting state (no undo step), with a Slicer preset's
-// lighting; false, with one line on stderr, when they cannot be applied.
+// lighting and gradient opacity; false, with one line on stderr, when they cannot be applied.
 bool applyStartupTransferFunction(SceneDocument& document, const QString& option,
                                   const QString& preset, const QString& range) {
     const LoadedVolume& loaded = document.loadedVolume();
@@ -31,9 +31,7 @@ bool applyStartupTransferFunction(SceneDocument& document, const QString& option
             lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram,
                            core::parseTransferRange(range.toStdString()));
         document.restoreTransferState({look.function, look.range});
-        if (look.shading) {
-            document.restoreRenderSettings(withShading(document.renderSettings(), *look.shading));
-        }
+        document.restoreRenderSettings(withLook(document.renderSettings(), look));
         return true;
     } catch (const core::InputError& e) {
         std::fprintf(stderr, "voxscope: %s\n", e.what());

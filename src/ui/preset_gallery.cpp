@@ -26,9 +26,7 @@ QPixmap placeholder() {
 }  // namespace
 
 void applyLook(SceneDocument& document, const PresetLook& look, const QString& text) {
-    const core::RenderSettings settings =
-        look.shading ? withShading(document.renderSettings(), *look.shading)
-                     : document.renderSettings();
+    const core::RenderSettings settings = withLook(document.renderSettings(), look);
     // A preset is made for the volume's default range: a range set by hand goes with it.
     const TransferState state{look.function, std::nullopt};
     const bool functionChanges = state != document.transferState();

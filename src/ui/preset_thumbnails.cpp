@@ -18,9 +18,7 @@ constexpr float kThumbnailStepVoxels = 1.0f;
 constexpr float kThumbnailDistance = 2.4f;
 
 core::RenderSettings thumbnailSettings(core::RenderSettings settings, const PresetLook& look) {
-    if (look.shading) {
-        settings = withShading(settings, *look.shading);
-    }
+    settings = withLook(settings, look);
     settings.mode = core::RenderMode::DirectVolumeRendering;  // presets are DVR designs
     settings.stepVoxels = kThumbnailStepVoxels;
     settings.jitter = false;

@@ -352,6 +352,18 @@ void SceneDocument::setRenderSettings(const core::RenderSettings& settings, Merg
         [this](const core::RenderSettings& s) { restoreRenderSettings(s); }));
 }
 
+void SceneDocument::setGradientOpacity(const core::GradientOpacity& function, const QString& text,
+                                       MergeKey mergeKey) {
+    core::RenderSettings settings = m_renderSettings;
+    settings.gradientOpacity = function;
+    if (settings == m_renderSettings) {
+        return;
+    }
+    m_undoStack.push(new SnapshotCommand<core::RenderSettings>(
+        text, m_renderSettings, settings, mergeKey,
+        [this](const core::RenderSettings& s) { restoreRenderSettings(s); }));
+}
+
 void SceneDocument::restoreRenderSettings(const core::RenderSettings& settings) {
     m_renderSettings = settings;
     emit renderSettingsChanged();

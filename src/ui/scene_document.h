@@ -129,6 +129,10 @@ public:
     void setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey = {});
     /// For the undo commands and for loading only.
     void restoreRenderSettings(const core::RenderSettings& settings);
+    /// The render settings with this gradient opacity, as one undoable edit named `text`;
+    /// successive edits with equal keys (one stroke in its editor) are one step.
+    void setGradientOpacity(const core::GradientOpacity& function, const QString& text,
+                            MergeKey mergeKey = {});
 
     /// What the slice views show (issue 17): the display, the crosshair, each 2D view's slice.
     const core::SliceState& slices() const { return m_slices; }

@@ -11,10 +11,12 @@
 #include <QMessageBox>
 #include <QPixmap>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include "core/base/input_error.h"
 #include "core/io/transfer_function_io.h"
+#include "ui/gradient_opacity_editor.h"
 #include "ui/preset_gallery.h"
 #include "ui/scene_document.h"
 #include "ui/transfer_function_editor.h"
@@ -55,6 +57,23 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     m_logarithmic->setChecked(m_editor->logarithmic());
     connect(m_logarithmic, &QCheckBox::toggled, m_editor, &TransferFunctionEditor::setLogarithmic);
     layout->addLayout(channels);
+
+    m_gradientOpacityBox = new QCheckBox(tr("Gradient opacity"));
+    m_gradientOpacityBox->setToolTip(
+        tr("Opacity times a factor of the gradient magnitude (DVR): boundaries stand out"));
+    m_gradientOpacityEditor = new GradientOpacityEditor(document);
+    layout->addWidget(m_gradientOpacityBox);
+    layout->addWidget(m_gradientOpacityEditor, 0, Qt::AlignHCenter);
+    const auto showGradientOpacity = [this] {
+        const bool on = m_document.renderSettings().gradientOpacity.enabled();
+        const QSignalBlocker blocker(m_gradientOpacityBox);
+        m_gradientOpacityBox->setChecked(on);
+        m_gradientOpacityEditor->setVisible(on);
+    };
+    showGradientOpacity();
+    connect(&document, &SceneDocument::renderSettingsChanged, this, showGradientOpacity);
+    connect(m_gradientOpacityBox, &QCheckBox::toggled, this,
+            &TransferFunctionPanel::setGradientOpacityOn);
 
     auto* buttons = new QGridLayout;
     auto* save = new QPushButton(tr("Save..."));
@@ -186,6 +205,23 @@ void TransferFunctionPanel::addTransferPeakAt(double dataValue) {
     const glm::vec4 colour(m_peakColour.redF(), m_peakColour.greenF(), m_peakColour.blueF(),
                            m_peakColour.alphaF());
     m_document.addTransferPeak(dataValue, colour, kPeakWidth * (range.high - range.low));
+}
+
+void TransferFunctionPanel::setGradientOpacityOn(bool on) {
+    core::GradientOpacity function = m_document.renderSettings().gradientOpacity;
+    if (on && function == core::GradientOpacity()) {
+        // Never drawn: a first function that fades the insides of homogeneous regions, over
+        // the volume's own range of magnitudes.
+        const LoadedVolume& loaded = m_document.loadedVolume();
+        const float largest =
+            loaded.volume && loaded.gradients
+                ? core::largestGradientMagnitude(*loaded.gradients, *loaded.volume)
+                : 0.0f;
+        function = core::GradientOpacity::boundaryRamp(largest);
+    }
+    function.setEnabled(on);
+    m_document.setGradientOpacity(function,
+                                  on ? tr("Gradient opacity on") : tr("Gradient opacity off"));
 }
 
 PresetGallery* TransferFunctionPanel::openPresetGallery() {

@@ -12,6 +12,7 @@ class QPushButton;
 
 namespace voxscope::ui {
 
+class GradientOpacityEditor;
 class PresetGallery;
 class SceneDocument;
 class TransferFunctionEditor;
@@ -56,6 +57,11 @@ public:
     void setPeakColour(const QColor& colour);
     QPushButton* resetZoomButton() const { return m_resetZoomButton; }
     QPushButton* rangeToViewButton() const { return m_rangeToViewButton; }
+    /// The fifth curve: the check box switches gradient opacity on and off (an undo step each)
+    /// and shows its editor under the transfer-function editor while it is on.
+    QCheckBox* gradientOpacityBox() const { return m_gradientOpacityBox; }
+    GradientOpacityEditor* gradientOpacityEditor() const { return m_gradientOpacityEditor; }
+    void setGradientOpacityOn(bool on);
 
 private:
     void showEntry(int entry);
@@ -74,6 +80,8 @@ private:
     QColor m_peakColour = QColor::fromRgbF(0.35f, 0.8f, 1.0f, 0.6f);
     QPushButton* m_rangeToViewButton = nullptr;
     PresetGallery* m_gallery = nullptr;
+    QCheckBox* m_gradientOpacityBox = nullptr;
+    GradientOpacityEditor* m_gradientOpacityEditor = nullptr;
 };
 
 }  // namespace voxscope::ui

@@ -61,15 +61,15 @@ PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
                       const core::Histogram* histogram) {
     switch (preset.kind) {
         case TransferPreset::Kind::Automatic:
-            return {automaticFunction(volume, histogram), std::nullopt, std::nullopt};
+            return {automaticFunction(volume, histogram), std::nullopt, std::nullopt, std::nullopt};
         case TransferPreset::Kind::Ramp:
-            return {core::TransferFunction(), std::nullopt, std::nullopt};
+            return {core::TransferFunction(), std::nullopt, std::nullopt, std::nullopt};
         case TransferPreset::Kind::Slicer:
             break;
     }
     return {
         core::sampleSlicerPreset(preset.property, core::defaultValueDomain(volume), volume.units()),
-        preset.property.shading, std::nullopt};
+        preset.property.shading, std::nullopt, core::slicerGradientOpacity(preset.property)};
 }
 
 core::RenderSettings withShading(core::RenderSettings settings,
@@ -79,6 +79,16 @@ core::RenderSettings withShading(core::RenderSettings settings,
                       .diffuse = float(shading.diffuse),
                       .specular = float(shading.specular),
                       .shininess = float(shading.specularPower)};
+    return settings;
+}
+
+core::RenderSettings withLook(core::RenderSettings settings, const PresetLook& look) {
+    if (look.shading) {
+        settings = withShading(settings, *look.shading);
+    }
+    if (look.gradientOpacity) {
+        settings.gradientOpacity = *look.gradientOpacity;
+    }
     return settings;
 }
 
@@ -102,11 +112,12 @@ PresetLook lookFromOption(const QString& option, const QString& presetName,
     const std::optional<core::DataRange>& range = rangeChoice.range;
     if (automatic) {
         if (!range) {
-            return {automaticFunction(*volume, histogram), std::nullopt, std::nullopt};
+            return {automaticFunction(*volume, histogram), std::nullopt, std::nullopt,
+                    std::nullopt};
         }
         const core::ValueDomain domain = core::domainForDataRange(*range, volume->units());
         return {core::automaticTransferFunction(core::computeHistogram(*volume, domain)),
-                std::nullopt, range};
+                std::nullopt, range, std::nullopt};
     }
     if (endsWithXml(option)) {
         const core::SlicerVolumeProperty preset =
@@ -118,15 +129,15 @@ PresetLook lookFromOption(const QString& option, const QString& presetName,
         }
         return {core::sampleSlicerPreset(preset, core::domainForDataRange(*range, volume->units()),
                                          volume->units()),
-                preset.shading, range};
+                preset.shading, range, core::slicerGradientOpacity(preset)};
     }
     if (rangeChoice.fromFile) {
         const core::NamedTransferFunction read = core::readTransferFunction(
             option.toStdString(), presetName.toStdString(), core::PresetX::DataUnits);
-        return {read.function, std::nullopt, read.fileRange};
+        return {read.function, std::nullopt, read.fileRange, std::nullopt};
     }
     return {core::readTransferFunction(option.toStdString(), presetName.toStdString()).function,
-            std::nullopt, range};
+            std::nullopt, range, std::nullopt};
 }
 
 }  // namespace voxscope::ui

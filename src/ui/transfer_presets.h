@@ -28,6 +28,9 @@ struct PresetLook {
     core::TransferFunction function;
     std::optional<core::SlicerShading> shading;
     std::optional<core::DataRange> range;  // none: the volume's default range
+    /// A Slicer preset's gradient opacity (disabled where it has none); none for the other
+    /// kinds, which leave the settings' own.
+    std::optional<core::GradientOpacity> gradientOpacity;
 };
 
 /// The gallery's first entries: Automatic, the default ramp, then presets/voxscope-presets.xml
@@ -45,6 +48,9 @@ PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
                       const core::Histogram* histogram = nullptr);
 /// settings with a preset's lighting: shading on or off as it says, and its Phong material.
 core::RenderSettings withShading(core::RenderSettings settings, const core::SlicerShading& shading);
+/// settings with what a look brings besides its function: its lighting (withShading) and its
+/// gradient opacity, where it has them.
+core::RenderSettings withLook(core::RenderSettings settings, const PresetLook& look);
 
 /// The application's --tf: "auto", a Slicer presets.xml (the preset named presetName, or the
 /// first), or a ParaView preset (.json; presetName picks one of several), over the range

@@ -130,6 +130,43 @@ TEST(CliTransfer, APresetsPhongValuesGoIntoTheJob) {
     EXPECT_FALSE(job.settings.shading);  // shade="0"
 }
 
+// "shown" with a gradient opacity of 0 at every magnitude: nothing shows unless the command
+// line switches it off.
+constexpr std::string_view kGatedPreset = R"(<?xml version="1.0" encoding="utf-8"?>
+<MRML>
+  <VolumeProperty name="gated" shade="0" scalarOpacity="4 1150 0 1151 1" colorTransfer="8 0 1 0 0 1151 1 0 0" gradientOpacity="4 0 0 1000 0"/>
+</MRML>
+)";
+
+TEST(CliTransfer, APresetsGradientOpacityAppliesUnlessSwitchedOff) {
+    ScratchDir dir;
+    const auto volume = writeCubeVolume(dir, 1000, 1200);
+    const std::string presets = dir.write("gated.xml", kGatedPreset).string();
+    const auto [gated, gatedCorner] = renderCentreAndCorner(dir, volume, {"--tf", presets});
+    EXPECT_EQ(gated, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    const auto [off, offCorner] =
+        renderCentreAndCorner(dir, volume, {"--tf", presets, "--gradient-opacity", "off"});
+    EXPECT_GT(off.r, 0.9f);  // as "shown" draws it
+    // bench says which it rendered.
+    const auto gradientOpacity = [&](std::vector<std::string> options) {
+        std::vector<std::string> args = {"bench",  volume.string(), "--renderer", "cpu",
+                                         "--size", "8x8",           "--frames",   "1"};
+        args.insert(args.end(), options.begin(), options.end());
+        const CliRun result = run(args);
+        EXPECT_EQ(result.status, 0) << result.err;
+        return result.status == 0 &&
+               nlohmann::json::parse(result.out)["gradient_opacity"].get<bool>();
+    };
+    EXPECT_TRUE(gradientOpacity({"--tf", presets}));
+    EXPECT_FALSE(gradientOpacity({"--tf", presets, "--gradient-opacity", "off"}));
+    EXPECT_FALSE(gradientOpacity({"--tf", presets, "--mode", "mip"}));  // DVR only
+    EXPECT_FALSE(gradientOpacity({}));
+    const CliRun bad = run({"render", volume.string(), "-o", dir.file("x.png").string(),
+                            "--gradient-opacity", "maybe"});
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_THAT(bad.err, HasSubstr("--gradient-opacity"));
+}
+
 TEST(CliTransfer, BadPresetChoicesAreOneLineSayingWhatThereIs) {
     ScratchDir dir;
     const auto volume = writeCubeVolume(dir, 1000, 1200);

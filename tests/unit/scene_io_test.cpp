@@ -176,5 +176,41 @@ TEST(SceneFile, RefusesAnUnknownSliceAxis) {
     EXPECT_THAT(refusal(json), HasSubstr("axial, coronal, sagittal, i, j or k"));
 }
 
+TEST(SceneFile, GradientOpacityRoundTripsExactly) {
+    voxscope::test::ScratchDir dir;
+    SceneDocument saved = sampleDocument();
+    EXPECT_EQ(readSceneText(saved).volume->settings.gradientOpacity, GradientOpacity());
+    GradientOpacity function = GradientOpacity::fromPoints({{0.0, 0.0}, {90.0, 1.0}, {360.0, 1.0}});
+    function.drawLine(200, 0.3f, 230, 0.1f);  // factors that are not on the points' lines
+    saved.volume->settings.gradientOpacity = function;
+    writeScene(dir.file("scene.json"), saved);
+    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    ASSERT_TRUE(loaded.volume);
+    EXPECT_EQ(loaded.volume->settings.gradientOpacity, function);
+    EXPECT_EQ(loaded.volume->settings.gradientOpacity.maxMagnitude(), 360.0f);
+    // Switched off, the table stays with the scene for the next time it is switched on.
+    saved.volume->settings.gradientOpacity.setEnabled(false);
+    EXPECT_EQ(readSceneText(saved).volume->settings.gradientOpacity,
+              saved.volume->settings.gradientOpacity);
+}
+
+TEST(SceneFile, RefusesAGradientOpacityOfTheWrongShape) {
+    SceneDocument document = sampleDocument();
+    document.volume->settings.gradientOpacity =
+        GradientOpacity::fromPoints({{0.0, 0.0}, {50.0, 1.0}});
+    nlohmann::json json = nlohmann::json::parse(formatScene(document));
+    nlohmann::json& gradient = json["volume"]["settings"]["gradient_opacity"];
+    ASSERT_TRUE(gradient.is_object());
+    nlohmann::json shortList = json;
+    shortList["volume"]["settings"]["gradient_opacity"]["factors"].erase(0);
+    EXPECT_THAT(refusal(shortList.dump()), HasSubstr("256 factors, found 255 values"));
+    nlohmann::json outside = json;
+    outside["volume"]["settings"]["gradient_opacity"]["factors"][7] = 1.5;
+    EXPECT_THAT(refusal(outside.dump()), HasSubstr("factors in [0, 1], found 1.5 at entry 7"));
+    nlohmann::json zeroSpan = json;
+    zeroSpan["volume"]["settings"]["gradient_opacity"]["max_magnitude"] = 0.0;
+    EXPECT_THAT(refusal(zeroSpan.dump()), HasSubstr("max_magnitude"));
+}
+
 }  // namespace
 }  // namespace voxscope::core

@@ -37,6 +37,10 @@ struct MarchContext {
     std::vector<std::uint8_t> occupied;  // per brick, for DVR (BrickGrid::occupancy)
     const GradientVolume* gradients;     // null: central differences on the fly
     float isoValue;                      // raw units (isoStoredValue)
+    // Whether DVR applies settings.gradientOpacity; the factor's table position is the
+    // gradient's length times gradientOpacityEntries (gradientOpacityEntriesPerRendererGradient).
+    bool gradientOpacity;
+    float gradientOpacityEntries;
 };
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
@@ -51,7 +55,13 @@ MarchContext makeContext(const VolumeScene& scene, const RenderSettings& setting
                          scene.bricks,
                          {},
                          readsPrecomputedGradients(settings) ? scene.gradients : nullptr,
-                         isoStoredValue(settings, scene.volume)};
+                         isoStoredValue(settings, scene.volume),
+                         appliesGradientOpacity(settings),
+                         0.0f};
+    if (context.gradientOpacity) {
+        context.gradientOpacityEntries = gradientOpacityEntriesPerRendererGradient(
+            settings.gradientOpacity, dataGradientPerRendererGradient(scene.volume, scene.domain));
+    }
     if (scene.bricks) {
         context.occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
     }
@@ -167,16 +177,32 @@ glm::vec3 shade(const PhongMaterial& phong, glm::vec3 colour, glm::vec3 gradient
     return glm::min(lit, glm::vec3(1.0f));
 }
 
-// The sample's colour (shaded if asked) and step-corrected opacity.
+// The gradient-opacity factor of a gradient (gradientAt's units): the table, linear between
+// entries, at the position its length stands for.
+float gradientOpacityFactor(const MarchContext& context, glm::vec3 gradient) {
+    return context.settings.gradientOpacity.factorAtEntry(glm::length(gradient) *
+                                                          context.gradientOpacityEntries);
+}
+
+// The sample's colour (shaded if asked) and step-corrected opacity. Gradient opacity scales
+// the per-voxel opacity before the step correction, so the step changes noise, not the picture.
 glm::vec4 sampleColour(const MarchContext& context, glm::vec3 local, glm::vec3 direction) {
-    const glm::vec4 rgba = classify(context, sampleVolume(context, local));
+    glm::vec4 rgba = classify(context, sampleVolume(context, local));
+    glm::vec3 gradient(0.0f);
+    if (context.gradientOpacity && rgba.a > 0.0f) {
+        gradient = gradientAt(context, local);
+        rgba.a *= gradientOpacityFactor(context, gradient);
+    }
     const float alpha = correctOpacity(rgba.a, context.settings.stepVoxels);
     if (alpha <= 0.0f) {
         return glm::vec4(0.0f);
     }
     glm::vec3 colour(rgba);
     if (context.settings.shading) {
-        colour = shade(context.settings.phong, colour, gradientAt(context, local), direction);
+        if (!context.gradientOpacity) {
+            gradient = gradientAt(context, local);
+        }
+        colour = shade(context.settings.phong, colour, gradient, direction);
     }
     return {colour, alpha};
 }
@@ -469,8 +495,8 @@ std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSetti
     }
     float accumulated = 0.0f;
     for (int k = 0; k < count; ++k) {
-        const float value = sampleVolume(context, ray.origin + tOf(k) * ray.direction);
-        const float alpha = correctOpacity(classify(context, value).a, settings.stepVoxels);
+        const float alpha =
+            sampleColour(context, ray.origin + tOf(k) * ray.direction, ray.direction).a;
         accumulated += (1.0f - accumulated) * alpha;
         if (accumulated >= opacity) {
             return tOf(k) / localPerWorld;
@@ -498,8 +524,12 @@ std::optional<float> halfOpacityValue(const VolumeScene& scene, const RenderSett
     float opacity = 0.0f;
     for (int k = 0; k < count; ++k) {
         const float t = span.x + (float(k) + 0.5f) * context.stepLocal;
-        values[k] = sampleVolume(context, ray.origin + t * ray.direction);
-        const float alpha = correctOpacity(classify(context, values[k]).a, settings.stepVoxels);
+        const glm::vec3 local = ray.origin + t * ray.direction;
+        values[k] = sampleVolume(context, local);
+        const float alpha =
+            settings.mode == RenderMode::DirectVolumeRendering
+                ? sampleColour(context, local, ray.direction).a
+                : correctOpacity(classify(context, values[k]).a, settings.stepVoxels);
         opacity += (1.0f - opacity) * alpha;
         accumulated[k] = opacity;
     }

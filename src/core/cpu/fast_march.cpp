@@ -168,7 +168,10 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
       m_lanes(lanesReachEverything(scene.volume, m_gradients)),
       m_laneVoxels(laneVoxels(scene.volume)),
       m_laneTable(m_table.lanes()),
-      m_laneShading(laneShading(settings, m_geometry, scene.domain, m_gradients, m_specular)) {
+      m_laneShading(laneShading(settings, m_geometry, scene.domain, m_gradients, m_specular)),
+      m_gradientOpacity(appliesGradientOpacity(settings)),
+      m_gradientOpacityEntries(gradientOpacityEntriesPerRendererGradient(
+          settings.gradientOpacity, dataGradientPerRendererGradient(scene.volume, scene.domain))) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
         m_emptyDistance = scene.bricks->emptyDistance(
@@ -320,19 +323,33 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
     const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
     const glm::vec3 toLight = -direction;
     const auto sampleColour = [&](glm::vec3 voxel) {
-        glm::vec4 rgba = m_table.classify(sampler.sample(voxel));
+        const float value = sampler.sample(voxel);
+        glm::vec4 rgba = m_table.classify(value);
         if (rgba.a <= 0.0f) {
             return glm::vec4(0.0f);
         }
+        glm::vec3 g(0.0f);
+        if (m_gradientOpacity) {
+            // The reference's order: the factor scales the per-voxel opacity, then the step
+            // correction (one pow per sample, as the reference pays).
+            g = gradient(voxel);
+            const float factor =
+                m_settings.gradientOpacity.factorAtEntry(glm::length(g) * m_gradientOpacityEntries);
+            rgba.a = correctOpacity(m_function.classify(value, m_domain).a * factor,
+                                    m_settings.stepVoxels);
+            if (rgba.a <= 0.0f) {
+                return glm::vec4(0.0f);
+            }
+        }
         if (m_settings.shading) {
-            const glm::vec3 lit =
-                shade(m_settings.phong, m_specular, glm::vec3(rgba), gradient(voxel), toLight);
+            const glm::vec3 lit = shade(m_settings.phong, m_specular, glm::vec3(rgba),
+                                        m_gradientOpacity ? g : gradient(voxel), toLight);
             rgba = glm::vec4(lit, rgba.a);
         }
         return rgba;
     };
     if (m_settings.compositing == Compositing::FrontToBack) {
-        if (m_lanes) {
+        if (m_lanes && !m_gradientOpacity) {
             simd::Shading shading = m_laneShading;
             shading.toLight = toLight;
             const simd::Shading* lit = m_settings.shading ? &shading : nullptr;

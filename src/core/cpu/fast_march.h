@@ -69,6 +69,10 @@ private:
     simd::Voxels m_laneVoxels;  // the volume and table as the lanes read them
     simd::Table m_laneTable;
     simd::Shading m_laneShading;  // its toLight set per ray
+    // DVR with gradient opacity takes the scalar path (the lanes have no gradient-opacity
+    // factor): the position in the factor table is the gradient's length times this.
+    bool m_gradientOpacity;
+    float m_gradientOpacityEntries;
 };
 
 }  // namespace voxscope::core

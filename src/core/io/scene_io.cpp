@@ -159,11 +159,41 @@ Json settingsToJson(const RenderSettings& s) {
     if (s.isoValue) {
         json["iso"] = *s.isoValue;  // data units; absent: the middle of the volume's range
     }
+    if (s.gradientOpacity != GradientOpacity()) {
+        const GradientOpacity& g = s.gradientOpacity;
+        json["gradient_opacity"] = {{"enabled", g.enabled()},
+                                    {"max_magnitude", g.maxMagnitude()},  // data units per mm
+                                    {"factors", g.factors()}};
+    }
     return json;
 }
 
+// {"enabled": bool, "max_magnitude": data units per mm, "factors": 256 numbers in [0, 1]}.
+GradientOpacity gradientOpacityFromJson(const Json& json, const InputErrorSource& err) {
+    const float maxMagnitude = json.at("max_magnitude").get<float>();
+    if (!(maxMagnitude > 0.0f) || !std::isfinite(maxMagnitude)) {
+        err.fail("volume settings gradient_opacity max_magnitude",
+                 "a positive number (data units per mm)", json.at("max_magnitude").dump());
+    }
+    const Json& list = json.at("factors");
+    if (!list.is_array() || list.size() != std::size_t(GradientOpacity::kEntryCount)) {
+        err.fail("volume settings gradient_opacity factors",
+                 std::to_string(GradientOpacity::kEntryCount) + " factors",
+                 std::to_string(list.is_array() ? list.size() : 1) + " values");
+    }
+    GradientOpacity::Factors factors;
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+        factors[i] = list[i].get<float>();
+        if (!(factors[i] >= 0.0f && factors[i] <= 1.0f)) {
+            err.fail("volume settings gradient_opacity factors", "factors in [0, 1]",
+                     list[i].dump() + " at entry " + std::to_string(i));
+        }
+    }
+    return GradientOpacity(json.at("enabled").get<bool>(), maxMagnitude, factors);
+}
+
 // Settings that scenes written before them lack: no crop box or clip plane is the whole
-// volume, no iso value the middle of its range.
+// volume, no iso value the middle of its range, no gradient opacity none.
 void laterSettingsFromJson(const Json& json, RenderSettings& s, const InputErrorSource& err) {
     if (json.contains("crop")) {
         const Json& c = json.at("crop");
@@ -183,6 +213,9 @@ void laterSettingsFromJson(const Json& json, RenderSettings& s, const InputError
             err.fail("volume settings iso", "a finite number", json.at("iso").dump());
         }
         s.isoValue = iso;
+    }
+    if (json.contains("gradient_opacity")) {
+        s.gradientOpacity = gradientOpacityFromJson(json.at("gradient_opacity"), err);
     }
     if (json.contains("clip")) {
         const Json& c = json.at("clip");

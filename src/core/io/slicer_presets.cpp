@@ -344,4 +344,15 @@ TransferFunction sampleSlicerPreset(const SlicerVolumeProperty& preset, ValueDom
     return function;
 }
 
+GradientOpacity slicerGradientOpacity(const SlicerVolumeProperty& preset) {
+    if (preset.gradientOpacity.empty()) {
+        return GradientOpacity();
+    }
+    std::vector<glm::dvec2> points;
+    for (const PiecewisePoint& point : preset.gradientOpacity) {
+        points.emplace_back(point.x, point.y);
+    }
+    return GradientOpacity::fromPoints(std::move(points));
+}
+
 }  // namespace voxscope::core

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/transfer/gradient_opacity.h"
 #include "core/transfer/transfer_function.h"
 #include "core/transfer/value_domain.h"
 #include "core/volume/patient_space.h"
@@ -50,8 +51,8 @@ struct SlicerVolumeProperty {
     std::string name;
     std::vector<PiecewisePoint> scalarOpacity;  // x: data units (Hounsfield for CT); y in [0, 1]
     std::vector<ColorPoint> colorTransfer;      // x: data units
-    /// x: gradient magnitude, y: opacity factor in [0, 1]. Kept as data only: the renderers do
-    /// not apply gradient opacity yet, so a preset that relies on it looks denser than in Slicer.
+    /// x: gradient magnitude in data units per mm, y: opacity factor in [0, 1]; applied through
+    /// slicerGradientOpacity. Empty where the preset has none.
     std::vector<PiecewisePoint> gradientOpacity;
     SlicerShading shading;
     PresetValues values = PresetValues::Data;
@@ -76,6 +77,11 @@ std::vector<SlicerVolumeProperty> readSlicerPresets(const std::filesystem::path&
 const SlicerVolumeProperty& selectSlicerPreset(const std::vector<SlicerVolumeProperty>& presets,
                                                std::string_view presetName,
                                                std::string_view sourceName);
+/// The preset's gradient opacity (core::GradientOpacity::fromPoints, enabled), or the disabled
+/// default where the preset has no gradientOpacity list. Its x values are data units per mm
+/// whatever the preset's PresetValues.
+GradientOpacity slicerGradientOpacity(const SlicerVolumeProperty& preset);
+
 /// readSlicerPresets then selectSlicerPreset.
 SlicerVolumeProperty readSlicerPreset(const std::filesystem::path& path,
                                       std::string_view presetName);

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/scene/volume_cut.h"
+#include "core/transfer/gradient_opacity.h"
 
 namespace voxscope::core {
 
@@ -71,6 +72,9 @@ struct RenderSettings {
     // The isosurface's value in data units (contracts section 5); none: the middle of the
     // volume's [min, max] (isoStoredValue).
     std::optional<float> isoValue;
+    // DVR only: each sample's opacity times a factor of its gradient magnitude (data units per
+    // mm); disabled by default, and then the renderers take their old path.
+    GradientOpacity gradientOpacity;
 
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
@@ -81,9 +85,19 @@ inline bool shades(const RenderSettings& settings) {
                                 settings.mode == RenderMode::Isosurface);
 }
 
+/// True for DVR with gradient opacity enabled: its samples take gradients even unshaded.
+inline bool appliesGradientOpacity(const RenderSettings& settings) {
+    return settings.gradientOpacity.enabled() && settings.mode == RenderMode::DirectVolumeRendering;
+}
+
+/// True when a render with these settings reads gradients: to shade, or for gradient opacity.
+inline bool takesGradients(const RenderSettings& settings) {
+    return shades(settings) || appliesGradientOpacity(settings);
+}
+
 /// True when a render with these settings reads precomputed gradients (CPU and GPU alike).
 inline bool readsPrecomputedGradients(const RenderSettings& settings) {
-    return shades(settings) && settings.gradients == Gradients::Precomputed &&
+    return takesGradients(settings) && settings.gradients == Gradients::Precomputed &&
            settings.gradientStepVoxels == 1.0f;
 }
 

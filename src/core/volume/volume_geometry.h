@@ -13,6 +13,7 @@ struct VolumeGeometry {
     glm::vec3 dims;                  // voxels per axis
     glm::vec3 spacingInMinSpacings;  // spacing / smallest spacing: 1 on the finest axis
     float voxelLocal;                // one voxel of the smallest spacing, in local units
+    float minSpacing;                // the smallest spacing, mm: the gradients' unit length
 
     explicit VolumeGeometry(const Volume& volume);
 };
