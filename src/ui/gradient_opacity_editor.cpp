@@ -13,7 +13,9 @@ namespace voxscope::ui {
 namespace {
 
 constexpr int kLastEntry = GradientOpacityEditor::kWidth - 1;
-constexpr int kPlotBottom = GradientOpacityEditor::kHeight - 1;
+constexpr int kPlotBottom = GradientOpacityEditor::kHeight - 1;  // factor 0
+constexpr int kPlotTop = 2;  // factor 1, below the edge so that a curve at 1 shows
+constexpr float kPlotSpan = float(kPlotBottom - kPlotTop);
 // Enough voxels for a backdrop: counting every 8th of a 512^3 volume takes a few ms.
 constexpr std::size_t kMaxHistogramVoxels = std::size_t(1) << 22;
 
@@ -36,7 +38,7 @@ GradientOpacityEditor::GradientOpacityEditor(SceneDocument& document, QWidget* p
 int GradientOpacityEditor::entryAt(int x) { return std::clamp(x, 0, kLastEntry); }
 
 float GradientOpacityEditor::factorAt(int y) {
-    return std::clamp(1.0f - float(y) / float(kPlotBottom), 0.0f, 1.0f);
+    return std::clamp(1.0f - float(y - kPlotTop) / kPlotSpan, 0.0f, 1.0f);
 }
 
 void GradientOpacityEditor::mousePressEvent(QMouseEvent* event) {
@@ -74,7 +76,7 @@ void GradientOpacityEditor::drawTo(QPoint position) {
     m_lastFactor = factor;
 }
 
-const std::vector<std::uint64_t>& GradientOpacityEditor::histogram() const {
+const std::vector<double>& GradientOpacityEditor::histogram() const {
     const LoadedVolume& loaded = m_document.loadedVolume();
     const float span = m_document.renderSettings().gradientOpacity.maxMagnitude();
     if (m_histogramVolume == m_document.volumeVersion() && m_histogramSpan == span) {
@@ -103,18 +105,18 @@ void GradientOpacityEditor::paintEvent(QPaintEvent*) {
 // Faint bars, log scaled: the few voxels on boundaries would not show on a linear scale beside
 // the many inside homogeneous regions.
 void GradientOpacityEditor::paintHistogram(QPainter& painter) const {
-    const std::vector<std::uint64_t>& counts = histogram();
+    const std::vector<double>& counts = histogram();
     if (counts.empty()) {
         return;
     }
-    const std::uint64_t largest = *std::max_element(counts.begin(), counts.end());
-    if (largest == 0) {
+    const double largest = *std::max_element(counts.begin(), counts.end());
+    if (!(largest > 0.0)) {
         return;
     }
-    const double top = std::log1p(double(largest));
+    const double top = std::log1p(largest);
     painter.setPen(QColor(90, 90, 90));
     for (int x = 0; x < kWidth; ++x) {
-        const double height = std::log1p(double(counts[std::size_t(x)])) / top * kPlotBottom;
+        const double height = std::log1p(counts[std::size_t(x)]) / top * kPlotBottom;
         if (height >= 1.0) {
             painter.drawLine(x, kPlotBottom, x, kPlotBottom - int(height));
         }
@@ -125,7 +127,7 @@ void GradientOpacityEditor::paintCurve(QPainter& painter) const {
     const core::GradientOpacity& function = m_document.renderSettings().gradientOpacity;
     QPainterPath path;
     for (int i = 0; i < kWidth; ++i) {
-        const QPointF point(i, (1.0 - function.factors()[std::size_t(i)]) * kPlotBottom);
+        const QPointF point(i, kPlotTop + (1.0 - function.factors()[std::size_t(i)]) * kPlotSpan);
         i == 0 ? path.moveTo(point) : path.lineTo(point);
     }
     painter.setRenderHint(QPainter::Antialiasing);

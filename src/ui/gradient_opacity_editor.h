@@ -36,7 +36,7 @@ public:
     /// The histogram bins as drawn: kWidth counts over [0, maxMagnitude] of the function (empty
     /// without a volume or its precomputed gradients). Counted again only when the volume or
     /// the span changed.
-    const std::vector<std::uint64_t>& histogram() const;
+    const std::vector<double>& histogram() const;
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -57,7 +57,7 @@ private:
     float m_lastFactor = 0.0f;
     MergeKey m_stroke;
     // A cache, and what it was made for.
-    mutable std::vector<std::uint64_t> m_histogram;
+    mutable std::vector<double> m_histogram;
     mutable quint64 m_histogramVolume = 0;
     mutable float m_histogramSpan = 0.0f;
 };

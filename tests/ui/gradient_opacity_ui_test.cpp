@@ -47,7 +47,7 @@ TEST_F(GradientOpacityUiTest, TheCheckBoxSwitchesItOnWithAFirstCurveAndUndoSwitc
     EXPECT_GT(function().maxMagnitude(), 0.0f);
     // The backdrop counts the phantom's voxels: most have no gradient at all.
     ASSERT_EQ(curve()->histogram().size(), std::size_t(GradientOpacityEditor::kWidth));
-    EXPECT_GT(curve()->histogram().front(), 1000u);
+    EXPECT_GT(curve()->histogram().front(), 1000.0);
 
     document().undoStack().undo();
     EXPECT_FALSE(function().enabled());

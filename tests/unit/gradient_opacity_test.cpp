@@ -110,12 +110,14 @@ TEST(GradientOpacity, TheRampsMagnitudesAreItsSlope) {
     const Volume volume = rampVolume();
     const GradientVolume gradients(volume);
     EXPECT_NEAR(largestGradientMagnitude(gradients, volume), kRampSlopePerMm, 0.12f);
-    const std::vector<std::uint64_t> counts =
+    const std::vector<double> counts =
         gradientMagnitudeHistogram(gradients, volume, 2 * kRampSlopePerMm, 8);
     ASSERT_EQ(counts.size(), 8u);
-    // Bins of 1 unit per mm: the slope 4 (a hair under, encoded) in bin 3 or 4, half in bin 1 or 2.
-    EXPECT_EQ(counts[3] + counts[4], 30u * 16u * 8u);
-    EXPECT_EQ(counts[1] + counts[2], 2u * 16u * 8u);
+    // Bins of 1 unit per mm. Byte 32 (3.78 to 4.03 per mm) holds the slope: bins 3 and 4; byte
+    // 23 (1.93 to 2.10) the half slope: bins 1 and 2; nothing anywhere else.
+    EXPECT_NEAR(counts[3] + counts[4], 30.0 * 16 * 8, 1e-6);
+    EXPECT_NEAR(counts[1] + counts[2], 2.0 * 16 * 8, 1e-6);
+    EXPECT_EQ(counts[0] + counts[5] + counts[6] + counts[7], 0.0);
 }
 
 TEST(GradientOpacity, AStepBelowTheRampsSlopeChangesNothing) {

@@ -133,17 +133,30 @@ float largestGradientMagnitude(const GradientVolume& gradients, const Volume& vo
     return encodedLength({0, 0, 0, largest}) * dataPerEncodedLength(gradients, volume);
 }
 
-std::vector<std::uint64_t> gradientMagnitudeHistogram(const GradientVolume& gradients,
-                                                      const Volume& volume, float maxMagnitude,
-                                                      int bins, std::size_t stride) {
-    std::vector<std::uint64_t> counts(std::size_t(std::max(bins, 1)), 0);
-    const float binsPerMagnitude =
-        float(counts.size()) / maxMagnitude * dataPerEncodedLength(gradients, volume);
+std::vector<double> gradientMagnitudeHistogram(const GradientVolume& gradients,
+                                               const Volume& volume, float maxMagnitude, int bins,
+                                               std::size_t stride) {
+    std::array<std::uint64_t, 256> levels{};  // voxels per encoded length byte
     const std::vector<glm::u8vec4>& texels = gradients.texels();
     for (std::size_t i = 0; i < texels.size(); i += std::max<std::size_t>(stride, 1)) {
-        const std::size_t bin = std::size_t(encodedLength(texels[i]) * binsPerMagnitude);
-        if (bin < counts.size()) {
-            ++counts[bin];
+        ++levels[texels[i].a];
+    }
+    // Byte a stands for the lengths that round to it, ((a - 1/2) / 255)^2 to ((a + 1/2) / 255)^2:
+    // its voxels are spread evenly over the bins of that interval, or the large magnitudes,
+    // where the square-root encoding's levels lie several bins apart, would show as a comb.
+    std::vector<double> counts(std::size_t(std::max(bins, 1)), 0.0);
+    const double binsPerLength =
+        double(counts.size()) / maxMagnitude * dataPerEncodedLength(gradients, volume);
+    for (int a = 0; a < 256; ++a) {
+        if (levels[std::size_t(a)] == 0) {
+            continue;
+        }
+        const double low = std::pow(std::max(a - 0.5, 0.0) / 255.0, 2.0) * binsPerLength;
+        const double high = std::pow((a + 0.5) / 255.0, 2.0) * binsPerLength;
+        const double perBin = double(levels[std::size_t(a)]) / (high - low);
+        for (int bin = int(low); bin < int(counts.size()) && double(bin) < high; ++bin) {
+            const double overlap = std::min(high, bin + 1.0) - std::max(low, double(bin));
+            counts[std::size_t(bin)] += perBin * overlap;
         }
     }
     return counts;

@@ -87,11 +87,12 @@ float dataGradientPerRendererGradient(const Volume& volume, ValueDomain domain);
 
 /// The gradient magnitudes of a volume's precomputed gradients (at the voxels, h = 1 voxel), in
 /// data units per mm: the largest, and a histogram of `bins` equal bins over [0, maxMagnitude]
-/// (larger ones left out), for the editor's backdrop. Every `stride`-th voxel is counted.
+/// (larger ones left out), for the editor's backdrop. Every `stride`-th voxel is counted; each
+/// is spread over the magnitudes its 8-bit encoding stands for, so counts are fractional.
 float largestGradientMagnitude(const GradientVolume& gradients, const Volume& volume);
-std::vector<std::uint64_t> gradientMagnitudeHistogram(const GradientVolume& gradients,
-                                                      const Volume& volume, float maxMagnitude,
-                                                      int bins, std::size_t stride = 1);
+std::vector<double> gradientMagnitudeHistogram(const GradientVolume& gradients,
+                                               const Volume& volume, float maxMagnitude, int bins,
+                                               std::size_t stride = 1);
 
 /// The renderers' lookup scale: entry position = renderer gradient length * this (then clamped
 /// to the table), so one multiply turns the gradient into the table's position per sample.
