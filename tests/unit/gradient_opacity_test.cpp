@@ -190,6 +190,18 @@ TEST(GradientOpacity, DisabledIgnoresItsTable) {
               render(rampVolume(), plain).pixels);
 }
 
+TEST(GradientOpacity, PickingSeesTheVolumeAsThePictureShowsIt) {
+    // A ray down -z through the ramp's centre: seen without gradient opacity, not with a step
+    // above the slope, which makes every sample transparent.
+    const Volume volume = rampVolume();
+    const TransferFunction function = constantFunction(kColour);
+    const VolumeScene scene{volume, function, defaultValueDomain(volume)};
+    const Ray down{{0.0f, 0.0f, 2.0f}, {0.0f, 0.0f, -1.0f}};
+    EXPECT_TRUE(visibleDistance(scene, unshaded(), down, 0.25f));
+    const RenderSettings hidden = withGradientOpacity(unshaded(), stepAt(2 * kRampSlopePerMm));
+    EXPECT_FALSE(visibleDistance(scene, hidden, down, 0.25f));
+}
+
 SlicerVolumeProperty presetWithGradientOpacity(const char* gradientOpacity) {
     const std::string xml = std::string(R"(<MRML><VolumeProperty name="Test" shade="0" )") +
                             R"(scalarOpacity="4 0 0.2 255 0.2" )" +
