@@ -222,6 +222,15 @@ TEST(GradientOpacity, SlicerPresetsApplyTheirGradientOpacity) {
     const GradientOpacity ones = slicerGradientOpacity(presetWithGradientOpacity("4 0 1 255 1"));
     EXPECT_TRUE(ones.enabled());
     EXPECT_EQ(render(rampVolume(), withGradientOpacity(plain, ones)).pixels, ungated.pixels);
+    // Such a function changes no opacity, so the renderers leave it out (no slower path, and no
+    // gradients for an unshaded picture); one factor below 1 brings it back.
+    EXPECT_FALSE(ones.changesOpacity());
+    EXPECT_FALSE(appliesGradientOpacity(withGradientOpacity(plain, ones)));
+    EXPECT_FALSE(takesGradients(withGradientOpacity(plain, ones)));
+    GradientOpacity almost = ones;
+    almost.drawLine(0, 0.99f, 0, 0.99f);
+    EXPECT_TRUE(almost.changesOpacity());
+    EXPECT_TRUE(appliesGradientOpacity(withGradientOpacity(plain, almost)));
 }
 
 TEST(GradientOpacity, APresetWithoutTheListLeavesItDisabled) {

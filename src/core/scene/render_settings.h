@@ -87,7 +87,8 @@ inline bool shades(const RenderSettings& settings) {
 
 /// True for DVR with gradient opacity enabled: its samples take gradients even unshaded.
 inline bool appliesGradientOpacity(const RenderSettings& settings) {
-    return settings.gradientOpacity.enabled() && settings.mode == RenderMode::DirectVolumeRendering;
+    return settings.gradientOpacity.changesOpacity() &&
+           settings.mode == RenderMode::DirectVolumeRendering;
 }
 
 /// True when a render with these settings reads gradients: to shade, or for gradient opacity.

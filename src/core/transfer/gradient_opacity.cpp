@@ -70,6 +70,11 @@ float GradientOpacity::entryMagnitude(int index) const {
     return float(index) / kLastEntry * m_maxMagnitude;
 }
 
+bool GradientOpacity::changesOpacity() const {
+    return m_enabled &&
+           std::any_of(m_factors.begin(), m_factors.end(), [](float f) { return f < 1.0f; });
+}
+
 float GradientOpacity::factor(float magnitude) const {
     if (!m_enabled) {
         return 1.0f;

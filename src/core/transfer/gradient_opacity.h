@@ -51,6 +51,10 @@ public:
 
     bool enabled() const { return m_enabled; }
     void setEnabled(bool enabled) { m_enabled = enabled; }
+    /// Enabled with some factor below 1. Most of Slicer's presets carry "4 0 1 255 1", a
+    /// factor of 1 everywhere: the renderers skip such a function, which changes no opacity,
+    /// instead of taking their slower gradient-opacity path (the fast caster's scalar one).
+    bool changesOpacity() const;
     /// The magnitude of the last entry, data units per mm (> 0).
     float maxMagnitude() const { return m_maxMagnitude; }
     const Factors& factors() const { return m_factors; }
