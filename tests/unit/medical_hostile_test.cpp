@@ -125,6 +125,24 @@ TEST(MedicalHostile, MetaImageClaimingTenToTheFifteenVoxels) {
                 HasSubstr("found 2 compressed bytes (at most 2064 once expanded)"));
 }
 
+// fuzz_metaimage_reader's find (also its seed corpus's hang-trun.mha): MetaIO reads "Trun" as
+// true and then loops for ever inflating a stream shorter than CompressedDataSize. Refused on
+// the header, before ITK reads it.
+TEST(MedicalHostile, MetaImageWhoseCompressedDataIsNeitherTrueNorFalse) {
+    const ScratchDir dir;
+    const std::string stream(
+        "\x78\xf9\xfb\xf3\xff\xef\xff\x7f\xff\xff\xff\x67\x60\x60\x64\x60"
+        "\x62\x60\x66\x00\x00\x63\x68\x07\xf9",
+        25);
+    const auto path = dir.write("trun.mha",
+                                "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\n"
+                                "ElementType = MET_SHORT\nCompressedData = Trun\n"
+                                "CompressedDataSize = 50\nElementDataFile = LOCAL\n" +
+                                    stream);
+    EXPECT_THAT(readError(path), HasSubstr("header: expected CompressedData = True or False, "
+                                           "found CompressedData = Trun"));
+}
+
 TEST(MedicalHostile, MetaImageWithACorruptZlibStream) {
     const ScratchDir dir;
     const auto path = dir.write("corrupt.mha", metaHeader("4 4 4", true) + "not a zlib stream");

@@ -124,7 +124,15 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
         const std::string key = lowerCase(trimmed(line.substr(0, equals)));
         const std::string_view value = trimmed(line.substr(equals + 1));
         if (key == "compresseddata") {
-            data.compressed = lowerCase(value) == "true";
+            // MetaIO takes any value starting with T as true, and then loops for ever on a
+            // "Trun" header over a short stream (found by fuzz_metaimage_reader): only the two
+            // words it writes are accepted, so that every compressed stream is checked first.
+            const std::string flag = lowerCase(value);
+            if (flag != "true" && flag != "false") {
+                err.fail("header", "CompressedData = True or False",
+                         "CompressedData = " + std::string(value));
+            }
+            data.compressed = flag == "true";
         } else if (key == "ndims") {
             checkDimensionCount(value, err);
         } else if (key == "elementdatafile") {  // always the last key of the header
