@@ -143,6 +143,25 @@ TEST(MedicalHostile, MetaImageWhoseCompressedDataIsNeitherTrueNorFalse) {
                                            "found CompressedData = Trun"));
 }
 
+// Its second find (hang-ndims.mha): an "NDims" line without its '=' and a DimSize of 10^24
+// kept MetaIO's header parser in MET_Read for good. Lines must be "Key = Value", and NDims
+// must come before ElementDataFile.
+TEST(MedicalHostile, MetaImageHeaderLinesMustBeKeyEqualsValueWithNDims) {
+    const ScratchDir dir;
+    const auto noEquals = dir.write("no-equals.mha",
+                                    "ObjectType = Image\nNDims \nDimSize = 2 2 2\n"
+                                    "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+                                        std::string(8, '\x01'));
+    EXPECT_THAT(readError(noEquals), HasSubstr("header: expected 'Key = Value' lines, found "
+                                               "'NDims'"));
+    const auto noDims = dir.write("no-ndims.mha",
+                                  "ObjectType = Image\nDimSize = 2 2 2\n"
+                                  "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+                                      std::string(8, '\x01'));
+    EXPECT_THAT(readError(noDims), HasSubstr("header: expected an NDims line, found none before "
+                                             "ElementDataFile"));
+}
+
 TEST(MedicalHostile, MetaImageWithACorruptZlibStream) {
     const ScratchDir dir;
     const auto path = dir.write("corrupt.mha", metaHeader("4 4 4", true) + "not a zlib stream");

@@ -112,6 +112,7 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
     const std::uint64_t fileBytes = regularFileBytes(path, err);
     const std::string head = readHead(path, fileBytes);
     VoxelData data;
+    bool dimensionCountSeen = false;
     std::size_t pos = 0;
     while (pos < head.size()) {
         const std::size_t end = std::min(head.find('\n', pos), head.size());
@@ -119,6 +120,13 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
         pos = end + 1;
         const std::size_t equals = line.find('=');
         if (equals == std::string_view::npos) {
+            // MetaIO reads a key up to its '=' across lines, and one such header made it loop
+            // for ever in MET_Read (fuzz_metaimage_reader): every line must be "Key = Value".
+            if (!trimmed(line).empty()) {
+                std::string found(1, '\'');  // appended, not +: GCC 12 warns on that concat
+                found.append(trimmed(line)).push_back('\'');
+                err.fail("header", "'Key = Value' lines", found);
+            }
             continue;
         }
         const std::string key = lowerCase(trimmed(line.substr(0, equals)));
@@ -135,7 +143,11 @@ VoxelData metaImageVoxelData(const std::filesystem::path& path, const InputError
             data.compressed = flag == "true";
         } else if (key == "ndims") {
             checkDimensionCount(value, err);
+            dimensionCountSeen = true;
         } else if (key == "elementdatafile") {  // always the last key of the header
+            if (!dimensionCountSeen) {
+                err.fail("header", "an NDims line", "none before ElementDataFile");
+            }
             const bool local = lowerCase(value) == "local";
             data.gzip = data.compressed;  // MetaIO writes zlib streams
             data.file = local ? path : path.parent_path() / std::string(value);
