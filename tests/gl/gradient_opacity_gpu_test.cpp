@@ -12,6 +12,7 @@
 #include "core/io/raw_loader.h"
 #include "core/transfer/gradient_opacity.h"
 #include "core/volume/phantom.h"
+#include "gradient_ramp.h"
 #include "image_compare.h"
 #include "render/headless_volume_renderer.h"
 #include "render/volume_renderer.h"
@@ -30,22 +31,9 @@ using namespace voxscope::test;
 // One 8-bit step: the GPU's output is RGBA8.
 constexpr float kOneStep = 1.0f / 255.0f;
 
-// The unit test's ramp: v = 8 i along x at 2 mm spacing, 4 data units per mm (a quarter of it
-// at the box's x faces, where the central differences are clamped).
-constexpr float kRampSlopePerMm = 4.0f;
-Volume rampVolume() {
-    Volume volume({32, 16, 8}, {2.0f, 1.0f, 1.0f}, core::VoxelType::UInt8);
-    for (std::size_t i = 0; i < volume.voxels8().size(); ++i) {
-        volume.voxels8()[i] = std::uint8_t(8 * (i % 32));
-    }
-    volume.updateValueRange();
-    return volume;
-}
-
-GradientOpacity stepAt(double edge) {
-    return GradientOpacity::fromPoints(
-        {{0.0, 0.0}, {edge, 0.0}, {edge * 1.01, 1.0}, {4 * edge, 1.0}});
-}
+using voxscope::test::gradientRampVolume;
+using voxscope::test::gradientStepAt;
+using voxscope::test::kRampSlopePerMm;
 
 const glm::vec4 kColour{0.8f, 0.5f, 0.25f, 0.2f};
 
@@ -73,9 +61,9 @@ TEST(GpuGradientOpacity, AStepBelowTheSlopeChangesNothing) {
     for (const core::Gradients source : {core::Gradients::OnTheFly, core::Gradients::Precomputed}) {
         RenderSettings settings;
         settings.gradients = source;
-        const Image ungated = renderGpu(rampVolume(), function, headOn(), settings, 9);
-        const Image stepped = renderGpu(rampVolume(), function, headOn(),
-                                        gated(settings, stepAt(kRampSlopePerMm / 8)), 9);
+        const Image ungated = renderGpu(gradientRampVolume(), function, headOn(), settings, 9);
+        const Image stepped = renderGpu(gradientRampVolume(), function, headOn(),
+                                        gated(settings, gradientStepAt(kRampSlopePerMm / 8)), 9);
         EXPECT_EQ(maxByteDifference(stepped, ungated), 0);
         EXPECT_GT(ungated.at(4, 4).a, 0.5f);
     }
@@ -86,8 +74,8 @@ TEST(GpuGradientOpacity, AStepAboveTheSlopeMakesTheRampTransparent) {
     for (const core::Gradients source : {core::Gradients::OnTheFly, core::Gradients::Precomputed}) {
         RenderSettings settings;
         settings.gradients = source;
-        const Image image = renderGpu(rampVolume(), function, headOn(),
-                                      gated(settings, stepAt(2 * kRampSlopePerMm)), 9);
+        const Image image = renderGpu(gradientRampVolume(), function, headOn(),
+                                      gated(settings, gradientStepAt(2 * kRampSlopePerMm)), 9);
         for (const glm::vec4& pixel : image.pixels) {
             EXPECT_EQ(core::toByte(pixel.a), 0);
             EXPECT_EQ(core::toByte(pixel.r), 0);
@@ -102,7 +90,7 @@ TEST(GpuGradientOpacity, HalfAFactorGivesTheClosedFormOpacityHeadOn) {
     settings.gradients = core::Gradients::OnTheFly;
     const float expected = 1.0f - std::pow(1.0f - 0.5f * kColour.a, 8.0f);
     const glm::vec4 centre =
-        renderGpu(rampVolume(), constantFunction(kColour), headOn(), settings, 9).at(4, 4);
+        renderGpu(gradientRampVolume(), constantFunction(kColour), headOn(), settings, 9).at(4, 4);
     EXPECT_NEAR(centre.a, expected, kOneStep);
     EXPECT_NEAR(centre.r, kColour.r * expected, kOneStep);
 }

@@ -13,6 +13,7 @@
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/phantom.h"
+#include "gradient_ramp.h"
 #include "image_compare.h"
 #include "test_volumes.h"
 
@@ -24,31 +25,9 @@ using voxscope::test::headOn;
 using voxscope::test::psnr;
 using voxscope::test::unshaded;
 
-// 32 x 16 x 8 voxels of spacing (2, 1, 1) mm holding v = 8 i along x: a slope of 8 data units
-// per 2 mm, 4 per mm (times the units' scale), and none along y and z. Only the two x ends see
-// less: central differences clamped at the border give half the slope at the last voxel's
-// centre and a quarter at the box's face, half a voxel further out.
-constexpr float kRampSlopePerMm = 4.0f;
-
-Volume rampVolume(DataUnits units = {}) {
-    Volume volume({32, 16, 8}, {2.0f, 1.0f, 1.0f}, VoxelType::UInt8);
-    for (int z = 0; z < 8; ++z) {
-        for (int y = 0; y < 16; ++y) {
-            for (int x = 0; x < 32; ++x) {
-                volume.voxels8()[std::size_t(x + 32 * (y + 16 * z))] = std::uint8_t(8 * x);
-            }
-        }
-    }
-    volume.updateValueRange();
-    volume.setUnits(units);
-    return volume;
-}
-
-// Factor 0 below `edge` data units per mm, 1 from just above it.
-GradientOpacity stepAt(double edge) {
-    return GradientOpacity::fromPoints(
-        {{0.0, 0.0}, {edge, 0.0}, {edge * 1.01, 1.0}, {4 * edge, 1.0}});
-}
+using voxscope::test::gradientRampVolume;
+using voxscope::test::gradientStepAt;
+using voxscope::test::kRampSlopePerMm;
 
 const glm::vec4 kColour{0.8f, 0.5f, 0.25f, 0.2f};
 
@@ -100,14 +79,14 @@ TEST(GradientOpacity, RendererGradientsBecomeDataUnitsPerMillimetre) {
     // Domain [0, 255] stored units, 0.5 data units per stored unit, smallest spacing 0.25 mm:
     // a renderer length of 1 (the whole domain per smallest voxel) is 127.5 / 0.25 = 510 / mm.
     EXPECT_FLOAT_EQ(dataGradientPerRendererGradient({0.0f, 255.0f}, 0.5, 0.25f), 510.0f);
-    const Volume volume = rampVolume({-1024.0, 2.0});
+    const Volume volume = gradientRampVolume({-1024.0, 2.0});
     EXPECT_FLOAT_EQ(dataGradientPerRendererGradient(volume, {0.0f, 255.0f}), 510.0f);  // 1 mm
 }
 
 TEST(GradientOpacity, TheRampsMagnitudesAreItsSlope) {
     // Encoded in 8 bits (square root): within 3 % of the slope. The interior voxels (30 of 32
     // columns) hold the slope, the two end columns half of it.
-    const Volume volume = rampVolume();
+    const Volume volume = gradientRampVolume();
     const GradientVolume gradients(volume);
     EXPECT_NEAR(largestGradientMagnitude(gradients, volume), kRampSlopePerMm, 0.12f);
     const std::vector<double> counts =
@@ -126,9 +105,10 @@ TEST(GradientOpacity, AStepBelowTheRampsSlopeChangesNothing) {
             RenderSettings settings;
             settings.shading = shading;
             settings.gradients = source;
-            const Image ungated = render(rampVolume(), settings);
+            const Image ungated = render(gradientRampVolume(), settings);
             const Image gated =
-                render(rampVolume(), withGradientOpacity(settings, stepAt(kRampSlopePerMm / 8)));
+                render(gradientRampVolume(),
+                       withGradientOpacity(settings, gradientStepAt(kRampSlopePerMm / 8)));
             EXPECT_EQ(gated.pixels, ungated.pixels) << "shading " << shading;
             EXPECT_GT(ungated.at(4, 4).a, 0.5f);  // the ramp is there to be seen
         }
@@ -141,7 +121,8 @@ TEST(GradientOpacity, AStepAboveTheRampsSlopeMakesItTransparent) {
         settings.gradients = source;
         settings.background = {0.1f, 0.2f, 0.3f};
         const Image gated =
-            render(rampVolume(), withGradientOpacity(settings, stepAt(2 * kRampSlopePerMm)));
+            render(gradientRampVolume(),
+                   withGradientOpacity(settings, gradientStepAt(2 * kRampSlopePerMm)));
         for (const glm::vec4& pixel : gated.pixels) {
             EXPECT_EQ(pixel, glm::vec4(0.1f, 0.2f, 0.3f, 0.0f));
         }
@@ -151,9 +132,9 @@ TEST(GradientOpacity, AStepAboveTheRampsSlopeMakesItTransparent) {
 TEST(GradientOpacity, TheUnitsScaleIsPartOfTheSlope) {
     // A step at 6 units per mm: above the slope of 4 for plain values, below the slope of 8 for
     // values rescaled by 2 (a CT's RescaleSlope), so the same voxels show.
-    const RenderSettings settings = withGradientOpacity(unshaded(), stepAt(6.0));
-    EXPECT_EQ(render(rampVolume(), settings).at(4, 4).a, 0.0f);
-    EXPECT_GT(render(rampVolume({-1024.0, 2.0}), settings).at(4, 4).a, 0.5f);
+    const RenderSettings settings = withGradientOpacity(unshaded(), gradientStepAt(6.0));
+    EXPECT_EQ(render(gradientRampVolume(), settings).at(4, 4).a, 0.0f);
+    EXPECT_GT(render(gradientRampVolume({-1024.0, 2.0}), settings).at(4, 4).a, 0.5f);
 }
 
 TEST(GradientOpacity, HalfAFactorGivesTheClosedFormOpacityHeadOn) {
@@ -165,7 +146,7 @@ TEST(GradientOpacity, HalfAFactorGivesTheClosedFormOpacityHeadOn) {
     const float expected = 1.0f - std::pow(1.0f - 0.5f * kColour.a, 8.0f);  // 0.5695
     for (const float step : {0.25f, 0.5f, 1.0f}) {
         settings.stepVoxels = step;
-        const glm::vec4 centre = render(rampVolume(), settings).at(4, 4);
+        const glm::vec4 centre = render(gradientRampVolume(), settings).at(4, 4);
         EXPECT_NEAR(centre.a, expected, 1e-4f) << "step " << step;
         EXPECT_NEAR(centre.r, kColour.r * expected, 1e-4f);
     }
@@ -174,9 +155,9 @@ TEST(GradientOpacity, HalfAFactorGivesTheClosedFormOpacityHeadOn) {
 TEST(GradientOpacity, BothCompositingOrdersAgree) {
     RenderSettings settings = withGradientOpacity(
         RenderSettings(), GradientOpacity::fromPoints({{0.0, 0.0}, {8.0, 1.0}}));
-    const Image frontToBack = render(rampVolume(), settings, 24);
+    const Image frontToBack = render(gradientRampVolume(), settings, 24);
     settings.compositing = Compositing::BackToFront;
-    const Image backToFront = render(rampVolume(), settings, 24);
+    const Image backToFront = render(gradientRampVolume(), settings, 24);
     EXPECT_GE(psnr(frontToBack, backToFront), 60.0);
     EXPECT_NEAR(frontToBack.at(12, 12).a, backToFront.at(12, 12).a, 1e-4f);
 }
@@ -186,19 +167,20 @@ TEST(GradientOpacity, DisabledIgnoresItsTable) {
     GradientOpacity zeros = GradientOpacity::fromPoints({{0.0, 0.0}, {1.0, 0.0}});
     zeros.setEnabled(false);
     const RenderSettings plain;
-    EXPECT_EQ(render(rampVolume(), withGradientOpacity(plain, zeros)).pixels,
-              render(rampVolume(), plain).pixels);
+    EXPECT_EQ(render(gradientRampVolume(), withGradientOpacity(plain, zeros)).pixels,
+              render(gradientRampVolume(), plain).pixels);
 }
 
 TEST(GradientOpacity, PickingSeesTheVolumeAsThePictureShowsIt) {
     // A ray down -z through the ramp's centre: seen without gradient opacity, not with a step
     // above the slope, which makes every sample transparent.
-    const Volume volume = rampVolume();
+    const Volume volume = gradientRampVolume();
     const TransferFunction function = constantFunction(kColour);
     const VolumeScene scene{volume, function, defaultValueDomain(volume)};
     const Ray down{{0.0f, 0.0f, 2.0f}, {0.0f, 0.0f, -1.0f}};
     EXPECT_TRUE(visibleDistance(scene, unshaded(), down, 0.25f));
-    const RenderSettings hidden = withGradientOpacity(unshaded(), stepAt(2 * kRampSlopePerMm));
+    const RenderSettings hidden =
+        withGradientOpacity(unshaded(), gradientStepAt(2 * kRampSlopePerMm));
     EXPECT_FALSE(visibleDistance(scene, hidden, down, 0.25f));
 }
 
@@ -212,16 +194,18 @@ SlicerVolumeProperty presetWithGradientOpacity(const char* gradientOpacity) {
 
 TEST(GradientOpacity, SlicerPresetsApplyTheirGradientOpacity) {
     const RenderSettings plain = unshaded();
-    const Image ungated = render(rampVolume(), plain);
+    const Image ungated = render(gradientRampVolume(), plain);
     // "4 0 0 1000 0": factor 0 at every magnitude, so nothing shows.
-    const Image hidden = render(
-        rampVolume(), withGradientOpacity(
-                          plain, slicerGradientOpacity(presetWithGradientOpacity("4 0 0 1000 0"))));
+    const Image hidden =
+        render(gradientRampVolume(),
+               withGradientOpacity(
+                   plain, slicerGradientOpacity(presetWithGradientOpacity("4 0 0 1000 0"))));
     EXPECT_EQ(hidden.at(4, 4).a, 0.0f);
     // Slicer's usual "4 0 1 255 1": factor 1 everywhere, the picture as without it.
     const GradientOpacity ones = slicerGradientOpacity(presetWithGradientOpacity("4 0 1 255 1"));
     EXPECT_TRUE(ones.enabled());
-    EXPECT_EQ(render(rampVolume(), withGradientOpacity(plain, ones)).pixels, ungated.pixels);
+    EXPECT_EQ(render(gradientRampVolume(), withGradientOpacity(plain, ones)).pixels,
+              ungated.pixels);
     // Such a function changes no opacity, so the renderers leave it out (no slower path, and no
     // gradients for an unshaded picture); one factor below 1 brings it back.
     EXPECT_FALSE(ones.changesOpacity());
