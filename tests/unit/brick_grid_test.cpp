@@ -28,6 +28,29 @@ TEST(BrickGrid, RangesReachOneVoxelIntoTheNeighbours) {
     EXPECT_EQ(grid.range({2, 0, 0}).min, 10);
 }
 
+TEST(BrickGrid, CellBlocksHoldTheVoxelsTheirCellsRead) {
+    // 10 x 9 x 8: blocks of cells 4^3 by their lower corner, 3 x 3 x 2 of them. A bright voxel
+    // at (4, 8, 5) is read by cells with corners x 3..4, y 7..8, z 4..5: blocks x 0 and 1, y 1
+    // and 2, z 1 (corner z 3 lies in block 0 but its cell reads z 3..4, not 5).
+    Volume volume = constantVolume({10, 9, 8}, 10);
+    volume.voxels8()[volume.index(4, 8, 5)] = 200;
+    volume.updateValueRange();
+    const BrickGrid grid(volume);
+    ASSERT_EQ(grid.cellBlockCount(), glm::ivec3(3, 3, 2));
+    const std::vector<ValueRange>& ranges = grid.cellBlockRanges();
+    ASSERT_EQ(ranges.size(), 18u);
+    for (int z = 0; z < 2; ++z) {
+        for (int y = 0; y < 3; ++y) {
+            for (int x = 0; x < 3; ++x) {
+                const bool reads = x <= 1 && y >= 1 && z == 1;
+                const ValueRange range = ranges[std::size_t((z * 3 + y) * 3 + x)];
+                EXPECT_EQ(range.max, reads ? 200 : 10) << x << " " << y << " " << z;
+                EXPECT_EQ(range.min, 10);
+            }
+        }
+    }
+}
+
 TEST(BrickGrid, OccupancyFollowsTheEntriesALinearLookupCanRead) {
     // Opacity only at entries 100 to 110.
     TransferFunction function = constantFunction(glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));

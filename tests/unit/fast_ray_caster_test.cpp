@@ -232,6 +232,76 @@ TEST(FastRayCaster, PixelsOutsideTheProjectedBoxAreTheBackgroundAsInTheReference
     }
 }
 
+// Leaps over empty bricks and the lanes' skip of blocks of invisible cells must leave every
+// pixel as the caster draws it without them: volumes whose sizes are no multiple of a block,
+// under a function with a narrow visible band, so most occupied bricks hold transparent cells.
+TEST(FastRayCaster, SkippingChangesNoPixel) {
+    TransferFunction band = constantFunction({0.9f, 0.5f, 0.2f, 0.0f});
+    for (int entry = 150; entry <= 160; ++entry) {
+        band.setEntry(entry, {0.2f, 0.6f, 0.9f, 0.05f});  // faint: both edges show
+    }
+    // A 16-bit ramp of about one value per node of the fast caster's table (16 a function
+    // entry) puts the ends of block ranges on every node, the band's edges among them.
+    Volume ramp({41, 23, 19}, glm::vec3(1.0f), VoxelType::UInt16);
+    for (int z = 0; z < 19; ++z) {
+        for (int y = 0; y < 23; ++y) {
+            for (int x = 0; x < 41; ++x) {
+                ramp.voxels16()[ramp.index(x, y, z)] = std::uint16_t(23 * (3 * x + 2 * y + z));
+            }
+        }
+    }
+    ramp.updateValueRange();
+    Volume shepp16 = makeSheppLogan(37, SheppLoganContrast::Original);
+    const Volume volumes[] = {std::move(ramp), makeSheppLogan(45, SheppLoganContrast::Modified),
+                              makeMarschnerLobb(39), std::move(shepp16)};
+    OrbitCamera camera;
+    camera.azimuthDeg = -28.0f;
+    camera.elevationDeg = 17.0f;
+    RenderSettings shaded;
+    RenderSettings onTheFly;
+    onTheFly.gradients = Gradients::OnTheFly;
+    for (const Volume& volume : volumes) {
+        for (const TransferFunction& function : {band, TransferFunction()}) {
+            for (const RenderSettings& settings : {shaded, unshaded(), onTheFly}) {
+                const BrickGrid bricks(volume);
+                VolumeScene plain{volume, function, defaultValueDomain(volume)};
+                VolumeScene skipping = plain;
+                skipping.bricks = &bricks;
+                const Image without = renderFast(plain, camera, settings, 56, 56);
+                const Image with = renderFast(skipping, camera, settings, 56, 56);
+                EXPECT_EQ(with.pixels, without.pixels)
+                    << "max byte difference " << maxByteDifference(with, without);
+            }
+        }
+    }
+}
+
+// The blocks' test is exact at the edges of what a function shows: constant 16-bit volumes of
+// every value around both edges of a visible band, the domain making one value about one node
+// of the caster's table, with skipping equal to without.
+TEST(FastRayCaster, SkippingIsExactAtTheEdgesOfAVisibleBand) {
+    TransferFunction band = constantFunction({0.9f, 0.5f, 0.2f, 0.0f});
+    for (int entry = 100; entry <= 110; ++entry) {
+        band.setEntry(entry, {0.2f, 0.6f, 0.9f, 0.3f});
+    }
+    const ValueDomain domain{0.0f, 4095.0f};
+    // Entry e lies at value e * 4095 / 255: the band's edges near 1590 and 1782.
+    for (const int edge : {1590, 1782}) {
+        for (int value = edge - 40; value <= edge + 40; ++value) {
+            Volume volume({8, 8, 8}, glm::vec3(1.0f), VoxelType::UInt16);
+            std::fill(volume.voxels16().begin(), volume.voxels16().end(), std::uint16_t(value));
+            volume.updateValueRange();
+            const BrickGrid bricks(volume);
+            VolumeScene plain{volume, band, domain};
+            VolumeScene skipping = plain;
+            skipping.bricks = &bricks;
+            const Image without = renderFast(plain, headOn(), unshaded(), 4, 4);
+            const Image with = renderFast(skipping, headOn(), unshaded(), 4, 4);
+            EXPECT_EQ(with.pixels, without.pixels) << "value " << value;
+        }
+    }
+}
+
 TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {
     const Volume volume = makeSheppLogan(32, SheppLoganContrast::Modified);
     const TransferFunction ramp;

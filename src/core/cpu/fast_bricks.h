@@ -20,6 +20,14 @@ struct VoxelRay {
     int count;
 };
 
+/// ceil(x) for |x| < 2^31: truncation towards zero, up one where that lost a positive fraction.
+/// The baseline x86-64 build has no rounding instruction (SSE4.1), and std::ceil there is a
+/// library sequence with branches, a sixth of a DVR frame's time in the brick walk.
+inline int ceilToInt(float x) {
+    const int truncated = int(x);
+    return truncated + (float(truncated) < x ? 1 : 0);
+}
+
 /// The brick grid seen from a ray's samples: which brick a sample lies in, and the sample
 /// indices where the ray leaves that brick. Brick b spans voxel coordinates [8b - 0.5, 8b + 7.5)
 /// per axis (BrickGrid), so the leaps match the reference's, which it works out in local space.
@@ -28,8 +36,9 @@ public:
     explicit BrickWalk(const BrickGrid& grid) : m_grid(grid), m_last(grid.brickCount() - 1) {}
 
     glm::ivec3 brickAt(glm::vec3 voxel) const {
-        const glm::ivec3 brick(glm::floor((voxel + 0.5f) / float(BrickGrid::kBrickSize)));
-        return glm::clamp(brick, glm::ivec3(0), m_last);
+        // floor and clamp: truncation is floor from 0 up, and below 0 both clamp to brick 0.
+        const glm::vec3 brick = (voxel + 0.5f) * (1.0f / kSize);  // exact: a power of two
+        return glm::ivec3(glm::clamp(brick, glm::vec3(0.0f), glm::vec3(m_last)));
     }
 
     std::size_t index(glm::ivec3 brick) const { return m_grid.index(brick); }
@@ -48,7 +57,7 @@ public:
             }
         }
         // Clamped: a brick clamped to the grid may lie behind the sample, far enough to overflow.
-        return std::max(k + 1, int(std::ceil(std::max(exit, float(k)))));
+        return std::max(k + 1, ceilToInt(std::max(exit, float(k))));
     }
 
     /// The last sample before k in front of the brick, going backwards (at least -1).
@@ -62,7 +71,7 @@ public:
                 entry = std::max(entry, (wall - ray.start[axis]) * ray.inverseStep[axis]);
             }
         }
-        return std::min(k - 1, int(std::ceil(std::min(entry, float(k)))) - 1);
+        return std::min(k - 1, ceilToInt(std::min(entry, float(k))) - 1);
     }
 
     static float boxLow(int brick) { return float(brick) * kSize - 0.5f; }
@@ -114,19 +123,7 @@ public:
     /// brick's end up to it lie in this brick (none where it is not beyond that end).
     int end(int count) const {
         const float exit = std::min({m_exit.x, m_exit.y, m_exit.z, float(count)});
-        return int(std::ceil(std::max(exit, 0.0f)));
-    }
-
-    /// Advances to the brick that holds sample k, k at or past this brick's samples, if that
-    /// takes at most maxSteps bricks; false (the cursor somewhere on the way) if it takes more.
-    bool advanceTo(int k, int maxSteps) {
-        for (int steps = 0; std::min({m_exit.x, m_exit.y, m_exit.z}) <= float(k); ++steps) {
-            if (steps == maxSteps) {
-                return false;
-            }
-            advance();
-        }
-        return true;
+        return ceilToInt(std::max(exit, 0.0f));
     }
 
     void advance() {

@@ -17,8 +17,8 @@ namespace {
 
 using shader::kMinGradientLength;
 
-// The most bricks a cursor steps through to follow a leap before a new cursor is cheaper.
-constexpr int kLeapSteps = 6;
+// Samples a DVR ray takes after one brick test: one call of the lanes.
+constexpr int kRunSamples = simd::kMaxSamples;
 
 // Decoded precomputed gradients are in fractions of the volume's value range: this makes them
 // fractions of the domain, as the reference's are.
@@ -131,6 +131,32 @@ bool lanesReachEverything(const Volume& volume, const GradientVolume* gradients)
                            4 * std::uint64_t(gradients->texels().size()) < kReach));
 }
 
+// Per cell block of the grid, 1 where one of its samples may classify to an opacity above 0
+// through the lanes' table, with 3 bytes of padding for the lanes' 32-bit gathers. A sample
+// reads nodes floor(p) and floor(p) + 1 for its position p in nodes; the values of a block's
+// samples lie within its range (trilinear weights in [0, 1]) and p grows with the value, so
+// nodes floor(p(min)) .. floor(p(max)) + 1 are all it can read; one more on each side covers
+// any rounding in this scalar p against the lanes'.
+std::vector<std::uint8_t> visibleCellBlocks(const BrickGrid& grid, const simd::Table& table) {
+    const int nodeCount = int(table.lastNode) + 2;  // with the padding node
+    std::vector<int> visibleBefore(std::size_t(nodeCount) + 1, 0);
+    for (int node = 0; node < nodeCount; ++node) {
+        visibleBefore[std::size_t(node) + 1] =
+            visibleBefore[std::size_t(node)] + (table.alpha[node] > 0.0f ? 1 : 0);
+    }
+    const auto nodeOf = [&](float value) {
+        return int(std::clamp((value - table.low) * table.nodesPerValue, 0.0f, table.lastNode));
+    };
+    const std::vector<ValueRange>& ranges = grid.cellBlockRanges();
+    std::vector<std::uint8_t> visible(ranges.size() + 3, 0);
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+        const int first = std::max(nodeOf(float(ranges[i].min)) - 1, 0);
+        const int last = std::min(nodeOf(float(ranges[i].max)) + 2, nodeCount - 1);
+        visible[i] = visibleBefore[std::size_t(last) + 1] > visibleBefore[std::size_t(first)];
+    }
+    return visible;
+}
+
 simd::Voxels laneVoxels(const Volume& volume) {
     return {reinterpret_cast<const std::uint8_t*>(volume.bytes().data()),
             bytesPerVoxel(volume.type()), volume.dims()};
@@ -179,6 +205,9 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
         m_bricks.emplace(*scene.bricks);
         m_emptyDistance = scene.bricks->emptyDistance(
             scene.bricks->occupancy(scene.transferFunction, scene.domain));
+        m_visibleCellBlocks = visibleCellBlocks(*scene.bricks, m_laneTable);
+        m_laneVoxels.visibleCellBlocks = m_visibleCellBlocks.data();
+        m_laneVoxels.cellBlockCount = scene.bricks->cellBlockCount();
     }
 }
 
@@ -385,10 +414,12 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
     return accumulated;
 }
 
-// Front to back, with the brick test made once per brick: on entering a brick the ray either
-// leaps past it and every empty brick around it (BrickGrid::emptyDistance), or takes the run of
-// samples up to the next brick that is not occupied: composite(k, end, accumulated) takes
-// samples k .. end - 1, stopping when the ray is opaque.
+// Front to back, with the brick test made once per run of samples: the brick of sample k
+// either is empty, and the ray leaps past it and every empty brick around it
+// (BrickGrid::emptyDistance), or holds something, and composite(k, end, accumulated) takes
+// the next kRunSamples samples, stopping when the ray is opaque. A run may reach into the
+// empty bricks after an occupied one; the lanes' test of cell blocks makes those samples cheap,
+// cheaper than walking the grid brick by brick to find where the occupied ones end.
 template <class Composite>
 glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) const {
     FrontToBack accumulated;
@@ -396,39 +427,16 @@ glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) c
         composite(0, ray.count, accumulated);
         return accumulated.premultiplied();
     }
-    const auto emptyDistance = [&](const BrickCursor& cursor) {
-        return m_emptyDistance[m_bricks->index(cursor.brick())];
-    };
-    BrickCursor cursor(*m_bricks, ray, 0);
     for (int k = 0; k < ray.count && !accumulated.opaque();) {
-        int end = cursor.end(ray.count);
-        if (end <= k) {
-            cursor.advance();
+        const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
+        const int empty = m_emptyDistance[m_bricks->index(brick)];
+        if (empty > 0) {
+            // Past the whole cube of empty bricks around this one, then on from there.
+            k = m_bricks->nextSampleAfter(ray, brick, k, empty - 1);
             continue;
         }
-        const int empty = emptyDistance(cursor);
-        if (empty > 1) {
-            // Past the whole cube of empty bricks around this one, then walk on from there.
-            k = m_bricks->nextSampleAfter(ray, cursor.brick(), k, empty - 1);
-            // Stepping brick by brick is cheaper than a new cursor for a short leap.
-            if (!cursor.advanceTo(k, kLeapSteps)) {
-                cursor = BrickCursor(*m_bricks, ray, k);
-            }
-            continue;
-        }
-        cursor.advance();
-        if (empty == 0) {
-            // Longer runs fill the lanes better: on through the occupied bricks that follow.
-            while (end < ray.count) {
-                const int next = cursor.end(ray.count);
-                if (next > end && emptyDistance(cursor) != 0) {
-                    break;  // the loop takes this brick next
-                }
-                end = std::max(end, next);
-                cursor.advance();
-            }
-            composite(k, end, accumulated);
-        }
+        const int end = std::min(k + kRunSamples, ray.count);
+        composite(k, end, accumulated);
         k = end;
     }
     return accumulated.premultiplied();

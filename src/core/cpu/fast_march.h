@@ -60,11 +60,12 @@ private:
     VolumeGeometry m_geometry;
     StepTransferTable m_table;
     SpecularPower m_specular;
-    const GradientVolume* m_gradients;          // null: central differences on the fly
-    std::optional<BrickWalk> m_bricks;          // empty: no leaps
-    std::vector<std::uint8_t> m_emptyDistance;  // per brick, 0 where occupied
-    float m_mipTransparentUpTo;                 // -1: no value classifies to opacity 0
-    float m_isoValue;                           // raw units (isoStoredValue)
+    const GradientVolume* m_gradients;              // null: central differences on the fly
+    std::optional<BrickWalk> m_bricks;              // empty: no leaps
+    std::vector<std::uint8_t> m_emptyDistance;      // per brick, 0 where occupied
+    std::vector<std::uint8_t> m_visibleCellBlocks;  // simd::Voxels::visibleCellBlocks
+    float m_mipTransparentUpTo;                     // -1: no value classifies to opacity 0
+    float m_isoValue;                               // raw units (isoStoredValue)
     bool m_lanes;               // whether the SIMD lanes can address every voxel and texel
     simd::Voxels m_laneVoxels;  // the volume and table as the lanes read them
     simd::Table m_laneTable;

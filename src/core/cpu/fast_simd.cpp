@@ -40,6 +40,7 @@ struct Cell {
     VI corner;
     VI dx, dy, dz;
     VF fx, fy, fz;
+    VI x, y, z;  // the corner's coordinates
 };
 
 // One axis of the cell: the clamped corner coordinate, its step to the neighbour and weight.
@@ -58,16 +59,30 @@ HWY_INLINE void cellAxis(VF voxel, int size, VI& low, VI& step, VF& weight) {
 HWY_INLINE Cell cellAt(const Position& p, glm::ivec3 dims) {
     const DI di;
     Cell cell;
-    VI x, y, z;
-    cellAxis(p.x, dims.x, x, cell.dx, cell.fx);
-    cellAxis(p.y, dims.y, y, cell.dy, cell.fy);
-    cellAxis(p.z, dims.z, z, cell.dz, cell.fz);
+    cellAxis(p.x, dims.x, cell.x, cell.dx, cell.fx);
+    cellAxis(p.y, dims.y, cell.y, cell.dy, cell.fy);
+    cellAxis(p.z, dims.z, cell.z, cell.dz, cell.fz);
     const VI strideY = hn::Set(di, dims.x);
     const VI strideZ = hn::Set(di, dims.x * dims.y);
     cell.dy = hn::Mul(cell.dy, strideY);
     cell.dz = hn::Mul(cell.dz, strideZ);
-    cell.corner = hn::Add(hn::Add(x, hn::Mul(y, strideY)), hn::Mul(z, strideZ));
+    cell.corner = hn::Add(hn::Add(cell.x, hn::Mul(cell.y, strideY)), hn::Mul(cell.z, strideZ));
     return cell;
+}
+
+// Whether the cell lies in a block where a sample may be visible (Voxels::visibleCellBlocks).
+HWY_INLINE hn::Mask<DF> inVisibleCellBlock(const Voxels& voxels, const Cell& c) {
+    static_assert(BrickGrid::kCellBlockSize == 4, "block coordinates by a shift of 2");
+    const DF df;
+    const DI di;
+    const VI block =
+        hn::Add(hn::Add(hn::ShiftRight<2>(c.x),
+                        hn::Mul(hn::ShiftRight<2>(c.y), hn::Set(di, voxels.cellBlockCount.x))),
+                hn::Mul(hn::ShiftRight<2>(c.z),
+                        hn::Set(di, voxels.cellBlockCount.x * voxels.cellBlockCount.y)));
+    const VI word = hn::GatherOffset(
+        di, reinterpret_cast<const std::int32_t*>(voxels.visibleCellBlocks), block);
+    return hn::RebindMask(df, hn::Ne(hn::And(word, hn::Set(di, 0xFF)), hn::Zero(di)));
 }
 
 HWY_INLINE VF lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
@@ -289,20 +304,31 @@ bool ClassifySamples(const Voxels& voxels, const Table& table, const Shading* sh
     const DF df;
     const int lanes = int(hn::Lanes(df));
     bool anyVisible = false;
+    const auto storeTransparent = [&](int i) HWY_ATTR {
+        const VF zero = hn::Zero(df);
+        hn::Store(zero, df, samples.r + i);
+        hn::Store(zero, df, samples.g + i);
+        hn::Store(zero, df, samples.b + i);
+        hn::Store(zero, df, samples.a + i);
+    };
     for (int i = 0; i < count; i += lanes) {
+        const auto taken = hn::FirstN(df, std::size_t(count - i));
         const Position p = samplePosition(ray, first + i);
         const Cell cell = cellAt(p, voxels.dims);
+        // Most samples in an occupied brick are often transparent (85 % on the foot under the
+        // bench ramp): one gather of the blocks' flags, where every lane's block is invisible,
+        // saves the voxels' and the table's gathers.
+        if (voxels.visibleCellBlocks &&
+            hn::AllFalse(df, hn::And(inVisibleCellBlock(voxels, cell), taken))) {
+            storeTransparent(i);
+            continue;
+        }
         const Lookup lookup = lookupOf(table, trilinear(voxels, cell));
-        // The opacity first: most samples in an occupied brick are often transparent (85 % on
-        // the foot under the bench ramp), and then neither colour nor gradient is needed.
+        // The opacity first: where it is 0, neither colour nor gradient is needed.
         const VF alpha = tableAlpha(table, lookup);
         const auto visible = hn::Gt(alpha, hn::Zero(df));
-        if (hn::AllFalse(df, hn::And(visible, hn::FirstN(df, std::size_t(count - i))))) {
-            const VF zero = hn::Zero(df);
-            hn::Store(zero, df, samples.r + i);
-            hn::Store(zero, df, samples.g + i);
-            hn::Store(zero, df, samples.b + i);
-            hn::Store(zero, df, samples.a + i);
+        if (hn::AllFalse(df, hn::And(visible, taken))) {
+            storeTransparent(i);
             continue;
         }
         anyVisible = true;

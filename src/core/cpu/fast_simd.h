@@ -21,6 +21,11 @@ struct Voxels {
     const std::uint8_t* bytes;  // x fastest; Volume::kReadPadding readable bytes past the end
     int bytesPerVoxel;          // 1 or 2 (little-endian unsigned)
     glm::ivec3 dims;
+    // Per block of BrickGrid::kCellBlockSize^3 cells (by their lower corner), 0 where none of
+    // the block's samples can classify to an opacity above 0, with 3 readable bytes past the
+    // end; classifySamples skips a run of lanes that lies wholly in such blocks. Null: no test.
+    const std::uint8_t* visibleCellBlocks = nullptr;
+    glm::ivec3 cellBlockCount{0};
 };
 
 /// StepTransferTable's nodes and mapping.

@@ -32,7 +32,9 @@ ValueRange rangeOver(const Volume& volume, std::span<const Voxel> voxels, glm::i
 
 BrickGrid::BrickGrid(const Volume& volume)
     : m_count((volume.dims() + kBrickSize - 1) / kBrickSize),
-      m_ranges(std::size_t(m_count.x) * m_count.y * m_count.z) {
+      m_ranges(std::size_t(m_count.x) * m_count.y * m_count.z),
+      m_cellBlockCount((volume.dims() + kCellBlockSize - 1) / kCellBlockSize),
+      m_cellBlockRanges(std::size_t(m_cellBlockCount.x) * m_cellBlockCount.y * m_cellBlockCount.z) {
     const glm::ivec3 last = volume.dims() - 1;
     for (int bz = 0; bz < m_count.z; ++bz) {
         for (int by = 0; by < m_count.y; ++by) {
@@ -42,6 +44,18 @@ BrickGrid::BrickGrid(const Volume& volume)
                 const glm::ivec3 low = glm::max(brick * kBrickSize - 1, glm::ivec3(0));
                 const glm::ivec3 high = glm::min(brick * kBrickSize + kBrickSize, last);
                 m_ranges[index(brick)] = volume.visitVoxels(
+                    [&](auto voxels) { return rangeOver(volume, voxels, low, high); });
+            }
+        }
+    }
+    const glm::ivec3 blocks = m_cellBlockCount;
+    std::size_t block = 0;
+    for (int bz = 0; bz < blocks.z; ++bz) {
+        for (int by = 0; by < blocks.y; ++by) {
+            for (int bx = 0; bx < blocks.x; ++bx, ++block) {
+                const glm::ivec3 low = glm::ivec3(bx, by, bz) * kCellBlockSize;
+                const glm::ivec3 high = glm::min(low + kCellBlockSize, last);
+                m_cellBlockRanges[block] = volume.visitVoxels(
                     [&](auto voxels) { return rangeOver(volume, voxels, low, high); });
             }
         }

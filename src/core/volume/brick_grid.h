@@ -30,6 +30,14 @@ public:
     ValueRange range(glm::ivec3 brick) const { return m_ranges[index(brick)]; }
     const std::vector<ValueRange>& ranges() const { return m_ranges; }
 
+    /// Finer ranges for the CPU caster's per-sample test: the volume's trilinear cells grouped by
+    /// their lower corner into blocks of kCellBlockSize^3, each with the smallest and largest
+    /// voxel those cells read (block c holds the cells with lower corners 4c .. 4c + 3 per axis,
+    /// which read voxels 4c .. 4c + 4, clamped to the volume).
+    static constexpr int kCellBlockSize = 4;
+    glm::ivec3 cellBlockCount() const { return m_cellBlockCount; }
+    const std::vector<ValueRange>& cellBlockRanges() const { return m_cellBlockRanges; }
+
     /// 1 for a brick where some value it holds meets an entry with opacity > 0 under a linear
     /// lookup, 0 for a brick the ray marcher may leap over without changing the picture.
     std::vector<std::uint8_t> occupancy(const TransferFunction& function, ValueDomain domain) const;
@@ -44,6 +52,8 @@ public:
 private:
     glm::ivec3 m_count;
     std::vector<ValueRange> m_ranges;
+    glm::ivec3 m_cellBlockCount;
+    std::vector<ValueRange> m_cellBlockRanges;
 };
 
 }  // namespace voxscope::core
