@@ -16,6 +16,7 @@ add_library(voxscope_core
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
     cpu/fast_march.cpp
+    cpu/fast_skip_tables.cpp
     cpu/fast_ray_caster.cpp
     cpu/fast_simd.cpp
     cpu/fast_tables.cpp

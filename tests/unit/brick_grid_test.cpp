@@ -51,6 +51,67 @@ TEST(BrickGrid, CellBlocksHoldTheVoxelsTheirCellsRead) {
     }
 }
 
+TEST(BrickGrid, ForwardEmptyDistanceIsTheCubeAheadThatAvoidsAnOccupiedBrick) {
+    const BrickGrid grid(constantVolume({40, 32, 24}, 0));  // 5 x 4 x 3 bricks
+    std::vector<std::uint8_t> occupied(60, 0);
+    occupied[grid.index({3, 1, 1})] = 1;
+    const std::vector<std::uint8_t> ahead = grid.forwardEmptyDistance(occupied, 0);  // + + +
+    EXPECT_EQ(ahead[grid.index({0, 0, 0})], 3);  // the cube of side 4 reaches (3, 1, 1)
+    EXPECT_EQ(ahead[grid.index({2, 0, 0})], 1);
+    EXPECT_EQ(ahead[grid.index({3, 1, 1})], 0);
+    EXPECT_EQ(ahead[grid.index({4, 1, 1})], BrickGrid::kMaxEmptyDistance);          // past it
+    const std::vector<std::uint8_t> back = grid.forwardEmptyDistance(occupied, 1);  // - + +
+    EXPECT_EQ(back[grid.index({4, 1, 1})], 1);
+    EXPECT_EQ(back[grid.index({0, 0, 0})], BrickGrid::kMaxEmptyDistance);
+    const std::vector<std::uint8_t> backDown = grid.forwardEmptyDistance(occupied, 3);  // - - +
+    EXPECT_EQ(backDown[grid.index({4, 3, 0})], 2);  // side 3 reaches y = 1
+}
+
+// Against the definition, by brute force: the largest side s (at most the cap) such that
+// every brick of the cube of side s at the brick, reaching the octant's way, is empty (beyond
+// the grid counts as empty), for every octant of a grid of scattered occupied bricks.
+TEST(BrickGrid, ForwardEmptyDistanceIsTheLargestEmptyCubeInEveryOctant) {
+    const BrickGrid grid(constantVolume({56, 48, 40}, 0));  // 7 x 6 x 5 bricks
+    const glm::ivec3 n = grid.brickCount();
+    std::vector<std::uint8_t> occupied(std::size_t(n.x * n.y * n.z), 0);
+    for (std::size_t i = 0; i < occupied.size(); ++i) {
+        occupied[i] = (i * 7919) % 23 == 0 ? 1 : 0;
+    }
+    const auto emptyCube = [&](glm::ivec3 corner, glm::ivec3 sign, int side) {
+        for (int z = 0; z < side; ++z) {
+            for (int y = 0; y < side; ++y) {
+                for (int x = 0; x < side; ++x) {
+                    const glm::ivec3 b = corner + glm::ivec3(x, y, z) * sign;
+                    if (glm::all(glm::greaterThanEqual(b, glm::ivec3(0))) &&
+                        glm::all(glm::lessThan(b, n)) && occupied[grid.index(b)]) {
+                        return false;
+                    }
+                }
+            }
+        }
+        return true;
+    };
+    for (int octant = 0; octant < 8; ++octant) {
+        const glm::ivec3 sign((octant & 1) ? -1 : 1, (octant & 2) ? -1 : 1, (octant & 4) ? -1 : 1);
+        const std::vector<std::uint8_t> sizes = grid.forwardEmptyDistance(occupied, octant);
+        for (int z = 0; z < n.z; ++z) {
+            for (int y = 0; y < n.y; ++y) {
+                for (int x = 0; x < n.x; ++x) {
+                    const glm::ivec3 b(x, y, z);
+                    int side = 0;
+                    // Past 8 bricks every cube leaves the grid's occupied ones behind.
+                    while (side < 9 && emptyCube(b, sign, side + 1)) {
+                        ++side;
+                    }
+                    const int expected = side == 9 ? BrickGrid::kMaxEmptyDistance : side;
+                    ASSERT_EQ(sizes[grid.index(b)], expected)
+                        << "octant " << octant << ", brick " << x << " " << y << " " << z;
+                }
+            }
+        }
+    }
+}
+
 TEST(BrickGrid, OccupancyFollowsTheEntriesALinearLookupCanRead) {
     // Opacity only at entries 100 to 110.
     TransferFunction function = constantFunction(glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/fast_skip_tables.h"
+#include "core/cpu/fast_tables.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -254,23 +256,35 @@ TEST(FastRayCaster, SkippingChangesNoPixel) {
     Volume shepp16 = makeSheppLogan(37, SheppLoganContrast::Original);
     const Volume volumes[] = {std::move(ramp), makeSheppLogan(45, SheppLoganContrast::Modified),
                               makeMarschnerLobb(39), std::move(shepp16)};
-    OrbitCamera camera;
-    camera.azimuthDeg = -28.0f;
-    camera.elevationDeg = 17.0f;
+    // Rays in every octant: the front-to-back leaps read a distance map per octant.
+    std::vector<OrbitCamera> cameras;
+    for (const float azimuth : {-28.0f, 62.0f, 152.0f, 242.0f}) {
+        for (const float elevation : {17.0f, -17.0f}) {
+            OrbitCamera camera;
+            camera.azimuthDeg = azimuth;
+            camera.elevationDeg = elevation;
+            cameras.push_back(camera);
+        }
+    }
     RenderSettings shaded;
     RenderSettings onTheFly;
     onTheFly.gradients = Gradients::OnTheFly;
+    RenderSettings backToFront = unshaded();
+    backToFront.compositing = Compositing::BackToFront;
     for (const Volume& volume : volumes) {
+        const BrickGrid bricks(volume);
         for (const TransferFunction& function : {band, TransferFunction()}) {
-            for (const RenderSettings& settings : {shaded, unshaded(), onTheFly}) {
-                const BrickGrid bricks(volume);
-                VolumeScene plain{volume, function, defaultValueDomain(volume)};
-                VolumeScene skipping = plain;
-                skipping.bricks = &bricks;
-                const Image without = renderFast(plain, camera, settings, 56, 56);
-                const Image with = renderFast(skipping, camera, settings, 56, 56);
-                EXPECT_EQ(with.pixels, without.pixels)
-                    << "max byte difference " << maxByteDifference(with, without);
+            for (const RenderSettings& settings : {shaded, unshaded(), onTheFly, backToFront}) {
+                for (const OrbitCamera& camera : cameras) {
+                    VolumeScene plain{volume, function, defaultValueDomain(volume)};
+                    VolumeScene skipping = plain;
+                    skipping.bricks = &bricks;
+                    const Image without = renderFast(plain, camera, settings, 40, 40);
+                    const Image with = renderFast(skipping, camera, settings, 40, 40);
+                    EXPECT_EQ(with.pixels, without.pixels)
+                        << "azimuth " << camera.azimuthDeg << ", elevation " << camera.elevationDeg
+                        << ": max byte difference " << maxByteDifference(with, without);
+                }
             }
         }
     }
@@ -300,6 +314,29 @@ TEST(FastRayCaster, SkippingIsExactAtTheEdgesOfAVisibleBand) {
             EXPECT_EQ(with.pixels, without.pixels) << "value " << value;
         }
     }
+}
+
+// The leaps' tables are built once per grid and function and shared by the frames after.
+TEST(FastRayCaster, SkipTablesAreSharedUntilWhatTheyHangOnChanges) {
+    const Volume volume = makeSheppLogan(24, SheppLoganContrast::Modified);
+    const BrickGrid bricks(volume);
+    const ValueDomain domain = defaultValueDomain(volume);
+    const auto tablesFor = [&](const BrickGrid& grid, const TransferFunction& function,
+                               float step) {
+        const StepTransferTable table(function, domain, step);
+        return skipTablesFor(grid, function, domain, step, table.lanes());
+    };
+    const TransferFunction ramp;
+    const auto first = tablesFor(bricks, ramp, 0.5f);
+    EXPECT_EQ(tablesFor(bricks, ramp, 0.5f), first);
+    TransferFunction other = ramp;
+    other.setEntry(3, {0.0f, 0.0f, 0.0f, 0.5f});
+    const auto changed = tablesFor(bricks, other, 0.5f);
+    EXPECT_NE(changed, first);
+    EXPECT_NE(tablesFor(bricks, ramp, 1.0f), first);
+    const BrickGrid again(volume);  // the same volume's new grid: its own tables
+    EXPECT_NE(tablesFor(again, ramp, 0.5f), first);
+    EXPECT_EQ(changed->visibleCellBlocks.size(), bricks.cellBlockRanges().size() + 3);
 }
 
 TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {

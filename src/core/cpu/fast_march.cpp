@@ -131,32 +131,6 @@ bool lanesReachEverything(const Volume& volume, const GradientVolume* gradients)
                            4 * std::uint64_t(gradients->texels().size()) < kReach));
 }
 
-// Per cell block of the grid, 1 where one of its samples may classify to an opacity above 0
-// through the lanes' table, with 3 bytes of padding for the lanes' 32-bit gathers. A sample
-// reads nodes floor(p) and floor(p) + 1 for its position p in nodes; the values of a block's
-// samples lie within its range (trilinear weights in [0, 1]) and p grows with the value, so
-// nodes floor(p(min)) .. floor(p(max)) + 1 are all it can read; one more on each side covers
-// any rounding in this scalar p against the lanes'.
-std::vector<std::uint8_t> visibleCellBlocks(const BrickGrid& grid, const simd::Table& table) {
-    const int nodeCount = int(table.lastNode) + 2;  // with the padding node
-    std::vector<int> visibleBefore(std::size_t(nodeCount) + 1, 0);
-    for (int node = 0; node < nodeCount; ++node) {
-        visibleBefore[std::size_t(node) + 1] =
-            visibleBefore[std::size_t(node)] + (table.alpha[node] > 0.0f ? 1 : 0);
-    }
-    const auto nodeOf = [&](float value) {
-        return int(std::clamp((value - table.low) * table.nodesPerValue, 0.0f, table.lastNode));
-    };
-    const std::vector<ValueRange>& ranges = grid.cellBlockRanges();
-    std::vector<std::uint8_t> visible(ranges.size() + 3, 0);
-    for (std::size_t i = 0; i < ranges.size(); ++i) {
-        const int first = std::max(nodeOf(float(ranges[i].min)) - 1, 0);
-        const int last = std::min(nodeOf(float(ranges[i].max)) + 2, nodeCount - 1);
-        visible[i] = visibleBefore[std::size_t(last) + 1] > visibleBefore[std::size_t(first)];
-    }
-    return visible;
-}
-
 simd::Voxels laneVoxels(const Volume& volume) {
     return {reinterpret_cast<const std::uint8_t*>(volume.bytes().data()),
             bytesPerVoxel(volume.type()), volume.dims()};
@@ -203,10 +177,9 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
           settings.gradientOpacity, dataGradientPerRendererGradient(scene.volume, scene.domain))) {
     if (scene.bricks) {
         m_bricks.emplace(*scene.bricks);
-        m_emptyDistance = scene.bricks->emptyDistance(
-            scene.bricks->occupancy(scene.transferFunction, scene.domain));
-        m_visibleCellBlocks = visibleCellBlocks(*scene.bricks, m_laneTable);
-        m_laneVoxels.visibleCellBlocks = m_visibleCellBlocks.data();
+        m_skip = skipTablesFor(*scene.bricks, scene.transferFunction, scene.domain,
+                               settings.stepVoxels, m_laneTable);
+        m_laneVoxels.visibleCellBlocks = m_skip->visibleCellBlocks.data();
         m_laneVoxels.cellBlockCount = scene.bricks->cellBlockCount();
     }
 }
@@ -401,7 +374,7 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
         const glm::vec3 voxel = ray.start + float(k) * ray.step;
         if (k <= brickBegin) {
             const glm::ivec3 brick = m_bricks->brickAt(voxel);
-            const int empty = m_emptyDistance[m_bricks->index(brick)];
+            const int empty = m_skip->emptyDistance[m_bricks->index(brick)];
             if (empty > 0) {
                 k = m_bricks->previousSampleBefore(ray, brick, k, empty - 1);
                 continue;
@@ -415,11 +388,11 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
 }
 
 // Front to back, with the brick test made once per run of samples: the brick of sample k
-// either is empty, and the ray leaps past it and every empty brick around it
-// (BrickGrid::emptyDistance), or holds something, and composite(k, end, accumulated) takes
-// the next kRunSamples samples, stopping when the ray is opaque. A run may reach into the
-// empty bricks after an occupied one; the lanes' test of cell blocks makes those samples cheap,
-// cheaper than walking the grid brick by brick to find where the occupied ones end.
+// either is empty, and the ray leaps past the cube of empty bricks ahead of it in its
+// direction (BrickGrid::forwardEmptyDistance), or holds something, and composite(k, end,
+// accumulated) takes the next kRunSamples samples, stopping when the ray is opaque. A run may reach
+// into the empty bricks after an occupied one; the lanes' test of cell blocks makes those samples
+// cheap, cheaper than walking the grid brick by brick to find where the occupied ones end.
 template <class Composite>
 glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) const {
     FrontToBack accumulated;
@@ -427,11 +400,15 @@ glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) c
         composite(0, ray.count, accumulated);
         return accumulated.premultiplied();
     }
+    const int octant =
+        (ray.step.x < 0.0f ? 1 : 0) | (ray.step.y < 0.0f ? 2 : 0) | (ray.step.z < 0.0f ? 4 : 0);
+    const std::uint8_t* emptyAhead = m_skip->forwardEmptyDistance[std::size_t(octant)].data();
     for (int k = 0; k < ray.count && !accumulated.opaque();) {
         const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
-        const int empty = m_emptyDistance[m_bricks->index(brick)];
+        const int empty = emptyAhead[m_bricks->index(brick)];
         if (empty > 0) {
-            // Past the whole cube of empty bricks around this one, then on from there.
+            // Out of the cube of empty bricks ahead, then on from there: nextSampleAfter's
+            // walls with a radius are the cube's far walls whichever way the ray goes.
             k = m_bricks->nextSampleAfter(ray, brick, k, empty - 1);
             continue;
         }

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "core/cpu/fast_bricks.h"
 #include "core/cpu/fast_sampler.h"
 #include "core/cpu/fast_simd.h"
+#include "core/cpu/fast_skip_tables.h"
 #include "core/cpu/fast_tables.h"
 #include "core/cpu/ray_steps.h"
 #include "core/volume/volume_geometry.h"
@@ -60,12 +62,11 @@ private:
     VolumeGeometry m_geometry;
     StepTransferTable m_table;
     SpecularPower m_specular;
-    const GradientVolume* m_gradients;              // null: central differences on the fly
-    std::optional<BrickWalk> m_bricks;              // empty: no leaps
-    std::vector<std::uint8_t> m_emptyDistance;      // per brick, 0 where occupied
-    std::vector<std::uint8_t> m_visibleCellBlocks;  // simd::Voxels::visibleCellBlocks
-    float m_mipTransparentUpTo;                     // -1: no value classifies to opacity 0
-    float m_isoValue;                               // raw units (isoStoredValue)
+    const GradientVolume* m_gradients;         // null: central differences on the fly
+    std::optional<BrickWalk> m_bricks;         // empty: no leaps
+    std::shared_ptr<const SkipTables> m_skip;  // with m_bricks: the leaps' distances
+    float m_mipTransparentUpTo;                // -1: no value classifies to opacity 0
+    float m_isoValue;                          // raw units (isoStoredValue)
     bool m_lanes;               // whether the SIMD lanes can address every voxel and texel
     simd::Voxels m_laneVoxels;  // the volume and table as the lanes read them
     simd::Table m_laneTable;

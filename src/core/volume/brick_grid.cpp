@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -28,10 +29,16 @@ ValueRange rangeOver(const Volume& volume, std::span<const Voxel> voxels, glm::i
     return {lowest, highest};
 }
 
+std::uint64_t nextSerial() {
+    static std::atomic<std::uint64_t> serial{0};
+    return ++serial;
+}
+
 }  // namespace
 
 BrickGrid::BrickGrid(const Volume& volume)
-    : m_count((volume.dims() + kBrickSize - 1) / kBrickSize),
+    : m_serial(nextSerial()),
+      m_count((volume.dims() + kBrickSize - 1) / kBrickSize),
       m_ranges(std::size_t(m_count.x) * m_count.y * m_count.z),
       m_cellBlockCount((volume.dims() + kCellBlockSize - 1) / kCellBlockSize),
       m_cellBlockRanges(std::size_t(m_cellBlockCount.x) * m_cellBlockCount.y * m_cellBlockCount.z) {
@@ -82,6 +89,41 @@ std::vector<std::uint8_t> BrickGrid::occupancy(const TransferFunction& function,
         occupied[i] = visible[last + 1] - visible[first] > 0 ? 1 : 0;
     }
     return occupied;
+}
+
+std::vector<std::uint8_t> BrickGrid::forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
+                                                          int octant) const {
+    // The largest empty cube at a corner b is 1 + the smallest of those at the 7 neighbours
+    // ahead of b (b + d, d in {0, 1}^3 less 0, signs from the octant): together with b they
+    // cover the cube one larger. Visited from the far corner, so the neighbours come first.
+    const glm::ivec3 n = m_count;
+    const glm::ivec3 sign((octant & 1) ? -1 : 1, (octant & 2) ? -1 : 1, (octant & 4) ? -1 : 1);
+    std::vector<std::uint8_t> size(occupied.size());
+    const auto sizeAt = [&](glm::ivec3 b) {
+        const bool inside =
+            glm::all(glm::greaterThanEqual(b, glm::ivec3(0))) && glm::all(glm::lessThan(b, n));
+        return inside ? int(size[index(b)]) : kMaxEmptyDistance;
+    };
+    const auto along = [&](int i, int axis) { return sign[axis] > 0 ? n[axis] - 1 - i : i; };
+    for (int iz = 0; iz < n.z; ++iz) {
+        for (int iy = 0; iy < n.y; ++iy) {
+            for (int ix = 0; ix < n.x; ++ix) {
+                const glm::ivec3 b(along(ix, 0), along(iy, 1), along(iz, 2));
+                const std::size_t i = index(b);
+                if (occupied[i]) {
+                    size[i] = 0;
+                    continue;
+                }
+                int smallest = kMaxEmptyDistance;
+                for (int d = 1; d < 8; ++d) {
+                    const glm::ivec3 ahead(d & 1, (d >> 1) & 1, (d >> 2) & 1);
+                    smallest = std::min(smallest, sizeAt(b + ahead * sign));
+                }
+                size[i] = std::uint8_t(std::min(smallest + 1, kMaxEmptyDistance));
+            }
+        }
+    }
+    return size;
 }
 
 std::vector<std::uint8_t> BrickGrid::emptyDistance(

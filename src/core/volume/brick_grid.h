@@ -24,6 +24,9 @@ public:
     explicit BrickGrid(const Volume& volume);
 
     glm::ivec3 brickCount() const { return m_count; }
+    /// Different for every grid built (copies share it): what caches of tables derived from
+    /// the grid key on, since an address may be reused by the next volume's grid.
+    std::uint64_t serial() const { return m_serial; }
     std::size_t index(glm::ivec3 brick) const {
         return (std::size_t(brick.z) * m_count.y + brick.y) * m_count.x + brick.x;
     }
@@ -42,6 +45,15 @@ public:
     /// lookup, 0 for a brick the ray marcher may leap over without changing the picture.
     std::vector<std::uint8_t> occupancy(const TransferFunction& function, ValueDomain domain) const;
 
+    /// Per brick, from an occupancy, for rays whose steps have the signs of `octant` (bit 0, 1,
+    /// 2 set: x, y, z decreasing): 0 for an occupied brick, otherwise the side d in bricks
+    /// (capped at kMaxEmptyDistance) of the largest cube of empty bricks with this brick at its
+    /// corner, reaching the way such a ray goes. A ray inside the brick may leap to where it
+    /// leaves that cube; the nearest occupied brick behind it does not shorten the leap as it
+    /// does emptyDistance's. Bricks beyond the grid count as empty.
+    std::vector<std::uint8_t> forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
+                                                   int octant) const;
+
     /// Per brick, from an occupancy: 0 for an occupied brick, otherwise the Chebyshev distance
     /// d in bricks (capped at kMaxEmptyDistance) to the nearest occupied one, so every brick
     /// within d - 1 of it on each axis is empty too and a ray inside it may leap to the far
@@ -50,6 +62,7 @@ public:
     static constexpr int kMaxEmptyDistance = 255;
 
 private:
+    std::uint64_t m_serial;
     glm::ivec3 m_count;
     std::vector<ValueRange> m_ranges;
     glm::ivec3 m_cellBlockCount;

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/cpu/fast_simd.h"
+#include "core/transfer/transfer_function.h"
+#include "core/transfer/value_domain.h"
+
+namespace voxscope::core {
+
+class BrickGrid;
+
+/// What the fast caster's leaps and lane skips read: derived from the brick grid and which
+/// values the transfer function shows, so a camera move, the common case between frames,
+/// changes none of it.
+struct SkipTables {
+    std::vector<std::uint8_t> emptyDistance;  // BrickGrid::emptyDistance: back to front
+    std::array<std::vector<std::uint8_t>, 8> forwardEmptyDistance;  // per octant: front to back
+    std::vector<std::uint8_t> visibleCellBlocks;                    // simd::Voxels's
+};
+
+/// The tables for a grid under a function, its domain and the caster's table of it (`lanes`,
+/// built at `stepVoxels`): from a cache of the last few when the grid (by serial), the
+/// function's opacities, the domain and the step are those of one of them, else built and kept.
+std::shared_ptr<const SkipTables> skipTablesFor(const BrickGrid& grid,
+                                                const TransferFunction& function,
+                                                ValueDomain domain, float stepVoxels,
+                                                const simd::Table& lanes);
+
+}  // namespace voxscope::core
