@@ -13,11 +13,13 @@
 namespace voxscope::core {
 
 /// A ray's samples in voxel coordinates: sample k lies at start + k * step, k in [0, count).
+/// DVR takes samples first .. count - 1 only: those before lie where nothing shows.
 struct VoxelRay {
     glm::vec3 start;
     glm::vec3 step;
     glm::vec3 inverseStep;  // 1 / step, where step is not 0
     int count;
+    int first = 0;
 };
 
 /// ceil(x) for |x| < 2^31: truncation towards zero, up one where that lost a positive fraction.

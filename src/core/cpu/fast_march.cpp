@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include <glm/vector_relational.hpp>
 #include "core/base/shader_constants.h"
 #include "core/cpu/fast_sampler.h"
 #include "core/cpu/ray_steps.h"
@@ -131,6 +132,21 @@ bool lanesReachEverything(const Volume& volume, const GradientVolume* gradients)
                            4 * std::uint64_t(gradients->texels().size()) < kReach));
 }
 
+// The local box of the occupied bricks (brick b spans voxel coordinates [8b - 0.5, 8b + 7.5)),
+// a voxel wider each side for the rounding of sample positions. Low above high where nothing
+// is occupied.
+LocalBox occupiedLocalBox(const SkipTables& tables, const VolumeGeometry& geometry) {
+    if (glm::any(glm::greaterThan(tables.occupiedLow, tables.occupiedHigh))) {
+        return {glm::vec3(1.0f), glm::vec3(-1.0f)};
+    }
+    constexpr float kSize = float(BrickGrid::kBrickSize);
+    const glm::vec3 low = glm::vec3(tables.occupiedLow) * kSize - 1.5f;
+    const glm::vec3 high = glm::vec3(tables.occupiedHigh) * kSize + (kSize + 0.5f);
+    const glm::vec3 localPerVoxel = geometry.extent / geometry.dims;
+    const glm::vec3 voxelAtOrigin = 0.5f * geometry.dims - 0.5f;
+    return {(low - voxelAtOrigin) * localPerVoxel, (high - voxelAtOrigin) * localPerVoxel};
+}
+
 simd::Voxels laneVoxels(const Volume& volume) {
     return {reinterpret_cast<const std::uint8_t*>(volume.bytes().data()),
             bytesPerVoxel(volume.type()), volume.dims()};
@@ -180,6 +196,9 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
         m_skip = skipTablesFor(*scene.bricks, scene.transferFunction, scene.domain,
                                settings.stepVoxels, m_laneTable);
         m_laneVoxels.visibleCellBlocks = m_skip->visibleCellBlocks.data();
+        if (settings.mode == RenderMode::DirectVolumeRendering) {
+            m_occupiedBox = occupiedLocalBox(*m_skip, m_geometry);
+        }
         m_laneVoxels.cellBlockCount = scene.bricks->cellBlockCount();
     }
 }
@@ -370,7 +389,7 @@ glm::vec4 FastMarch::marchDvr(const VoxelRay& ray, glm::vec3 direction,
     }
     glm::vec4 accumulated(0.0f);
     int brickBegin = m_bricks ? ray.count : -1;  // samples after it need no brick test
-    for (int k = ray.count - 1; k >= 0;) {
+    for (int k = ray.count - 1; k >= ray.first;) {
         const glm::vec3 voxel = ray.start + float(k) * ray.step;
         if (k <= brickBegin) {
             const glm::ivec3 brick = m_bricks->brickAt(voxel);
@@ -397,13 +416,13 @@ template <class Composite>
 glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) const {
     FrontToBack accumulated;
     if (!m_bricks) {
-        composite(0, ray.count, accumulated);
+        composite(ray.first, ray.count, accumulated);
         return accumulated.premultiplied();
     }
     const int octant =
         (ray.step.x < 0.0f ? 1 : 0) | (ray.step.y < 0.0f ? 2 : 0) | (ray.step.z < 0.0f ? 4 : 0);
     const std::uint8_t* emptyAhead = m_skip->forwardEmptyDistance[std::size_t(octant)].data();
-    for (int k = 0; k < ray.count && !accumulated.opaque();) {
+    for (int k = ray.first; k < ray.count && !accumulated.opaque();) {
         const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
         const int empty = emptyAhead[m_bricks->index(brick)];
         if (empty > 0) {

@@ -14,6 +14,7 @@
 #include "core/cpu/fast_skip_tables.h"
 #include "core/cpu/fast_tables.h"
 #include "core/cpu/ray_steps.h"
+#include "core/scene/volume_cut.h"
 #include "core/volume/volume_geometry.h"
 
 namespace voxscope::core {
@@ -31,6 +32,10 @@ public:
     glm::vec4 march(const VoxelRay& ray, glm::vec3 direction) const;
 
     const VolumeGeometry& geometry() const { return m_geometry; }
+
+    /// DVR with bricks: the local box outside which every sample is transparent (a box with
+    /// low above high where all are); other modes and no bricks: none.
+    const std::optional<LocalBox>& occupiedBox() const { return m_occupiedBox; }
 
 private:
     template <class T>
@@ -65,10 +70,11 @@ private:
     const GradientVolume* m_gradients;         // null: central differences on the fly
     std::optional<BrickWalk> m_bricks;         // empty: no leaps
     std::shared_ptr<const SkipTables> m_skip;  // with m_bricks: the leaps' distances
-    float m_mipTransparentUpTo;                // -1: no value classifies to opacity 0
-    float m_isoValue;                          // raw units (isoStoredValue)
-    bool m_lanes;               // whether the SIMD lanes can address every voxel and texel
-    simd::Voxels m_laneVoxels;  // the volume and table as the lanes read them
+    std::optional<LocalBox> m_occupiedBox;
+    float m_mipTransparentUpTo;  // -1: no value classifies to opacity 0
+    float m_isoValue;            // raw units (isoStoredValue)
+    bool m_lanes;                // whether the SIMD lanes can address every voxel and texel
+    simd::Voxels m_laneVoxels;   // the volume and table as the lanes read them
     simd::Table m_laneTable;
     simd::Shading m_laneShading;  // its toLight set per ray
     // DVR with gradient opacity takes the scalar path (the lanes have no gradient-opacity

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vector_relational.hpp>
 #include <limits>
 #include <optional>
 
@@ -75,17 +76,30 @@ struct FrameSetup {
     int width;
     int height;
     const OpaqueLayer* under;
-    PixelBounds volumeBounds;  // no ray outside them meets the (cut) box
+    std::optional<LocalBox> occupied;  // FastMarch::occupiedBox
+    PixelBounds volumeBounds;          // no ray outside them meets the (cut) box's visible part
 };
+
+// The box where samples may show: the crop box, within the occupied box where there is one.
+// Low above high on some axis where nothing shows.
+LocalBox visibleBox(const FastMarch& march, const CropBox& crop) {
+    LocalBox box = croppedBox(march.geometry().extent, crop);
+    if (const std::optional<LocalBox>& occupied = march.occupiedBox()) {
+        box = {glm::max(box.low, occupied->low), glm::min(box.high, occupied->high)};
+    }
+    return box;
+}
 
 FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, const glm::mat4& view,
                           const glm::mat4& projection, const RenderSettings& settings, int width,
                           int height, const OpaqueLayer* under) {
     const VolumeGeometry& geometry = march.geometry();
     const glm::vec3 voxelPerLocal = geometry.dims / geometry.extent;
+    const LocalBox visible = visibleBox(march, settings.crop);
+    const bool nothing = glm::any(glm::greaterThan(visible.low, visible.high));
     const PixelBounds bounds =
-        boxPixelBounds(projection * view * scene.worldFromLocal,
-                       croppedBox(geometry.extent, settings.crop), width, height);
+        nothing ? PixelBounds{0, 0, 0, 0}
+                : boxPixelBounds(projection * view * scene.worldFromLocal, visible, width, height);
     return {glm::inverse(projection * view),
             glm::inverse(scene.worldFromLocal),
             voxelPerLocal,
@@ -94,6 +108,7 @@ FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, cons
             width,
             height,
             under,
+            march.occupiedBox(),
             bounds};
 }
 
@@ -103,6 +118,24 @@ VoxelRay voxelRay(const FrameSetup& frame, const Ray& ray, glm::vec2 span, float
     const glm::vec3 firstLocal = ray.origin + (span.x + offset * frame.stepLocal) * ray.direction;
     const glm::vec3 step = ray.direction * frame.stepLocal * frame.voxelPerLocal;
     return {firstLocal * frame.voxelPerLocal + frame.voxelAtOrigin, step, 1.0f / step, count};
+}
+
+// The DVR samples of the ray outside the occupied box are transparent: the ray takes only
+// those from the one before its entry to the one after its exit (a sample of slack each side
+// for rounding). Sample positions stay as they were: they hang on the whole span's start.
+void keepOccupiedSamples(VoxelRay& voxels, const Ray& ray, glm::vec2 span, float offset,
+                         const LocalBox& occupied, float stepLocal) {
+    const glm::vec2 inside = intersectSlabs(ray, occupied.low, occupied.high);
+    if (!(inside.x <= inside.y)) {
+        voxels.first = voxels.count;  // misses it
+        return;
+    }
+    // Sample k lies at t = span.x + (offset + k) * stepLocal.
+    const auto sampleAt = [&](float t) {
+        return std::clamp((t - span.x) / stepLocal - offset, 0.0f, float(voxels.count));
+    };
+    voxels.first = std::max(int(sampleAt(inside.x)) - 1, 0);
+    voxels.count = std::min(ceilToInt(sampleAt(inside.y)) + 1, voxels.count);
 }
 
 // What a pixel whose ray meets no volume shows.
@@ -135,7 +168,11 @@ glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
     if (span.x < span.y) {
         const float offset =
             settings.jitter ? jitterFraction(column, row, settings.jitterFrame) : 0.5f;
-        volume = march.march(voxelRay(frame, ray, span, offset), direction);
+        VoxelRay voxels = voxelRay(frame, ray, span, offset);
+        if (frame.occupied) {
+            keepOccupiedSamples(voxels, ray, span, offset, *frame.occupied, frame.stepLocal);
+        }
+        volume = march.march(voxels, direction);
     }
     const glm::vec3 behind =
         frame.under ? glm::vec3(frame.under->colour.at(column, row)) : settings.background;

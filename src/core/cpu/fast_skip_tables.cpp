@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <glm/common.hpp>
 #include <mutex>
 
 #include "core/volume/brick_grid.h"
@@ -43,6 +44,18 @@ std::shared_ptr<const SkipTables> buildSkipTables(const BrickGrid& grid,
                                                   ValueDomain domain, const simd::Table& lanes) {
     auto tables = std::make_shared<SkipTables>();
     const std::vector<std::uint8_t> occupied = grid.occupancy(function, domain);
+    const glm::ivec3 n = grid.brickCount();
+    tables->occupiedLow = n;
+    for (int z = 0; z < n.z; ++z) {
+        for (int y = 0; y < n.y; ++y) {
+            for (int x = 0; x < n.x; ++x) {
+                if (occupied[grid.index({x, y, z})]) {
+                    tables->occupiedLow = glm::min(tables->occupiedLow, glm::ivec3(x, y, z));
+                    tables->occupiedHigh = glm::max(tables->occupiedHigh, glm::ivec3(x, y, z));
+                }
+            }
+        }
+    }
     // Ten independent tables: a few milliseconds on a 512 x 512 x 134 volume, once per function.
     tbb::parallel_for(0, 10, [&](int job) {
         if (job < 8) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct SkipTables {
     std::vector<std::uint8_t> emptyDistance;  // BrickGrid::emptyDistance: back to front
     std::array<std::vector<std::uint8_t>, 8> forwardEmptyDistance;  // per octant: front to back
     std::vector<std::uint8_t> visibleCellBlocks;                    // simd::Voxels's
+    // The bricks of the smallest box around every occupied one; low > high where none is.
+    glm::ivec3 occupiedLow{0};
+    glm::ivec3 occupiedHigh{-1};
 };
 
 /// The tables for a grid under a function, its domain and the caster's table of it (`lanes`,
