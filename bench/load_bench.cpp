@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/cpu/fast_skip_tables.h"
+#include "core/cpu/fast_tables.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -131,6 +133,39 @@ void brickOccupancy(benchmark::State& state, const char* name) {
     state.SetItemsProcessed(std::int64_t(state.iterations() * bricks.ranges().size()));
 }
 
+// A volume's bricks: their value ranges and the fast caster's 4^3 cell blocks', once a load.
+void brickGrid(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    for (auto _ : state) {
+        const BrickGrid bricks(volume);
+        benchmark::DoNotOptimize(bricks.cellBlockRanges().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * volume.voxelCount()));
+}
+
+// What a transfer-function edit costs the fast CPU caster before its first frame: occupancy,
+// the nine distance maps and the cell blocks' flags (a new function each time: no cache hit).
+void fastSkipTables(benchmark::State& state, const char* name) {
+    const auto path = dataFile(name);
+    if (skipWithoutData(state, path)) {
+        return;
+    }
+    const Volume volume = loadRaw(path);
+    const BrickGrid bricks(volume);
+    const ValueDomain domain = defaultValueDomain(volume);
+    TransferFunction ramp;
+    int edit = 0;
+    for (auto _ : state) {
+        ramp.setEntry(0, {0.0f, 0.0f, 0.0f, 1e-6f * float(++edit % 1000)});
+        const StepTransferTable table(ramp, domain, 0.5f);
+        benchmark::DoNotOptimize(skipTablesFor(bricks, ramp, domain, 0.5f, table.lanes()).get());
+    }
+}
+
 // One step of a slice view (issue 17): the plane, its trilinear samples at the natural size and
 // the grey through the default window. Items are pixels.
 void sliceStep(benchmark::State& state, const char* name, SliceAxis axis) {
@@ -155,6 +190,13 @@ void sliceStep(benchmark::State& state, const char* name, SliceAxis axis) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(brickGrid, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(fastSkipTables, cthead16, "cthead16.raw")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(fastSkipTables, pancreas16, "pancreas16.raw")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(brickOccupancy, foot, "foot.raw")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(brickOccupancy, pancreas16, "pancreas16.raw")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(gradientVolume, foot, "foot.raw")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -112,6 +112,49 @@ TEST(BrickGrid, ForwardEmptyDistanceIsTheLargestEmptyCubeInEveryOctant) {
     }
 }
 
+// Both kinds of range against their definition, voxel by voxel, on noise of sizes that are
+// no multiple of a brick: bricks read [8b - 1, 8b + 8], cell blocks [4c, 4c + 4], clamped.
+TEST(BrickGrid, RangesAreTheSmallestAndLargestVoxelEachBlockReads) {
+    Volume volume({21, 19, 13}, glm::vec3(1.0f), VoxelType::UInt16);
+    std::uint32_t state = 12345;
+    for (std::uint16_t& voxel : volume.voxels16()) {
+        state = state * 1664525u + 1013904223u;
+        voxel = std::uint16_t(state >> 16);
+    }
+    volume.updateValueRange();
+    const BrickGrid grid(volume);
+    const auto expected = [&](glm::ivec3 block, int size, int lowReach, int highReach) {
+        const glm::ivec3 low = glm::max(block * size + lowReach, glm::ivec3(0));
+        const glm::ivec3 high = glm::min(block * size + size - 1 + highReach, volume.dims() - 1);
+        ValueRange range{65535, 0};
+        for (int z = low.z; z <= high.z; ++z) {
+            for (int y = low.y; y <= high.y; ++y) {
+                for (int x = low.x; x <= high.x; ++x) {
+                    const std::uint16_t v = volume.at(x, y, z);
+                    range = {std::min(range.min, v), std::max(range.max, v)};
+                }
+            }
+        }
+        return range;
+    };
+    const auto expectAll = [&](glm::ivec3 count, const std::vector<ValueRange>& ranges, int size,
+                               int lowReach, int highReach) {
+        ASSERT_EQ(ranges.size(), std::size_t(count.x * count.y * count.z));
+        std::size_t i = 0;
+        for (int z = 0; z < count.z; ++z) {
+            for (int y = 0; y < count.y; ++y) {
+                for (int x = 0; x < count.x; ++x, ++i) {
+                    const ValueRange want = expected({x, y, z}, size, lowReach, highReach);
+                    ASSERT_EQ(ranges[i].min, want.min) << size << ": " << x << " " << y << " " << z;
+                    ASSERT_EQ(ranges[i].max, want.max) << size << ": " << x << " " << y << " " << z;
+                }
+            }
+        }
+    };
+    expectAll(grid.brickCount(), grid.ranges(), BrickGrid::kBrickSize, -1, 1);
+    expectAll(grid.cellBlockCount(), grid.cellBlockRanges(), BrickGrid::kCellBlockSize, 0, 1);
+}
+
 TEST(BrickGrid, OccupancyFollowsTheEntriesALinearLookupCanRead) {
     // Opacity only at entries 100 to 110.
     TransferFunction function = constantFunction(glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));

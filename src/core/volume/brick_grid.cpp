@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 #include <span>
@@ -13,20 +14,68 @@ namespace voxscope::core {
 
 namespace {
 
+// The voxels block b of `size` reads along one axis of n voxels: [size b + lowReach,
+// size b + size - 1 + highReach], clamped to the volume.
+struct Reach {
+    int size, lowReach, highReach;
+    int first(int b) const { return std::max(size * b + lowReach, 0); }
+    int last(int b, int n) const { return std::min(size * b + size - 1 + highReach, n - 1); }
+};
+
+ValueRange merged(ValueRange a, ValueRange b) {
+    return {std::min(a.min, b.min), std::max(a.max, b.max)};
+}
+
+// Per block of reach.size^3 voxels (ceil(dims / size) of them, x fastest), the smallest and
+// largest voxel it reaches on each axis. Separable: blocks along x per row, then along y per
+// slice, then along z, so each voxel is read about once; slices in parallel.
 template <class Voxel>
-ValueRange rangeOver(const Volume& volume, std::span<const Voxel> voxels, glm::ivec3 low,
-                     glm::ivec3 high) {
-    Voxel lowest = voxels[volume.index(low.x, low.y, low.z)], highest = lowest;
-    for (int z = low.z; z <= high.z; ++z) {
-        for (int y = low.y; y <= high.y; ++y) {
-            const std::size_t row = volume.index(0, y, z);
-            for (int x = low.x; x <= high.x; ++x) {
-                lowest = std::min(lowest, voxels[row + std::size_t(x)]);
-                highest = std::max(highest, voxels[row + std::size_t(x)]);
+std::vector<ValueRange> blockRanges(const Volume& volume, std::span<const Voxel> voxels,
+                                    Reach reach) {
+    const glm::ivec3 dims = volume.dims();
+    const glm::ivec3 count = (dims + reach.size - 1) / reach.size;
+    // Along x and y, per z slice: count.x * count.y ranges a slice.
+    std::vector<ValueRange> slices(std::size_t(dims.z) * count.y * count.x);
+    tbb::parallel_for(0, dims.z, [&](int z) {
+        std::vector<ValueRange> rows(std::size_t(dims.y) * count.x);
+        for (int y = 0; y < dims.y; ++y) {
+            const Voxel* row = voxels.data() + volume.index(0, y, z);
+            for (int bx = 0; bx < count.x; ++bx) {
+                Voxel low = row[reach.first(bx)], high = low;
+                for (int x = reach.first(bx) + 1; x <= reach.last(bx, dims.x); ++x) {
+                    low = std::min(low, row[x]);
+                    high = std::max(high, row[x]);
+                }
+                rows[std::size_t(y) * count.x + bx] = {low, high};
             }
         }
-    }
-    return {lowest, highest};
+        ValueRange* slice = slices.data() + std::size_t(z) * count.y * count.x;
+        for (int by = 0; by < count.y; ++by) {
+            for (int bx = 0; bx < count.x; ++bx) {
+                ValueRange range = rows[std::size_t(reach.first(by)) * count.x + bx];
+                for (int y = reach.first(by) + 1; y <= reach.last(by, dims.y); ++y) {
+                    range = merged(range, rows[std::size_t(y) * count.x + bx]);
+                }
+                slice[std::size_t(by) * count.x + bx] = range;
+            }
+        }
+    });
+    const std::size_t perSlice = std::size_t(count.y) * count.x;
+    std::vector<ValueRange> ranges(std::size_t(count.z) * perSlice);
+    tbb::parallel_for(0, count.z, [&](int bz) {
+        for (std::size_t i = 0; i < perSlice; ++i) {
+            ValueRange range = slices[std::size_t(reach.first(bz)) * perSlice + i];
+            for (int z = reach.first(bz) + 1; z <= reach.last(bz, dims.z); ++z) {
+                range = merged(range, slices[std::size_t(z) * perSlice + i]);
+            }
+            ranges[std::size_t(bz) * perSlice + i] = range;
+        }
+    });
+    return ranges;
+}
+
+std::vector<ValueRange> blockRanges(const Volume& volume, Reach reach) {
+    return volume.visitVoxels([&](auto voxels) { return blockRanges(volume, voxels, reach); });
 }
 
 std::uint64_t nextSerial() {
@@ -39,35 +88,11 @@ std::uint64_t nextSerial() {
 BrickGrid::BrickGrid(const Volume& volume)
     : m_serial(nextSerial()),
       m_count((volume.dims() + kBrickSize - 1) / kBrickSize),
-      m_ranges(std::size_t(m_count.x) * m_count.y * m_count.z),
+      // One voxel beyond each side: trilinear filtering reads floor(p) and floor(p) + 1.
+      m_ranges(blockRanges(volume, {kBrickSize, -1, 1})),
       m_cellBlockCount((volume.dims() + kCellBlockSize - 1) / kCellBlockSize),
-      m_cellBlockRanges(std::size_t(m_cellBlockCount.x) * m_cellBlockCount.y * m_cellBlockCount.z) {
-    const glm::ivec3 last = volume.dims() - 1;
-    for (int bz = 0; bz < m_count.z; ++bz) {
-        for (int by = 0; by < m_count.y; ++by) {
-            for (int bx = 0; bx < m_count.x; ++bx) {
-                const glm::ivec3 brick{bx, by, bz};
-                // One voxel beyond each side: trilinear filtering reads floor(p) and floor(p) + 1.
-                const glm::ivec3 low = glm::max(brick * kBrickSize - 1, glm::ivec3(0));
-                const glm::ivec3 high = glm::min(brick * kBrickSize + kBrickSize, last);
-                m_ranges[index(brick)] = volume.visitVoxels(
-                    [&](auto voxels) { return rangeOver(volume, voxels, low, high); });
-            }
-        }
-    }
-    const glm::ivec3 blocks = m_cellBlockCount;
-    std::size_t block = 0;
-    for (int bz = 0; bz < blocks.z; ++bz) {
-        for (int by = 0; by < blocks.y; ++by) {
-            for (int bx = 0; bx < blocks.x; ++bx, ++block) {
-                const glm::ivec3 low = glm::ivec3(bx, by, bz) * kCellBlockSize;
-                const glm::ivec3 high = glm::min(low + kCellBlockSize, last);
-                m_cellBlockRanges[block] = volume.visitVoxels(
-                    [&](auto voxels) { return rangeOver(volume, voxels, low, high); });
-            }
-        }
-    }
-}
+      // A cell reads its lower corner and the voxel after it on each axis.
+      m_cellBlockRanges(blockRanges(volume, {kCellBlockSize, 0, 1})) {}
 
 std::vector<std::uint8_t> BrickGrid::occupancy(const TransferFunction& function,
                                                ValueDomain domain) const {
