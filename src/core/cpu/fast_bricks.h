@@ -37,7 +37,7 @@ class BrickWalk {
 public:
     explicit BrickWalk(const BrickGrid& grid) : m_grid(grid), m_last(grid.brickCount() - 1) {}
 
-    glm::ivec3 brickAt(glm::vec3 voxel) const {
+    [[gnu::always_inline]] glm::ivec3 brickAt(glm::vec3 voxel) const {
         // floor and clamp: truncation is floor from 0 up, and below 0 both clamp to brick 0.
         const glm::vec3 brick = (voxel + 0.5f) * (1.0f / kSize);  // exact: a power of two
         return glm::ivec3(glm::clamp(brick, glm::vec3(0.0f), glm::vec3(m_last)));
@@ -48,7 +48,8 @@ public:
 
     /// The first sample after k beyond the brick, going forwards (at most ray.count); with a
     /// radius r, beyond the cube of bricks within r of it on each axis.
-    int nextSampleAfter(const VoxelRay& ray, glm::ivec3 brick, int k, int radius = 0) const {
+    [[gnu::always_inline]] int nextSampleAfter(const VoxelRay& ray, glm::ivec3 brick, int k,
+                                               int radius = 0) const {
         float exit = float(ray.count);
         for (int axis = 0; axis < 3; ++axis) {
             const float step = ray.step[axis];
