@@ -20,6 +20,7 @@ add_library(voxscope_core
     cpu/fast_ray_caster.cpp
     cpu/fast_simd.cpp
     cpu/fast_tables.cpp
+    cpu/pixel_rays.cpp
     io/atomic_file.cpp
     io/raw_loader.cpp
     io/scene_io.cpp

@@ -12,6 +12,7 @@
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast_skip_tables.h"
 #include "core/cpu/fast_tables.h"
+#include "core/cpu/pixel_rays.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -337,6 +338,32 @@ TEST(FastRayCaster, SkipTablesAreSharedUntilWhatTheyHangOnChanges) {
     const BrickGrid again(volume);  // the same volume's new grid: its own tables
     EXPECT_NE(tablesFor(again, ramp, 0.5f), first);
     EXPECT_EQ(changed->visibleCellBlocks.size(), bricks.cellBlockRanges().size() + 3);
+}
+
+// The caster's rays are the reference's to the bit: every pixel of odd-sized images from
+// oblique cameras, both projections, a near plane far off and close.
+TEST(PixelRays, AreRayThroughPixelsBitForBit) {
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        for (const float azimuth : {0.0f, 37.0f, -121.0f}) {
+            OrbitCamera camera;
+            camera.projection = projection;
+            camera.azimuthDeg = azimuth;
+            camera.elevationDeg = 23.0f;
+            const int width = 37, height = 29;
+            const glm::mat4 worldFromClip = glm::inverse(
+                camera.projectionMatrix(float(width) / float(height)) * camera.viewMatrix());
+            const PixelRays rays(worldFromClip, width, height);
+            for (int row = 0; row < height; ++row) {
+                const PixelRays::Row shared = rays.row(row);
+                for (int column = 0; column < width; ++column) {
+                    const Ray expected = rayThroughPixel(worldFromClip, column, row, width, height);
+                    const Ray ray = shared.ray(column);
+                    ASSERT_EQ(ray.origin, expected.origin) << column << " " << row;
+                    ASSERT_EQ(ray.direction, expected.direction) << column << " " << row;
+                }
+            }
+        }
+    }
 }
 
 TEST(FastRayCaster, ThreadCountDoesNotChangeTheImage) {

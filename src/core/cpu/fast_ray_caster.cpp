@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "core/cpu/fast_march.h"
+#include "core/cpu/pixel_rays.h"
 #include "core/cpu/ray_steps.h"
 #include "core/scene/volume_cut.h"
 #include "core/volume/gradient_volume.h"
@@ -75,6 +76,7 @@ struct FrameSetup {
     float stepLocal;
     int width;
     int height;
+    PixelRays rays;  // rayThroughPixel's
     const OpaqueLayer* under;
     std::optional<LocalBox> occupied;  // FastMarch::occupiedBox
     PixelBounds volumeBounds;          // no ray outside them meets the (cut) box's visible part
@@ -107,6 +109,7 @@ FrameSetup makeFrameSetup(const VolumeScene& scene, const FastMarch& march, cons
             settings.stepVoxels * geometry.voxelLocal,
             width,
             height,
+            PixelRays(glm::inverse(projection * view), width, height),
             under,
             march.occupiedBox(),
             bounds};
@@ -147,12 +150,12 @@ glm::vec4 backgroundPixel(const FrameSetup& frame, const RenderSettings& setting
 }
 
 glm::vec4 renderPixel(const FastMarch& march, const FrameSetup& frame,
-                      const RenderSettings& settings, int column, int row) {
+                      const RenderSettings& settings, const PixelRays::Row& rays, int column,
+                      int row) {
     if (!frame.volumeBounds.holds(column, row)) {
         return backgroundPixel(frame, settings, column, row);  // saves the ray set-up
     }
-    const Ray worldRay =
-        rayThroughPixel(frame.worldFromClip, column, row, frame.width, frame.height);
+    const Ray worldRay = rays.ray(column);
     const glm::vec3 origin = glm::vec3(frame.localFromWorld * glm::vec4(worldRay.origin, 1.0f));
     const glm::vec3 direction =
         glm::normalize(glm::mat3(frame.localFromWorld) * worldRay.direction);
@@ -186,8 +189,9 @@ void renderTiles(const FastMarch& march, const FrameSetup& frame, const RenderSe
     tbb::parallel_for(
         Tiles(0, frame.height, kTileSize, 0, frame.width, kTileSize), [&](const Tiles& tile) {
             for (int row = tile.rows().begin(); row < tile.rows().end(); ++row) {
+                const PixelRays::Row rays = frame.rays.row(row);
                 for (int column = tile.cols().begin(); column < tile.cols().end(); ++column) {
-                    image.at(column, row) = renderPixel(march, frame, settings, column, row);
+                    image.at(column, row) = renderPixel(march, frame, settings, rays, column, row);
                 }
             }
         });

@@ -24,7 +24,9 @@ namespace voxscope::core {
 // whole number of steps give or take float noise, so n steps of opacity a give 1 - (1 - a)^n.
 // Both compositing orders visit exactly these samples, so they give the same picture.
 inline int sampleCount(glm::vec2 span, float stepLocal) {
-    return std::max(0, int(std::floor((span.y - span.x) / stepLocal + 0.5f)));
+    // Truncation is floor from 0 up, and below 0 both give at most 0, which the max makes 0;
+    // std::floor is a library call with branches in the baseline x86-64 build.
+    return std::max(0, int((span.y - span.x) / stepLocal + 0.5f));
 }
 
 // Opacity is defined per voxel of the smallest spacing (contracts section 2).

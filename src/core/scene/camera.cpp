@@ -37,14 +37,6 @@ glm::mat4 OrbitCamera::projectionMatrix(float aspect) const {
     return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, kNearPlane, far);
 }
 
-glm::vec2 intersectSlabs(const Ray& ray, glm::vec3 low, glm::vec3 high) {
-    const glm::vec3 inverse = 1.0f / ray.direction;
-    const glm::vec3 t0 = (low - ray.origin) * inverse;
-    const glm::vec3 t1 = (high - ray.origin) * inverse;
-    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
-    return {std::max({tNear.x, tNear.y, tNear.z}), std::min({tFar.x, tFar.y, tFar.z})};
-}
-
 Ray rayThroughPixel(const glm::mat4& worldFromClip, int column, int row, int width, int height) {
     return rayThroughPoint(worldFromClip, {float(column) + 0.5f, float(row) + 0.5f},
                            {float(width), float(height)});

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -35,7 +37,14 @@ struct Ray {
 
 /// Slab test of a ray against the axis-aligned box [low, high]: the ray parameters where it
 /// enters and leaves (entry > exit when it misses; either may be negative).
-glm::vec2 intersectSlabs(const Ray& ray, glm::vec3 low, glm::vec3 high);
+/// Inline: every ray of every CPU frame calls it, across translation units.
+inline glm::vec2 intersectSlabs(const Ray& ray, glm::vec3 low, glm::vec3 high) {
+    const glm::vec3 inverse = 1.0f / ray.direction;
+    const glm::vec3 t0 = (low - ray.origin) * inverse;
+    const glm::vec3 t1 = (high - ray.origin) * inverse;
+    const glm::vec3 tNear = glm::min(t0, t1), tFar = glm::max(t0, t1);
+    return {std::max({tNear.x, tNear.y, tNear.z}), std::min({tFar.x, tFar.y, tFar.z})};
+}
 
 /// The ray through the centre of pixel (column, row) of a width x height image, row 0 at the top,
 /// made by unprojecting the pixel's points on the near and far planes with worldFromClip (the

@@ -16,10 +16,6 @@ bool CropBox::isValid() const {
     return true;
 }
 
-LocalBox croppedBox(glm::vec3 extent, const CropBox& crop) {
-    return {(crop.low - 0.5f) * extent, (crop.high - 0.5f) * extent};
-}
-
 glm::vec3 cropFaceCentre(glm::vec3 extent, const CropBox& crop, int face) {
     const LocalBox box = croppedBox(extent, crop);
     glm::vec3 centre = 0.5f * (box.low + box.high);
@@ -43,25 +39,6 @@ CropBox movedCropFace(const CropBox& crop, int face, float fraction) {
 
 glm::vec3 clipPlaneAnchor(const ClipPlane& clip) {
     return clip.normal * (clip.distance / glm::dot(clip.normal, clip.normal));
-}
-
-glm::vec2 cutSpan(const Ray& ray, glm::vec3 extent, const CropBox& crop, const ClipPlane& clip) {
-    const LocalBox box = croppedBox(extent, crop);
-    glm::vec2 span = intersectSlabs(ray, box.low, box.high);
-    if (!clip.enabled) {
-        return span;
-    }
-    // normal . (origin + t direction) >= distance
-    const float along = glm::dot(clip.normal, ray.direction);
-    const float margin = glm::dot(clip.normal, ray.origin) - clip.distance;
-    if (along > 0.0f) {
-        span.x = std::max(span.x, -margin / along);
-    } else if (along < 0.0f) {
-        span.y = std::min(span.y, -margin / along);
-    } else if (margin < 0.0f) {
-        span.y = -std::numeric_limits<float>::infinity();  // parallel, on the cut side
-    }
-    return span;
 }
 
 }  // namespace voxscope::core

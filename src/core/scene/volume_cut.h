@@ -1,8 +1,11 @@
 #pragma once
 
+#include <algorithm>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <limits>
 
 #include "core/scene/camera.h"
 
@@ -38,7 +41,9 @@ struct LocalBox {
     glm::vec3 low;
     glm::vec3 high;
 };
-LocalBox croppedBox(glm::vec3 extent, const CropBox& crop);
+inline LocalBox croppedBox(glm::vec3 extent, const CropBox& crop) {
+    return {(crop.low - 0.5f) * extent, (crop.high - 0.5f) * extent};
+}
 
 /// The crop box's six faces, numbered 2 axis + end (end 0 the low face, 1 the high face): what
 /// a handle in a view drags.
@@ -58,6 +63,24 @@ glm::vec3 clipPlaneAnchor(const ClipPlane& clip);
 /// extent, cropped, and on the kept side of the clip plane. Entry >= exit: nothing on the ray.
 /// Every renderer marches this span (the GLSL's cutSpan in ray_march.glsl is the same
 /// arithmetic), so a cut face is where the first sample is taken from, jitter or not.
-glm::vec2 cutSpan(const Ray& ray, glm::vec3 extent, const CropBox& crop, const ClipPlane& clip);
+inline glm::vec2 cutSpan(const Ray& ray, glm::vec3 extent, const CropBox& crop,
+                         const ClipPlane& clip) {
+    const LocalBox box = croppedBox(extent, crop);
+    glm::vec2 span = intersectSlabs(ray, box.low, box.high);
+    if (!clip.enabled) {
+        return span;
+    }
+    // normal . (origin + t direction) >= distance
+    const float along = glm::dot(clip.normal, ray.direction);
+    const float margin = glm::dot(clip.normal, ray.origin) - clip.distance;
+    if (along > 0.0f) {
+        span.x = std::max(span.x, -margin / along);
+    } else if (along < 0.0f) {
+        span.y = std::min(span.y, -margin / along);
+    } else if (margin < 0.0f) {
+        span.y = -std::numeric_limits<float>::infinity();  // parallel, on the cut side
+    }
+    return span;
+}
 
 }  // namespace voxscope::core
