@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <limits>
 
-#include <glm/vector_relational.hpp>
 #include "core/base/shader_constants.h"
 #include "core/cpu/fast_sampler.h"
 #include "core/cpu/ray_steps.h"
@@ -139,12 +139,12 @@ LocalBox occupiedLocalBox(const SkipTables& tables, const VolumeGeometry& geomet
     if (glm::any(glm::greaterThan(tables.occupiedLow, tables.occupiedHigh))) {
         return {glm::vec3(1.0f), glm::vec3(-1.0f)};
     }
-    constexpr float kSize = float(BrickGrid::kBrickSize);
-    const glm::vec3 low = glm::vec3(tables.occupiedLow) * kSize - 1.5f;
-    const glm::vec3 high = glm::vec3(tables.occupiedHigh) * kSize + (kSize + 0.5f);
-    const glm::vec3 localPerVoxel = geometry.extent / geometry.dims;
-    const glm::vec3 voxelAtOrigin = 0.5f * geometry.dims - 0.5f;
-    return {(low - voxelAtOrigin) * localPerVoxel, (high - voxelAtOrigin) * localPerVoxel};
+    glm::vec3 low, high;  // voxel coordinates
+    for (int axis = 0; axis < 3; ++axis) {
+        low[axis] = BrickWalk::boxLow(tables.occupiedLow[axis]) - 1.0f;
+        high[axis] = BrickWalk::boxLow(tables.occupiedHigh[axis] + 1) + 1.0f;
+    }
+    return {geometry.localFromVoxel(low), geometry.localFromVoxel(high)};
 }
 
 simd::Voxels laneVoxels(const Volume& volume) {
@@ -419,9 +419,8 @@ glm::vec4 FastMarch::walkFrontToBack(const VoxelRay& ray, Composite composite) c
         composite(ray.first, ray.count, accumulated);
         return accumulated.premultiplied();
     }
-    const int octant =
-        (ray.step.x < 0.0f ? 1 : 0) | (ray.step.y < 0.0f ? 2 : 0) | (ray.step.z < 0.0f ? 4 : 0);
-    const std::uint8_t* emptyAhead = m_skip->forwardEmptyDistance[std::size_t(octant)].data();
+    const std::uint8_t* emptyAhead =
+        m_skip->forwardEmptyDistance[std::size_t(BrickGrid::octantOf(ray.step))].data();
     for (int k = ray.first; k < ray.count && !accumulated.opaque();) {
         const glm::ivec3 brick = m_bricks->brickAt(ray.start + float(k) * ray.step);
         const int empty = emptyAhead[m_bricks->index(brick)];

@@ -5,10 +5,11 @@
 #include <atomic>
 #include <cmath>
 
-#include <tbb/parallel_for.h>
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 #include <span>
+
+#include <tbb/parallel_for.h>
 
 namespace voxscope::core {
 

@@ -53,6 +53,12 @@ public:
     /// does emptyDistance's. Bricks beyond the grid count as empty.
     std::vector<std::uint8_t> forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
                                                    int octant) const;
+    /// The octant forwardEmptyDistance means for a ray going this way (0 steps count as
+    /// increasing: the cube holds the brick's own layer on that axis either way).
+    static int octantOf(glm::vec3 direction) {
+        return (direction.x < 0.0f ? 1 : 0) | (direction.y < 0.0f ? 2 : 0) |
+               (direction.z < 0.0f ? 4 : 0);
+    }
 
     /// Per brick, from an occupancy: 0 for an occupied brick, otherwise the Chebyshev distance
     /// d in bricks (capped at kMaxEmptyDistance) to the nearest occupied one, so every brick

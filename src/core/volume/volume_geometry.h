@@ -16,6 +16,12 @@ struct VolumeGeometry {
     float minSpacing;                // the smallest spacing, mm: the gradients' unit length
 
     explicit VolumeGeometry(const Volume& volume);
+
+    /// A voxel coordinate (voxel i's centre at i) as a local position: the inverse of the
+    /// ray marchers' local / extent + 0.5 = (voxel + 0.5) / dims.
+    glm::vec3 localFromVoxel(glm::vec3 voxel) const {
+        return ((voxel + 0.5f) / dims - 0.5f) * extent;
+    }
 };
 
 }  // namespace voxscope::core
