@@ -9,9 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "core/cpu/fast_skip_tables.h"
-#include "core/cpu/fast_tables.h"
+#include "core/cpu/fast/fast_skip_tables.h"
+#include "core/cpu/fast/fast_tables.h"
+#include "core/cpu/slice_image.h"
 #include "core/io/raw_loader.h"
+#include "core/transfer/brick_occupancy.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/histogram.h"
@@ -127,7 +129,7 @@ void brickOccupancy(benchmark::State& state, const char* name) {
     const TransferFunction ramp;
     for (auto _ : state) {
         const std::vector<std::uint8_t> occupied =
-            bricks.occupancy(ramp, defaultValueDomain(volume));
+            brickOccupancy(bricks, ramp, defaultValueDomain(volume));
         benchmark::DoNotOptimize(occupied.data());
     }
     state.SetItemsProcessed(std::int64_t(state.iterations() * bricks.ranges().size()));

@@ -86,13 +86,13 @@ class PlantedViolations(unittest.TestCase):
         self.assert_caught("render/frame.cpp", line, "render uses no Qt", "<QString>")
 
     def test_render_including_ui(self):
-        line = self.plant("render/frame.h", '#include "ui/main_window.h"\n')
+        line = self.plant("render/frame.h", '#include "ui/shell/main_window.h"\n')
         self.assert_caught("render/frame.h", line, "render may include core, render only")
 
     def test_cli_including_ui(self):
-        line = self.plant("cli/info_command.cpp", '#include "ui/main_window.h"\n')
+        line = self.plant("cli/info_command.cpp", '#include "ui/shell/main_window.h"\n')
         self.assert_caught("cli/info_command.cpp", line, "cli may include cli, core, render only",
-                           '"ui/main_window.h"')
+                           '"ui/shell/main_window.h"')
 
     def test_cli_including_qt_widgets(self):
         line = self.plant("cli/render_command.cpp", "#include <QtWidgets/QApplication>\n")
@@ -100,22 +100,22 @@ class PlantedViolations(unittest.TestCase):
 
     def test_ui_gl_call_through_functions_pointer(self):
         planted = "void planted(QOpenGLFunctions* f) { f->glClear(GL_COLOR_BUFFER_BIT); }\n"
-        line = self.plant("ui/outliner_panel.cpp", planted)
-        self.assert_caught("ui/outliner_panel.cpp", line, "OpenGL call", "f->glClear(")
+        line = self.plant("ui/panels/outliner_panel.cpp", planted)
+        self.assert_caught("ui/panels/outliner_panel.cpp", line, "OpenGL call", "f->glClear(")
 
     def test_ui_gl_call_spellings(self):
-        path = self.src / "ui/properties_panel.cpp"
+        path = self.src / "ui/panels/properties_panel.cpp"
         original = path.read_text()
         for call in ("glClear(0);", "context.glFinish();", "functions()->glFlush ();",
                      "QOpenGLFunctions::glClearColor(0, 0, 0, 1);"):
             with self.subTest(call=call):
-                line = self.plant("ui/properties_panel.cpp", f"void planted() {{ {call} }}\n")
-                self.assert_caught("ui/properties_panel.cpp", line, "OpenGL call")
+                line = self.plant("ui/panels/properties_panel.cpp", f"void planted() {{ {call} }}\n")
+                self.assert_caught("ui/panels/properties_panel.cpp", line, "OpenGL call")
                 path.write_text(original)
 
     def test_ui_including_epoxy(self):
-        line = self.plant("ui/outliner_panel.h", "#include <epoxy/gl.h>\n")
-        self.assert_caught("ui/outliner_panel.h", line, "no GL header", "<epoxy/gl.h>")
+        line = self.plant("ui/panels/outliner_panel.h", "#include <epoxy/gl.h>\n")
+        self.assert_caught("ui/panels/outliner_panel.h", line, "no GL header", "<epoxy/gl.h>")
 
     def test_ui_including_a_render_header_that_reaches_epoxy(self):
         self.plant("render/planted_gl.h", "#pragma once\n#include <epoxy/gl.h>\n")

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/cli_main.h"
-#include "ui/application.h"
+#include "ui/shell/application.h"
 
 namespace {
 

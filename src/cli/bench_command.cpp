@@ -11,7 +11,7 @@
 #include "cli/render_command.h"
 #include "core/base/input_error.h"
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/volume_source.h"
 #include "core/scene/patient_placement.h"
 #include "core/volume/brick_grid.h"

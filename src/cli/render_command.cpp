@@ -8,7 +8,7 @@
 
 #include "core/base/input_error.h"
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/slicer_presets.h"
 #include "core/io/transfer_function_io.h"
 #include "core/io/volume_source.h"

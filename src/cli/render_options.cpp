@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/base/input_error.h"
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::cli {
 

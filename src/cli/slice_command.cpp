@@ -5,6 +5,7 @@
 #include "cli/render_command.h"
 #include "cli/render_options.h"
 #include "core/base/input_error.h"
+#include "core/cpu/slice_image.h"
 #include "core/io/volume_source.h"
 #include "core/volume/volume_slice.h"
 

@@ -9,19 +9,20 @@
 #   cpu/       the CPU reference ray marcher (the oracle), the fast CPU ray caster (tested
 #              against it), the primitives' rasteriser, and a view's frame drawn with them
 add_library(voxscope_core
+    base/atomic_file.cpp
     base/axis_ticks.cpp
     base/image.cpp
     base/input_error.cpp
     cpu/cpu_rasterizer.cpp
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
-    cpu/fast_march.cpp
-    cpu/fast_skip_tables.cpp
-    cpu/fast_ray_caster.cpp
-    cpu/fast_simd.cpp
-    cpu/fast_tables.cpp
+    cpu/fast/fast_march.cpp
+    cpu/fast/fast_ray_caster.cpp
+    cpu/fast/fast_simd.cpp
+    cpu/fast/fast_skip_tables.cpp
+    cpu/fast/fast_tables.cpp
     cpu/pixel_rays.cpp
-    io/atomic_file.cpp
+    cpu/slice_image.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp
@@ -40,19 +41,20 @@ add_library(voxscope_core
     scene/view_frame.cpp
     scene/volume_cut.cpp
     transfer/auto_transfer.cpp
+    transfer/brick_occupancy.cpp
     transfer/colour_legend.cpp
     transfer/gradient_opacity.cpp
     transfer/transfer_function.cpp
     transfer/transfer_peaks.cpp
-    transfer/value_domain.cpp
     volume/brick_grid.cpp
     volume/downsample.cpp
     volume/gradient_volume.cpp
     volume/histogram.cpp
-    volume/volume_slice.cpp
     volume/phantom.cpp
+    volume/value_domain.cpp
     volume/volume.cpp
     volume/volume_geometry.cpp
+    volume/volume_slice.cpp
 )
 target_include_directories(voxscope_core
     # shaders/: the files valid in C++ too (ray_march_constants.glsl through
@@ -64,7 +66,7 @@ target_link_libraries(voxscope_core
 voxscope_warnings(voxscope_core)
 # The SIMD lanes must round as the scalar path does: no fused multiply-adds where the compiler
 # would contract them (the AVX2 and AVX-512 targets have FMA).
-set_source_files_properties(cpu/fast_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(cpu/fast/fast_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # io/medical: the medical readers behind core::openVolume. A library of its own so that only its
 # files see ITK; it uses core (Volume, InputError) and core's openVolume uses it, a cycle CMake

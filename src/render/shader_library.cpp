@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
 
 namespace voxscope::render {
 

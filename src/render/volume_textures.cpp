@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/base/input_error.h"
+#include "core/transfer/brick_occupancy.h"
 #include "core/volume/gradient_volume.h"
 
 namespace voxscope::render {
@@ -119,7 +120,7 @@ void VolumeTextures::setValueDomain(core::ValueDomain domain) {
 }
 
 void VolumeTextures::uploadOccupancy() {
-    const std::vector<std::uint8_t> occupied = m_bricks->occupancy(m_function, m_domain);
+    const std::vector<std::uint8_t> occupied = brickOccupancy(*m_bricks, m_function, m_domain);
     const std::size_t empty = std::size_t(std::count(occupied.begin(), occupied.end(), 0));
     m_emptyFraction = float(empty) / float(occupied.size());
     const std::vector<std::uint8_t> distances = m_bricks->emptyDistance(occupied);

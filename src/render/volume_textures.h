@@ -4,8 +4,8 @@
 #include <optional>
 
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
 #include "core/volume/brick_grid.h"
+#include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
 #include "core/volume/volume_geometry.h"
 #include "render/gl_object.h"

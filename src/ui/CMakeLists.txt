@@ -14,27 +14,29 @@ add_custom_command(
     COMMENT "Embedding presets/voxscope-presets.xml"
     VERBATIM)
 add_library(voxscope_ui
-    application.cpp
-    gradient_opacity_editor.cpp
-    load_workflow.cpp
-    main_window.cpp
-    opengl_support.cpp
-    outliner_panel.cpp
-    preset_gallery.cpp
-    preset_thumbnails.cpp
-    properties_panel.cpp
-    render_settings_panel.cpp
-    iso_value_slider.cpp
-    scene_document.cpp
-    scene_files.cpp
-    series_chooser.cpp
-    transfer_function_editor.cpp
-    transfer_function_panel.cpp
-    transfer_peak_handles.cpp
-    transfer_presets.cpp
-    user_messages.cpp
-    value_axis.cpp
-    viewport_widget.cpp
+    document/scene_document.cpp
+    document/scene_files.cpp
+    document/volume_facts.cpp
+    loading/load_workflow.cpp
+    loading/series_chooser.cpp
+    loading/volume_fit.cpp
+    loading/volume_loader.cpp
+    panels/iso_value_slider.cpp
+    panels/outliner_panel.cpp
+    panels/properties_panel.cpp
+    panels/render_settings_panel.cpp
+    shell/application.cpp
+    shell/main_window.cpp
+    shell/opengl_support.cpp
+    shell/user_messages.cpp
+    transfer/gradient_opacity_editor.cpp
+    transfer/preset_gallery.cpp
+    transfer/preset_thumbnails.cpp
+    transfer/transfer_function_editor.cpp
+    transfer/transfer_function_panel.cpp
+    transfer/transfer_peak_handles.cpp
+    transfer/transfer_presets.cpp
+    transfer/value_axis.cpp
     views/cpu_frame_drawer.cpp
     views/cpu_surface.cpp
     views/cut_overlay.cpp
@@ -45,9 +47,7 @@ add_library(voxscope_ui
     views/slice_planes_overlay.cpp
     views/view_grid.cpp
     views/view_surface.cpp
-    volume_facts.cpp
-    volume_fit.cpp
-    volume_loader.cpp
+    views/viewport_widget.cpp
     ${embedded_presets}
 )
 target_include_directories(voxscope_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -12,10 +12,10 @@
 #include <fstream>
 
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/viewport_widget.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::ui {
 namespace {

@@ -1,4 +1,4 @@
-// Where OpenGL 3.3 is missing the views draw on the CPU (ui/opengl_support.h,
+// Where OpenGL 3.3 is missing the views draw on the CPU (ui/shell/opengl_support.h,
 // ui/views/cpu_surface.h): the same scene, volume and settings, and the same picture as the OpenGL
 // views give.
 //
@@ -20,12 +20,12 @@
 #include "grabbed_image.h"
 #include "image_compare.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/opengl_support.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
+#include "ui/shell/opengl_support.h"
 #include "ui/views/cpu_surface.h"
 #include "ui/views/view_surface.h"
-#include "ui/volume_loader.h"
 
 namespace voxscope::ui {
 namespace {

@@ -25,10 +25,10 @@
 #include "core/volume/downsample.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
 #include "ui/views/gl_surface.h"
-#include "ui/volume_loader.h"
 
 namespace voxscope::ui {
 namespace {

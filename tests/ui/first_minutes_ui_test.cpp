@@ -18,13 +18,13 @@
 #include "core/transfer/auto_transfer.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/properties_panel.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_editor.h"
-#include "ui/transfer_function_panel.h"
-#include "ui/viewport_widget.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/panels/properties_panel.h"
+#include "ui/shell/main_window.h"
+#include "ui/transfer/transfer_function_editor.h"
+#include "ui/transfer/transfer_function_panel.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::ui {
 namespace {

@@ -7,9 +7,9 @@
 #include <QMouseEvent>
 
 #include "main_window_fixture.h"
-#include "ui/gradient_opacity_editor.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_panel.h"
+#include "ui/document/scene_document.h"
+#include "ui/transfer/gradient_opacity_editor.h"
+#include "ui/transfer/transfer_function_panel.h"
 
 namespace voxscope::ui {
 namespace {

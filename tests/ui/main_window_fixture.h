@@ -11,12 +11,12 @@
 #include <memory>
 
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_editor.h"
-#include "ui/transfer_function_panel.h"
-#include "ui/viewport_widget.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
+#include "ui/transfer/transfer_function_editor.h"
+#include "ui/transfer/transfer_function_panel.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::test {
 

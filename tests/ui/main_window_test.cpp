@@ -1,5 +1,5 @@
 // The real main window, driven with mouse events as a person would.
-#include "ui/main_window.h"
+#include "ui/shell/main_window.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include "core/io/scene_io.h"
 #include "core/scene/primitive_shape.h"
 #include "shown_window.h"
-#include "ui/outliner_panel.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
+#include "ui/panels/outliner_panel.h"
 
 namespace voxscope::ui {
 namespace {

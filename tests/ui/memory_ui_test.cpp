@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
 
 namespace voxscope::ui {
 namespace {

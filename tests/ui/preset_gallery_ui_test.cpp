@@ -23,13 +23,13 @@
 #include "core/volume/histogram.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/preset_gallery.h"
-#include "ui/preset_thumbnails.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_panel.h"
-#include "ui/transfer_presets.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
+#include "ui/transfer/preset_gallery.h"
+#include "ui/transfer/preset_thumbnails.h"
+#include "ui/transfer/transfer_function_panel.h"
+#include "ui/transfer/transfer_presets.h"
 
 namespace voxscope::ui {
 namespace {

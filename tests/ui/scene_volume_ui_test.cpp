@@ -11,9 +11,9 @@
 #include "core/io/scene_io.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
 
 namespace voxscope::ui {
 namespace {

@@ -12,8 +12,8 @@
 #include <QTest>
 #include <memory>
 
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
+#include "ui/shell/main_window.h"
 
 namespace voxscope::test {
 

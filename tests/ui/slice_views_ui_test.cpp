@@ -18,17 +18,17 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 #include "main_window_fixture.h"
 #include "orientation_scan.h"
 #include "shown_window.h"
 #include "test_files.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/viewport_widget.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
 #include "ui/views/slice_canvas.h"
 #include "ui/views/slice_planes_overlay.h"
-#include "ui/volume_loader.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::ui {
 namespace {

@@ -15,13 +15,13 @@
 #include "main_window_fixture.h"
 #include "shown_window.h"
 #include "test_files.h"
-#include "ui/main_window.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_editor.h"
-#include "ui/transfer_function_panel.h"
-#include "ui/value_axis.h"
-#include "ui/viewport_widget.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/shell/main_window.h"
+#include "ui/transfer/transfer_function_editor.h"
+#include "ui/transfer/transfer_function_panel.h"
+#include "ui/transfer/value_axis.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::ui {
 namespace {

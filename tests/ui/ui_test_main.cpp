@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "render/headless_context.h"
-#include "ui/application.h"
+#include "ui/shell/application.h"
 
 int main(int argc, char** argv) {
     testing::InitGoogleTest(&argc, argv);

@@ -1,13 +1,13 @@
 // Which edits merge into one undo step: SceneDocument with the keys the panels and the views
-// make (ui/merge_key.h). No window: the document is a QObject, the properties panel a widget
-// that is never shown.
+// make (ui/document/merge_key.h). No window: the document is a QObject, the properties panel a
+// widget that is never shown.
 #include <gtest/gtest.h>
 
 #include <QDoubleSpinBox>
 
-#include "ui/merge_key.h"
-#include "ui/properties_panel.h"
-#include "ui/scene_document.h"
+#include "ui/document/merge_key.h"
+#include "ui/document/scene_document.h"
+#include "ui/panels/properties_panel.h"
 
 namespace voxscope::ui {
 namespace {

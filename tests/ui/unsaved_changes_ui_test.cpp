@@ -17,11 +17,11 @@
 #include "file_size_limit.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
-#include "ui/main_window.h"
-#include "ui/render_settings_panel.h"
-#include "ui/scene_document.h"
-#include "ui/transfer_function_panel.h"
-#include "ui/volume_loader.h"
+#include "ui/document/scene_document.h"
+#include "ui/loading/volume_loader.h"
+#include "ui/panels/render_settings_panel.h"
+#include "ui/shell/main_window.h"
+#include "ui/transfer/transfer_function_panel.h"
 
 namespace voxscope::ui {
 namespace {

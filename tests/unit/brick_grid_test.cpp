@@ -5,6 +5,7 @@
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/io/raw_loader.h"
 #include "core/io/transfer_function_io.h"
+#include "core/transfer/brick_occupancy.h"
 #include "test_files.h"
 #include "test_volumes.h"
 
@@ -165,7 +166,7 @@ TEST(BrickGrid, OccupancyFollowsTheEntriesALinearLookupCanRead) {
         Volume volume = constantVolume({8, 8, 8}, low);
         volume.voxels8()[0] = high;
         volume.updateValueRange();
-        return BrickGrid(volume).occupancy(function, defaultValueDomain(volume))[0];
+        return brickOccupancy(BrickGrid(volume), function, defaultValueDomain(volume))[0];
     };
     EXPECT_EQ(occupiedWith(0, 98), 0);     // reads entries 0..99 at most
     EXPECT_EQ(occupiedWith(0, 99), 1);     // values just above 99 blend in entry 100

@@ -1,7 +1,7 @@
 // The fast CPU ray caster against its oracle, the CPU reference: the same pixels where both do
 // the same arithmetic, >= 40 dB where the fast one's tables and voxel-space stepping round
 // differently, and the same pixels whatever the thread count.
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_skip_tables.h"
-#include "core/cpu/fast_tables.h"
+#include "core/cpu/fast/fast_skip_tables.h"
+#include "core/cpu/fast/fast_tables.h"
 #include "core/cpu/pixel_rays.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/brick_grid.h"

@@ -1,7 +1,7 @@
 // The fast caster's SIMD lanes against the scalar samplers they replace: the same values bit for
 // bit (every instruction set rounds as the scalar path does), at the borders too, and Phong
 // shading worked by hand on a ramp whose gradient is known.
-#include "core/cpu/fast_simd.h"
+#include "core/cpu/fast/fast_simd.h"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "core/cpu/fast_sampler.h"
-#include "core/cpu/fast_tables.h"
+#include "core/cpu/fast/fast_tables.h"
 #include "core/transfer/transfer_function.h"
 #include "core/volume/gradient_volume.h"
+#include "core/volume/trilinear_sampler.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {

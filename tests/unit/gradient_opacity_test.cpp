@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/slicer_presets.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"

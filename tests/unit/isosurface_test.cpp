@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/phantom.h"
 #include "image_compare.h"

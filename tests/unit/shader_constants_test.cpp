@@ -10,10 +10,10 @@
 #include <string>
 #include <tuple>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
 #include "core/volume/brick_grid.h"
+#include "core/volume/value_domain.h"
 #include "render/shader_library.h"
 
 namespace voxscope {

@@ -8,7 +8,7 @@
 #include "cli/render_options.h"
 #include "core/base/input_error.h"
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/scene_io.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/phantom.h"

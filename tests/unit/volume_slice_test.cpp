@@ -2,6 +2,7 @@
 // ramp a person can work out and on a real file, the patient planes in the radiological
 // convention for one scan stored four ways, and the command line's refusals.
 #include "core/volume/volume_slice.h"
+#include "core/cpu/slice_image.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <string>
 
+#include "core/base/atomic_file.h"
 #include "core/base/check.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
 
 namespace voxscope::core {
 

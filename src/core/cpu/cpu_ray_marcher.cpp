@@ -13,6 +13,7 @@
 
 #include "core/base/shader_constants.h"
 #include "core/cpu/ray_steps.h"
+#include "core/transfer/brick_occupancy.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
 #include "core/volume/volume_geometry.h"
@@ -63,7 +64,7 @@ MarchContext makeContext(const VolumeScene& scene, const RenderSettings& setting
             settings.gradientOpacity, dataGradientPerRendererGradient(scene.volume, scene.domain));
     }
     if (scene.bricks) {
-        context.occupied = scene.bricks->occupancy(scene.transferFunction, scene.domain);
+        context.occupied = brickOccupancy(*scene.bricks, scene.transferFunction, scene.domain);
     }
     return context;
 }

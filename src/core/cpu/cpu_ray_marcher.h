@@ -8,8 +8,8 @@
 #include "core/scene/camera.h"
 #include "core/scene/render_settings.h"
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
 #include "core/volume/gradient_volume.h"
+#include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {

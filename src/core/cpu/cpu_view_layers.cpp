@@ -2,7 +2,7 @@
 
 #include "core/cpu/cpu_rasterizer.h"
 #include "core/cpu/cpu_ray_marcher.h"
-#include "core/cpu/fast_ray_caster.h"
+#include "core/cpu/fast/fast_ray_caster.h"
 
 namespace voxscope::core {
 

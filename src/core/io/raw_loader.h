@@ -1,9 +1,9 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 
 #include "core/base/input_error.h"
+#include "core/base/progress.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {
@@ -17,13 +17,6 @@ namespace voxscope::core {
 /// Throws InputError naming the file, what was expected and what was found.
 /// progress, when given, is called with the fraction read so far (0 to 1) between chunks; when
 /// it returns false the load stops and throws LoadCancelled.
-using LoadProgress = std::function<bool(double fraction)>;
 Volume loadRaw(const std::filesystem::path& path, const LoadProgress& progress = {});
-
-/// The user cancelled a load: not an error to report.
-class LoadCancelled : public InputError {
-public:
-    LoadCancelled() : InputError("loading cancelled") {}
-};
 
 }  // namespace voxscope::core

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
 #include "core/io/json_input.h"
 #include "core/io/transfer_function_io.h"
 

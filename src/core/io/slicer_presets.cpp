@@ -9,8 +9,8 @@
 #include <limits>
 #include <utility>
 
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
 
 namespace voxscope::core {
 

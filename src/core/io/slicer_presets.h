@@ -8,8 +8,8 @@
 
 #include "core/transfer/gradient_opacity.h"
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
 #include "core/volume/patient_space.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

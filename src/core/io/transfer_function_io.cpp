@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
 #include "core/io/json_input.h"
 
 namespace voxscope::core {

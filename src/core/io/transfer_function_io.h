@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

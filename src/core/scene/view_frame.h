@@ -10,9 +10,9 @@
 #include "core/scene/render_settings.h"
 #include "core/scene/scene.h"
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
+#include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {

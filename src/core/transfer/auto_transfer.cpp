@@ -6,7 +6,7 @@
 #include <glm/common.hpp>
 #include <vector>
 
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {

@@ -5,7 +5,7 @@
 
 #include "core/base/image.h"
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

@@ -6,7 +6,7 @@
 #include <glm/vec2.hpp>
 #include <vector>
 
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

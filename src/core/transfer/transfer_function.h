@@ -3,7 +3,7 @@
 #include <array>
 #include <glm/vec4.hpp>
 
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 
 namespace voxscope::core {
 

@@ -95,28 +95,6 @@ BrickGrid::BrickGrid(const Volume& volume)
       // A cell reads its lower corner and the voxel after it on each axis.
       m_cellBlockRanges(blockRanges(volume, {kCellBlockSize, 0, 1})) {}
 
-std::vector<std::uint8_t> BrickGrid::occupancy(const TransferFunction& function,
-                                               ValueDomain domain) const {
-    // visible[i] = how many of entries 0..i-1 have opacity > 0, so a range of entries is
-    // checked with one subtraction.
-    std::array<int, kTransferEntryCount + 1> visible{};
-    for (int i = 0; i < kTransferEntryCount; ++i) {
-        visible[i + 1] = visible[i] + (function.entry(i).a > 0.0f ? 1 : 0);
-    }
-    const auto entryBelow = [&](float value) {
-        const float position = std::clamp(domain.entryPosition(value), 0.0f, 255.0f);
-        return int(std::floor(position));
-    };
-    std::vector<std::uint8_t> occupied(m_ranges.size());
-    for (std::size_t i = 0; i < m_ranges.size(); ++i) {
-        // A linear lookup between the range's ends reads entries floor(p_min) to floor(p_max)+1.
-        const int first = entryBelow(m_ranges[i].min);
-        const int last = std::min(entryBelow(m_ranges[i].max) + 1, kTransferEntryCount - 1);
-        occupied[i] = visible[last + 1] - visible[first] > 0 ? 1 : 0;
-    }
-    return occupied;
-}
-
 std::vector<std::uint8_t> BrickGrid::forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
                                                           int octant) const {
     // The largest empty cube at a corner b is 1 + the smallest of those at the 7 neighbours

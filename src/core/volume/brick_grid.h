@@ -6,8 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/base/shader_constants.h"
-#include "core/transfer/transfer_function.h"
-#include "core/transfer/value_domain.h"
+#include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
 
 namespace voxscope::core {
@@ -16,7 +15,8 @@ namespace voxscope::core {
 /// value a trilinear sample inside it can read: its own voxels and one more on every side.
 /// Brick b covers voxel coordinates [8b - 0.5, 8b + 7.5) on each axis, which is texture
 /// coordinates [8b / X, (8b + 8) / X). Built once per volume; what it says about emptiness
-/// depends on the transfer function (occupancy()), which is O(1) a brick to recompute.
+/// depends on the transfer function (core/transfer/brick_occupancy.h), which is O(1) a brick to
+/// recompute.
 class BrickGrid {
 public:
     static constexpr int kBrickSize = shader::kBrickSize;  // the shaders' brick walk too
@@ -41,16 +41,12 @@ public:
     glm::ivec3 cellBlockCount() const { return m_cellBlockCount; }
     const std::vector<ValueRange>& cellBlockRanges() const { return m_cellBlockRanges; }
 
-    /// 1 for a brick where some value it holds meets an entry with opacity > 0 under a linear
-    /// lookup, 0 for a brick the ray marcher may leap over without changing the picture.
-    std::vector<std::uint8_t> occupancy(const TransferFunction& function, ValueDomain domain) const;
-
-    /// Per brick, from an occupancy, for rays whose steps have the signs of `octant` (bit 0, 1,
-    /// 2 set: x, y, z decreasing): 0 for an occupied brick, otherwise the side d in bricks
-    /// (capped at kMaxEmptyDistance) of the largest cube of empty bricks with this brick at its
-    /// corner, reaching the way such a ray goes. A ray inside the brick may leap to where it
-    /// leaves that cube; the nearest occupied brick behind it does not shorten the leap as it
-    /// does emptyDistance's. Bricks beyond the grid count as empty.
+    /// Per brick, from an occupancy (brickOccupancy), for rays whose steps have the signs of
+    /// `octant` (bit 0, 1, 2 set: x, y, z decreasing): 0 for an occupied brick, otherwise the side
+    /// d in bricks (capped at kMaxEmptyDistance) of the largest cube of empty bricks with this
+    /// brick at its corner, reaching the way such a ray goes. A ray inside the brick may leap to
+    /// where it leaves that cube; the nearest occupied brick behind it does not shorten the leap as
+    /// it does emptyDistance's. Bricks beyond the grid count as empty.
     std::vector<std::uint8_t> forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
                                                    int octant) const;
     /// The octant forwardEmptyDistance means for a ray going this way (0 steps count as

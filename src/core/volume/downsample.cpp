@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/base/check.h"
-#include "core/io/raw_loader.h"
+#include "core/base/progress.h"
 
 namespace voxscope::core {
 

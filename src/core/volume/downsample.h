@@ -39,7 +39,7 @@ glm::ivec3 downsampleFactorsToFit(glm::ivec3 dims, VoxelType type, const Texture
 /// and with it the box in the scene stay the same. Preconditions: every factor >= 1.
 /// progress, when given, is called before each z-slice of the copy with the fraction done so
 /// far (0 first), and with 1 at the end; when it returns false before a slice the work stops
-/// and LoadCancelled (core/io/raw_loader.h) is thrown, as from a cancelled load.
+/// and LoadCancelled (core/base/progress.h) is thrown, as from a cancelled load.
 using DownsampleProgress = std::function<bool(double fraction)>;
 Volume downsample(const Volume& volume, glm::ivec3 factors,
                   const DownsampleProgress& progress = {});

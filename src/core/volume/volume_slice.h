@@ -5,8 +5,6 @@
 #include <string_view>
 #include <vector>
 
-#include "core/base/image.h"
-#include "core/transfer/transfer_function.h"
 #include "core/volume/histogram.h"
 #include "core/volume/volume.h"
 
@@ -95,13 +93,5 @@ WindowLevel defaultWindowLevel(const Volume& volume);
 inline constexpr double kRobustLowFraction = 0.005;
 inline constexpr double kRobustHighFraction = 0.995;
 WindowLevel robustWindowLevel(const Volume& volume, const Histogram& histogram);
-
-/// Grey through the window (of data values: the volume's units applied), or, with a transfer
-/// function, its colour at each value with its entries over `domain` (raw stored values: the
-/// function's range, see domainForDataRange); opaque; black outside the volume.
-Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
-                 WindowLevel window);
-Image sliceImage(const Volume& volume, const SlicePlane& plane, const std::vector<float>& stored,
-                 const TransferFunction& function, ValueDomain domain);
 
 }  // namespace voxscope::core

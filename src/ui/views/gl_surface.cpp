@@ -8,7 +8,7 @@
 
 #include "core/base/input_error.h"
 #include "render/view_renderer.h"
-#include "ui/volume_fit.h"
+#include "ui/loading/volume_fit.h"
 
 namespace voxscope::ui {
 
@@ -45,10 +45,10 @@ protected:
         // in the old one while it is still current.
         connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &GlCanvas::releaseGl,
                 Qt::UniqueConnection);
-        // The window checked for OpenGL 3.3 before it made this surface (ui/opengl_support.h);
-        // a context that still comes out older, or shaders that do not compile, leave the view
-        // blank with the reason in its corner, and the rest of the application works on
-        // (nothing may throw out of a Qt event handler).
+        // The window checked for OpenGL 3.3 before it made this surface
+        // (ui/shell/opengl_support.h); a context that still comes out older, or shaders that do not
+        // compile, leave the view blank with the reason in its corner, and the rest of the
+        // application works on (nothing may throw out of a Qt event handler).
         const QSurfaceFormat format = context()->format();
         if (!context()->isValid() || format.version() < qMakePair(3, 3)) {
             emit m_surface.drawFailed(

@@ -3,7 +3,7 @@
 #include <QPainter>
 
 #include "core/transfer/colour_legend.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
 
 namespace voxscope::ui {
 

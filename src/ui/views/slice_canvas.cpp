@@ -13,8 +13,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "core/cpu/slice_image.h"
 #include "core/scene/patient_placement.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
 #include "ui/views/orientation_overlay.h"
 #include "ui/views/slice_colours.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/volume/volume_slice.h"
-#include "ui/merge_key.h"
+#include "ui/document/merge_key.h"
 
 namespace voxscope::ui {
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "core/scene/framing.h"
-#include "ui/scene_document.h"
+#include "ui/document/scene_document.h"
 #include "ui/views/cpu_surface.h"
 #include "ui/views/gl_surface.h"
 

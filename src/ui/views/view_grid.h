@@ -6,7 +6,7 @@
 
 #include "core/scene/view_camera.h"
 #include "render/shared_volume.h"
-#include "ui/viewport_widget.h"
+#include "ui/views/viewport_widget.h"
 
 namespace voxscope::ui {
 
