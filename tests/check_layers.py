@@ -14,6 +14,8 @@ says, what was found) otherwise, 2 on bad usage. What it checks:
 - ui draws only through render: no OpenGL call in any spelling (glFoo(, f->glFoo(, .glFoo(),
   and no render (or core) header whose project includes reach a GL header, so that epoxy does
   not leak into ui through render's public headers;
+- inside core, each room includes only the rooms below it (base, volume, transfer, scene,
+  then cpu and io side by side), so that the volume never depends on how it is drawn or read;
 - ITK, GDCM and NIfTI headers only in src/core/io/medical (the medical readers' library);
 - no include cycle between modules of a layer (a module is foo.h with foo.cpp; across layers
   the dependency rule forbids one already): a.cpp including b.h
@@ -36,6 +38,18 @@ ALLOWED_DEPENDENCIES = {
     "cli": {"core", "render", "cli"},
     "ui": {"core", "render", "ui"},
     "app": set(LAYERS),
+}
+
+# Core's rooms, each allowed the rooms below it and itself: the volume and its data know
+# nothing of transfer functions, scenes, renderers or files; cpu (the renderers) and io (the
+# files) sit side by side on top and do not include each other.
+CORE_ROOM_DEPENDENCIES = {
+    "base": {"base"},
+    "volume": {"base", "volume"},
+    "transfer": {"base", "volume", "transfer"},
+    "scene": {"base", "volume", "transfer", "scene"},
+    "cpu": {"base", "volume", "transfer", "scene", "cpu"},
+    "io": {"base", "volume", "transfer", "scene", "io"},
 }
 
 # Files of shaders/ that are valid C++ too: core reads the constants and the jitter hash it
@@ -171,6 +185,8 @@ class Checker:
                     source, line,
                     f"{source.layer} may include {', '.join(sorted(allowed))} only, "
                     f'found "{path}" (a {target} header)')
+            elif source.layer == "core" and target == "core":
+                self.check_core_room(source, line, path)
             elif source.layer == "ui" and target != "ui":
                 chain = self.gl_chain(path)
                 if chain:
@@ -189,6 +205,19 @@ class Checker:
                 source, line,
                 f'project includes are written from src/ ("core/...", "render/...", ...), '
                 f'found "{path}"')
+
+    def check_core_room(self, source, line, path):
+        room = source.relative.split("/")[1]
+        target = path.split("/")[1]
+        allowed = CORE_ROOM_DEPENDENCIES.get(room)
+        if allowed is None:
+            self.report(source, line, f"core/{room} is not one of core's rooms "
+                        f"({', '.join(CORE_ROOM_DEPENDENCIES)}); add it to check_layers.py")
+        elif target not in allowed:
+            self.report(
+                source, line,
+                f"core/{room} may include core/{{{', '.join(sorted(allowed))}}} only, "
+                f'found "{path}" (core/{target} sits above it)')
 
     def check_includes(self, source):
         for line, kind, path in source.includes:
@@ -262,8 +291,9 @@ def main(argv):
             print(f"  {entry}")
         return 1
     print(f"layer rule holds in {len(checker.sources)} files: each layer includes only the "
-          "layers it may use; no Qt in core, render or cli; no GL headers in core; ui neither "
-          "calls GL nor sees its headers; no include cycle between modules; ITK, GDCM and NIfTI only in core/io/medical")
+          "layers it may use, and core's rooms only those below them; no Qt in core, render or "
+          "cli; no GL headers in core; ui neither calls GL nor sees its headers; no include "
+          "cycle between modules; ITK, GDCM and NIfTI only in core/io/medical")
     return 0
 
 

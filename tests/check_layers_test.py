@@ -29,6 +29,7 @@ class PlantedViolations(unittest.TestCase):
     def plant(self, relative, text):
         """Appends `text` to src/`relative` (made if new); returns the line of its first line."""
         path = self.src / relative
+        path.parent.mkdir(parents=True, exist_ok=True)
         old = path.read_text() if path.exists() else ""
         if old and not old.endswith("\n"):
             old += "\n"
@@ -59,6 +60,28 @@ class PlantedViolations(unittest.TestCase):
     def test_core_including_ui(self):
         line = self.plant("core/volume/volume.h", '#include "ui/x.h"\n')
         self.assert_caught("core/volume/volume.h", line, "core may include core only", "ui/x.h")
+
+    def test_core_volume_including_core_transfer(self):
+        line = self.plant("core/volume/histogram.cpp", '#include "core/transfer/transfer_function.h"\n')
+        self.assert_caught("core/volume/histogram.cpp", line, "core/volume may include",
+                           "core/transfer sits above it")
+
+    def test_core_base_including_core_io(self):
+        line = self.plant("core/base/image.cpp", '#include "core/io/raw_loader.h"\n')
+        self.assert_caught("core/base/image.cpp", line, "core/base may include core/{base} only")
+
+    def test_core_cpu_and_io_do_not_include_each_other(self):
+        line = self.plant("core/cpu/pixel_rays.cpp", '#include "core/io/scene_io.h"\n')
+        self.assert_caught("core/cpu/pixel_rays.cpp", line, "core/io sits above it")
+
+    def test_core_medical_io_including_core_cpu(self):
+        line = self.plant("core/io/medical/regular_file.cpp",
+                          '#include "core/cpu/fast/fast_tables.h"\n')
+        self.assert_caught("core/io/medical/regular_file.cpp", line, "core/cpu sits above it")
+
+    def test_core_room_not_in_the_table(self):
+        line = self.plant("core/extra/thing.cpp", '#include "core/base/check.h"\n')
+        self.assert_caught("core/extra/thing.cpp", line, "core/extra is not one of core's rooms")
 
     def test_core_including_render(self):
         line = self.plant("core/base/image.cpp", '#include "render/frame.h"\n')

@@ -17,12 +17,15 @@ add_library(voxscope_core
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
     cpu/fast/fast_march.cpp
+    cpu/fast/fast_mip.cpp
     cpu/fast/fast_ray_caster.cpp
     cpu/fast/fast_simd.cpp
     cpu/fast/fast_skip_tables.cpp
     cpu/fast/fast_tables.cpp
     cpu/pixel_rays.cpp
+    cpu/ray_queries.cpp
     cpu/slice_image.cpp
+    cpu/volume_scene.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp

@@ -9,6 +9,7 @@
 
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast/fast_ray_caster.h"
+#include "core/cpu/ray_queries.h"
 #include "core/io/slicer_presets.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/ray_queries.h"
 #include "test_volumes.h"
 
 namespace voxscope::core {

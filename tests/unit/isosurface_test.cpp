@@ -10,6 +10,7 @@
 
 #include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast/fast_ray_caster.h"
+#include "core/cpu/ray_queries.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/phantom.h"
 #include "image_compare.h"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/ray_queries.h"
 #include "core/scene/picking.h"
 #include "test_volumes.h"
 

@@ -13,6 +13,7 @@
 
 #include "core/base/shader_constants.h"
 #include "core/cpu/ray_steps.h"
+#include "core/cpu/reference_march.h"
 #include "core/transfer/brick_occupancy.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -20,29 +21,9 @@
 
 namespace voxscope::core {
 
-namespace {
+namespace reference {
 
 using shader::kMinGradientLength;
-
-// Everything about one render that does not change from ray to ray, in the volume's local
-// space (the box [-extent / 2, extent / 2], contracts section 1).
-struct MarchContext {
-    const Volume& volume;
-    const TransferFunction& transferFunction;
-    ValueDomain domain;
-    RenderSettings settings;
-    VolumeGeometry geometry;
-    float stepLocal;  // the sample distance, in local units
-    glm::mat4 localFromWorld;
-    const BrickGrid* bricks;             // null: no empty-space skipping
-    std::vector<std::uint8_t> occupied;  // per brick, for DVR (BrickGrid::occupancy)
-    const GradientVolume* gradients;     // null: central differences on the fly
-    float isoValue;                      // raw units (isoStoredValue)
-    // Whether DVR applies settings.gradientOpacity; the factor's table position is the
-    // gradient's length times gradientOpacityEntries (gradientOpacityEntriesPerRendererGradient).
-    bool gradientOpacity;
-    float gradientOpacityEntries;
-};
 
 MarchContext makeContext(const VolumeScene& scene, const RenderSettings& settings) {
     const VolumeGeometry geometry(scene.volume);
@@ -405,18 +386,13 @@ glm::vec4 renderPixel(const MarchContext& context, const glm::mat4& worldFromCli
     return {rgb, volume.a};
 }
 
-}  // namespace
+}  // namespace reference
+
+using namespace reference;
 
 // The hash is written once, in the file the shaders include too; GLSL's uint is unsigned here.
 using uint = unsigned;
 #include "jitter_fraction.glsl"
-
-SceneWithGradients::SceneWithGradients(const VolumeScene& scene, const RenderSettings& settings)
-    : m_scene(scene) {
-    if (readsPrecomputedGradients(settings) && !scene.gradients) {
-        m_scene.gradients = &m_own.emplace(scene.volume);
-    }
-}
 
 Image renderCpu(const VolumeScene& scene, const OrbitCamera& camera, const RenderSettings& settings,
                 int width, int height, int threads) {
@@ -449,99 +425,6 @@ Image renderCpu(const VolumeScene& scene, const glm::mat4& view, const glm::mat4
         }
     }
     return image;
-}
-
-std::optional<float> visibleDistance(const VolumeScene& scene, const RenderSettings& settings,
-                                     const Ray& worldRay, float opacity) {
-    VolumeScene plain = scene;
-    plain.bricks = nullptr;  // one ray: the occupancy table would cost more than it saves
-    const MarchContext context = makeContext(plain, settings);
-    const glm::vec3 directionLocal = glm::mat3(context.localFromWorld) * worldRay.direction;
-    const float localPerWorld = glm::length(directionLocal);
-    const Ray ray{glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f)),
-                  directionLocal / localPerWorld};
-    glm::vec2 span = intersectBox(ray, context);
-    span.x = std::max(span.x, 0.0f);
-    const int count = span.x < span.y ? sampleCount(span, context.stepLocal) : 0;
-    const auto tOf = [&](int k) { return span.x + (float(k) + 0.5f) * context.stepLocal; };
-    if (settings.mode == RenderMode::Isosurface) {
-        const std::optional<float> t =
-            span.x < span.y ? isoCrossing(context, ray, span, 0.5f) : std::nullopt;
-        return t ? std::optional<float>(*t / localPerWorld) : std::nullopt;
-    }
-    if (settings.mode == RenderMode::MinimumIntensityProjection ||
-        settings.mode == RenderMode::AverageIntensityProjection) {
-        // One value for the whole ray: visible where its colour is opaque enough, at the box.
-        if (count == 0 || marchProjection(context, ray, span, 0.5f).a < opacity) {
-            return std::nullopt;
-        }
-        return span.x / localPerWorld;
-    }
-    if (settings.mode == RenderMode::MaximumIntensityProjection) {
-        // The pixel shows the transfer function of the ray's largest value: visible where
-        // that is opaque enough, at the depth of that value.
-        float maximum = -1.0f;
-        int at = -1;
-        for (int k = 0; k < count; ++k) {
-            const float value = sampleVolume(context, ray.origin + tOf(k) * ray.direction);
-            if (value > maximum) {
-                maximum = value;
-                at = k;
-            }
-        }
-        if (at < 0 || classify(context, maximum).a < opacity) {
-            return std::nullopt;
-        }
-        return tOf(at) / localPerWorld;
-    }
-    float accumulated = 0.0f;
-    for (int k = 0; k < count; ++k) {
-        const float alpha =
-            sampleColour(context, ray.origin + tOf(k) * ray.direction, ray.direction).a;
-        accumulated += (1.0f - accumulated) * alpha;
-        if (accumulated >= opacity) {
-            return tOf(k) / localPerWorld;
-        }
-    }
-    return std::nullopt;
-}
-
-std::optional<float> halfOpacityValue(const VolumeScene& scene, const RenderSettings& settings,
-                                      const Ray& worldRay) {
-    VolumeScene plain = scene;
-    plain.bricks = nullptr;
-    const MarchContext context = makeContext(plain, settings);
-    const glm::vec3 directionLocal = glm::mat3(context.localFromWorld) * worldRay.direction;
-    const Ray ray{glm::vec3(context.localFromWorld * glm::vec4(worldRay.origin, 1.0f)),
-                  glm::normalize(directionLocal)};
-    glm::vec2 span = intersectBox(ray, context);
-    span.x = std::max(span.x, 0.0f);
-    if (!(span.x < span.y)) {
-        return std::nullopt;
-    }
-    const int count = sampleCount(span, context.stepLocal);
-    std::vector<float> values(std::size_t(std::max(count, 0)));
-    std::vector<float> accumulated(values.size());
-    float opacity = 0.0f;
-    for (int k = 0; k < count; ++k) {
-        const float t = span.x + (float(k) + 0.5f) * context.stepLocal;
-        const glm::vec3 local = ray.origin + t * ray.direction;
-        values[k] = sampleVolume(context, local);
-        const float alpha =
-            settings.mode == RenderMode::DirectVolumeRendering
-                ? sampleColour(context, local, ray.direction).a
-                : correctOpacity(classify(context, values[k]).a, settings.stepVoxels);
-        opacity += (1.0f - opacity) * alpha;
-        accumulated[k] = opacity;
-    }
-    if (values.empty()) {
-        return std::nullopt;
-    }
-    if (settings.mode == RenderMode::MaximumIntensityProjection || opacity < kSeenOpacity) {
-        return *std::max_element(values.begin(), values.end());
-    }
-    const auto half = std::lower_bound(accumulated.begin(), accumulated.end(), 0.5f * opacity);
-    return values[std::size_t(half - accumulated.begin())];
 }
 
 }  // namespace voxscope::core

@@ -17,7 +17,6 @@ struct CropBox {
     glm::vec3 low{0.0f};
     glm::vec3 high{1.0f};
 
-    bool isWhole() const { return low == glm::vec3(0.0f) && high == glm::vec3(1.0f); }
     /// Every low below its high, all within [0, 1].
     bool isValid() const;
     friend bool operator==(const CropBox&, const CropBox&) = default;

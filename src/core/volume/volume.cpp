@@ -78,8 +78,7 @@ std::span<std::uint8_t> Volume::voxels8() {
 }
 
 std::span<const std::uint8_t> Volume::voxels8() const {
-    VOXSCOPE_CHECK(m_type == VoxelType::UInt8);
-    return {m_voxels8.get(), voxelCount()};
+    return const_cast<Volume*>(this)->voxels8();
 }
 
 std::span<std::uint16_t> Volume::voxels16() {
@@ -88,8 +87,7 @@ std::span<std::uint16_t> Volume::voxels16() {
 }
 
 std::span<const std::uint16_t> Volume::voxels16() const {
-    VOXSCOPE_CHECK(m_type == VoxelType::UInt16);
-    return {m_voxels16.get(), voxelCount()};
+    return const_cast<Volume*>(this)->voxels16();
 }
 
 std::uint16_t Volume::at(int x, int y, int z) const {

@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 
 #include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/ray_queries.h"
 #include "core/scene/patient_placement.h"
 #include "ui/transfer/transfer_presets.h"
 

@@ -41,7 +41,6 @@ public:
     bool loadPresetFile(const QString& path);
 
     QListWidget* list() const { return m_list; }
-    QPushButton* loadButton() const { return m_load; }
     /// The thumbnail shown for a preset; null until it has been rendered.
     QImage thumbnail(int index) const { return m_thumbnails[std::size_t(index)]; }
     PresetThumbnails* thumbnails() const { return m_renderer; }

@@ -57,7 +57,6 @@ public:
     static constexpr double kPeakWidth = 0.02;
     QColor peakColour() const { return m_peakColour; }
     void setPeakColour(const QColor& colour);
-    QPushButton* resetZoomButton() const { return m_resetZoomButton; }
     QPushButton* rangeToViewButton() const { return m_rangeToViewButton; }
     /// The fifth curve: the check box switches gradient opacity on and off (an undo step each)
     /// and shows its editor under the transfer-function editor while it is on.

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/base/shader_constants.h"
+#include "core/cpu/fast/fast_gradients.h"
 #include "core/cpu/ray_steps.h"
 #include "core/volume/brick_grid.h"
 #include "core/volume/gradient_volume.h"
@@ -16,91 +17,15 @@ namespace voxscope::core {
 
 namespace {
 
+using fast::centralDifferenceScale;
+using fast::OnTheFlyGradient;
+using fast::PrecomputedGradient;
+using fast::precomputedGradientScale;
+using fast::shade;
 using shader::kMinGradientLength;
 
 // Samples a DVR ray takes after one brick test: one call of the lanes.
 constexpr int kRunSamples = simd::kMaxSamples;
-
-// Decoded precomputed gradients are in fractions of the volume's value range: this makes them
-// fractions of the domain, as the reference's are.
-float precomputedGradientScale(const GradientVolume& gradients, ValueDomain domain) {
-    return gradients.valueRange() / (domain.high - domain.low);
-}
-
-// Central differences of h voxels along each axis, divided by the distance between the two
-// samples in voxels of the smallest spacing and by the domain's width.
-glm::vec3 centralDifferenceScale(const RenderSettings& settings, const VolumeGeometry& geometry,
-                                 ValueDomain domain) {
-    glm::vec3 scale;
-    for (int axis = 0; axis < 3; ++axis) {
-        scale[axis] = 1.0f / (2.0f * settings.gradientStepVoxels *
-                              geometry.spacingInMinSpacings[axis] * (domain.high - domain.low));
-    }
-    return scale;
-}
-
-// The precomputed gradient texels, filtered and decoded as the reference's gradientAt does.
-class PrecomputedGradient {
-public:
-    PrecomputedGradient(const GradientVolume& gradients, ValueDomain domain)
-        : m_sampler(gradients.texels().data(), gradients.dims()),
-          m_texels(gradients.texels().data()),
-          m_scale(precomputedGradientScale(gradients, domain)) {}
-
-    glm::vec3 operator()(glm::vec3 voxel) const {
-        const glm::vec4 texel =
-            m_sampler.interpolate<glm::vec4>(
-                voxel, [this](std::ptrdiff_t index) { return glm::vec4(m_texels[index]); }) *
-            (1.0f / 255.0f);
-        return decodeGradient(texel) * m_scale;
-    }
-
-private:
-    TrilinearSampler<glm::u8vec4> m_sampler;
-    const glm::u8vec4* m_texels;
-    float m_scale;  // fractions of the volume's value range to fractions of the domain
-};
-
-// Central differences of h voxels per axis on the fly, as the reference's gradientAt.
-template <class T>
-class OnTheFlyGradient {
-public:
-    OnTheFlyGradient(const TrilinearSampler<T>& sampler, const RenderSettings& settings,
-                     const VolumeGeometry& geometry, ValueDomain domain)
-        : m_sampler(sampler),
-          m_h(settings.gradientStepVoxels),
-          m_scale(centralDifferenceScale(settings, geometry, domain)) {}
-
-    glm::vec3 operator()(glm::vec3 voxel) const {
-        glm::vec3 gradient;
-        for (int axis = 0; axis < 3; ++axis) {
-            glm::vec3 offset(0.0f);
-            offset[axis] = m_h;
-            gradient[axis] = (m_sampler.sample(voxel + offset) - m_sampler.sample(voxel - offset)) *
-                             m_scale[axis];
-        }
-        return gradient;
-    }
-
-private:
-    const TrilinearSampler<T>& m_sampler;
-    float m_h;
-    glm::vec3 m_scale;
-};
-
-// The reference's shade: two-sided Phong with a headlight along -direction.
-glm::vec3 shade(const PhongMaterial& phong, const SpecularPower& power, glm::vec3 colour,
-                glm::vec3 gradient, glm::vec3 toLight) {
-    const float length = glm::length(gradient);
-    if (length < kMinGradientLength) {
-        return colour;  // no surface direction here: unshaded
-    }
-    const float cosine = std::abs(glm::dot(gradient, toLight)) / length;
-    const float highlight = power(std::max(2.0f * cosine * cosine - 1.0f, 0.0f));
-    const glm::vec3 lit =
-        colour * (phong.ambient + phong.diffuse * cosine) + glm::vec3(phong.specular * highlight);
-    return glm::min(lit, glm::vec3(1.0f));
-}
 
 // The largest raw value v, if any, that a MIP may treat as "nothing": every value up to it
 // classifies to opacity 0, so a ray whose maximum is at most v shows (0, 0, 0, 0), as the
@@ -200,15 +125,6 @@ FastMarch::FastMarch(const VolumeScene& scene, const RenderSettings& settings)
             m_occupiedBox = occupiedLocalBox(*m_skip, m_geometry);
         }
         m_laneVoxels.cellBlockCount = scene.bricks->cellBlockCount();
-    }
-}
-
-template <class T>
-const T* FastMarch::voxels() const {
-    if constexpr (sizeof(T) == 1) {
-        return m_volume.voxels8().data();
-    } else {
-        return m_volume.voxels16().data();
     }
 }
 
@@ -457,100 +373,6 @@ void FastMarch::compositeLanes(const VoxelRay& ray, const simd::Shading* shading
         k += count;
     }
     accumulated = sum;
-}
-
-// The largest of maximum and samples k .. end - 1, stopping once it reaches `enough`, in lanes
-// where they reach the voxels.
-template <class T>
-float FastMarch::runMaximum(const VoxelRay& ray, const TrilinearSampler<T>& sampler, int k, int end,
-                            float maximum, float enough) const {
-    if (!m_lanes) {
-        for (; k < end && maximum < enough; ++k) {
-            maximum = std::max(maximum, sampler.sample(ray.start + float(k) * ray.step));
-        }
-        return maximum;
-    }
-    while (k < end && maximum < enough) {
-        const int count = std::min(end - k, simd::kMaxSamples);
-        maximum = std::max(maximum, simd::maximumOfSamples(m_laneVoxels, ray, k, count));
-        k += count;
-    }
-    return maximum;
-}
-
-namespace {
-
-// One brick a ray's samples pass through: samples begin .. end - 1 and the brick's range.
-struct BrickSpan {
-    int begin;
-    int end;
-    ValueRange range;
-};
-
-// The bricks of a ray front to back, in a buffer each thread keeps, so that the MIP walks the
-// grid once and reads the list twice.
-const std::vector<BrickSpan>& bricksAlong(const BrickWalk& bricks, const VoxelRay& ray) {
-    thread_local std::vector<BrickSpan> spans;
-    spans.clear();
-    BrickCursor cursor(bricks, ray, 0);
-    for (int k = 0; k < ray.count; cursor.advance()) {
-        const int end = cursor.end(ray.count);
-        if (end > k) {
-            spans.push_back({k, end, bricks.grid().range(cursor.brick())});
-            k = end;
-        }
-    }
-    return spans;
-}
-
-}  // namespace
-
-// The reference's marchMip, with its leaps made wider. First a lower bound of the ray's
-// maximum: every brick that holds one of its samples holds no value below its smallest
-// (BrickGrid's ranges cover what a sample reads), and the samples of the brick with the largest
-// value on the ray, taken first, are a likely maximum. Then a brick whose largest value beats
-// neither the maximum so far nor that bound is leapt over, and so is the rest of a brick once
-// the maximum reaches the brick's largest value. The skipped samples are no larger than the
-// bound, and the bound is a brick minimum or a sample, no larger than the largest sample, so
-// max(maximum, bound) is exactly the largest sample, as the reference finds it.
-template <class T>
-glm::vec4 FastMarch::marchMip(const VoxelRay& ray) const {
-    if (ray.count == 0) {
-        return glm::vec4(0.0f);
-    }
-    const TrilinearSampler<T> sampler(voxels<T>(), m_volume.dims());
-    float maximum = -1.0f;
-    if (!m_bricks) {
-        maximum =
-            runMaximum(ray, sampler, 0, ray.count, maximum, std::numeric_limits<float>::infinity());
-    } else {
-        const std::vector<BrickSpan>& spans = bricksAlong(*m_bricks, ray);
-        float bound = -1.0f;
-        const BrickSpan* best = nullptr;
-        for (const BrickSpan& span : spans) {
-            bound = std::max(bound, float(span.range.min));
-            if (!best || span.range.max > best->range.max) {
-                best = &span;
-            }
-        }
-        if (best && m_mipTransparentUpTo < float(best->range.max)) {
-            bound = runMaximum(ray, sampler, best->begin, best->end, bound, float(best->range.max));
-        }
-        // Bricks no brighter than the transparent values cannot change the picture either.
-        const float leapUpTo = std::max(bound, m_mipTransparentUpTo);
-        for (const BrickSpan& span : spans) {
-            const float brickMax = float(span.range.max);
-            if (brickMax > std::max(maximum, leapUpTo)) {
-                maximum = runMaximum(ray, sampler, span.begin, span.end, maximum, brickMax);
-            }
-        }
-        maximum = std::max(maximum, bound);
-        if (maximum <= m_mipTransparentUpTo) {
-            return glm::vec4(0.0f);  // what classify gives every value up to there
-        }
-    }
-    const glm::vec4 rgba = m_function.classify(maximum, m_domain);
-    return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
 }  // namespace voxscope::core

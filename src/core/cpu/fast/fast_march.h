@@ -58,7 +58,13 @@ private:
     template <class T>
     std::optional<float> isoCrossing(const VoxelRay& ray, const TrilinearSampler<T>& sampler) const;
     template <class T>
-    const T* voxels() const;
+    const T* voxels() const {
+        if constexpr (sizeof(T) == 1) {
+            return m_volume.voxels8().data();
+        } else {
+            return m_volume.voxels16().data();
+        }
+    }
 
     const Volume& m_volume;
     const TransferFunction& m_function;

@@ -375,10 +375,6 @@ void readStack(const SliceStack& stack, ImageFormat& format, const LoadProgress&
     }
 }
 
-}  // namespace
-
-namespace {
-
 // Every series in the folder, or beside the file, from their headers; refuses a folder without
 // DICOM images. What the chooser and the reader both start from.
 FolderScan scanSeriesAt(const std::filesystem::path& path, const InputErrorSource& err) {

@@ -4,9 +4,11 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/regular_file.h"
@@ -23,29 +25,22 @@ struct FreeNifti {
 using NiftiImage = std::unique_ptr<nifti_image, FreeNifti>;
 
 FileVoxelType voxelTypeOf(const nifti_image& image, const InputErrorSource& err) {
-    switch (image.datatype) {
-        case DT_UINT8:
-            return FileVoxelType::UInt8;
-        case DT_INT8:
-            return FileVoxelType::Int8;
-        case DT_UINT16:
-            return FileVoxelType::UInt16;
-        case DT_INT16:
-            return FileVoxelType::Int16;
-        case DT_UINT32:
-            return FileVoxelType::UInt32;
-        case DT_INT32:
-            return FileVoxelType::Int32;
-        case DT_UINT64:
-            return FileVoxelType::UInt64;
-        case DT_INT64:
-            return FileVoxelType::Int64;
-        case DT_FLOAT32:
-            return FileVoxelType::Float32;
-        case DT_FLOAT64:
-            return FileVoxelType::Float64;
-        default:
-            break;
+    constexpr std::array<std::pair<int, FileVoxelType>, 10> kTypes{{
+        {DT_UINT8, FileVoxelType::UInt8},
+        {DT_INT8, FileVoxelType::Int8},
+        {DT_UINT16, FileVoxelType::UInt16},
+        {DT_INT16, FileVoxelType::Int16},
+        {DT_UINT32, FileVoxelType::UInt32},
+        {DT_INT32, FileVoxelType::Int32},
+        {DT_UINT64, FileVoxelType::UInt64},
+        {DT_INT64, FileVoxelType::Int64},
+        {DT_FLOAT32, FileVoxelType::Float32},
+        {DT_FLOAT64, FileVoxelType::Float64},
+    }};
+    for (const auto& [code, type] : kTypes) {
+        if (image.datatype == code) {
+            return type;
+        }
     }
     err.fail("header", "a scalar voxel type (integers of 8 to 64 bits, float32, float64)",
              nifti_datatype_string(image.datatype));

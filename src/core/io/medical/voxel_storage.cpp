@@ -1,6 +1,7 @@
 #include "core/io/medical/voxel_storage.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -134,29 +135,12 @@ StoredVoxels storeTyped(std::span<const std::byte> bytes, glm::ivec3 dims, glm::
 }  // namespace
 
 std::string_view fileVoxelTypeName(FileVoxelType type) {
-    switch (type) {
-        case FileVoxelType::UInt8:
-            return "uint8";
-        case FileVoxelType::Int8:
-            return "int8";
-        case FileVoxelType::UInt16:
-            return "uint16";
-        case FileVoxelType::Int16:
-            return "int16";
-        case FileVoxelType::UInt32:
-            return "uint32";
-        case FileVoxelType::Int32:
-            return "int32";
-        case FileVoxelType::UInt64:
-            return "uint64";
-        case FileVoxelType::Int64:
-            return "int64";
-        case FileVoxelType::Float32:
-            return "float32";
-        case FileVoxelType::Float64:
-            return "float64";
-    }
-    return "unknown";
+    // In FileVoxelType's order.
+    constexpr std::array<std::string_view, 10> kNames{"uint8",   "int8",   "uint16", "int16",
+                                                      "uint32",  "int32",  "uint64", "int64",
+                                                      "float32", "float64"};
+    const auto index = std::size_t(type);
+    return index < kNames.size() ? kNames[index] : "unknown";
 }
 
 int fileVoxelBytes(FileVoxelType type) {
