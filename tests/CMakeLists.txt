@@ -20,6 +20,7 @@ add_executable(voxscope_unit_tests
     unit/dicom_series_test.cpp
     unit/fast_ray_caster_test.cpp
     unit/fast_simd_test.cpp
+    unit/foreign_format_test.cpp
     unit/downsample_test.cpp
     unit/framing_test.cpp
     unit/gl_object_test.cpp

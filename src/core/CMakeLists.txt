@@ -26,6 +26,7 @@ add_library(voxscope_core
     cpu/ray_queries.cpp
     cpu/slice_image.cpp
     cpu/volume_scene.cpp
+    io/foreign_format.cpp
     io/raw_loader.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/base/input_error.h"
+#include "core/io/foreign_format.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/phantom.h"
 
@@ -49,6 +50,15 @@ Volume openPhantom(std::string_view spec, std::string_view source) {
                      std::string(name) + "'");
 }
 
+// A file that is not raw and of no format we read is named for what it is, before the raw
+// parser would quote its binary first line back at the user.
+void refuseForeignFormat(std::string_view source) {
+    if (const auto foreign = foreignFormatOf(std::filesystem::path(source))) {
+        throw InputError(std::string(source) + ": this is " + *foreign +
+                         ", which Voxscope does not read. It reads " + kReadFormats + ".");
+    }
+}
+
 }  // namespace
 
 Volume openVolume(std::string_view source, std::string_view seriesUid,
@@ -69,6 +79,9 @@ OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view serie
         options.progress = progress;
         MedicalVolume medical = readMedicalVolume(std::filesystem::path(source), options);
         return {std::move(medical.volume), std::move(medical.facts)};
+    }
+    if (format == "raw") {
+        refuseForeignFormat(source);
     }
     Volume volume = format == "phantom" ? openPhantom(source.substr(kPhantomPrefix.size()), source)
                                         : loadRaw(std::filesystem::path(source), progress);
