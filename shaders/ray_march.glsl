@@ -2,6 +2,8 @@
 // change the other (the GL tests compare their pictures). Needs ray_march_constants.glsl. Only
 // the ways of skipping differ (leaps over cubes of empty bricks, MIP's stop at the volume's
 // largest value): they change how many samples are taken, never what a sample gives.
+// render::RayMarchProgram has a typed setter for each uniform below and in ray_setup.glsl; a
+// uniform added here needs one there (tests/gl/ray_march_program_test.cpp checks).
 
 uniform sampler3D volumeTexture;     // R8 or R16, linear, clamp to edge
 uniform sampler1D transferTexture;   // 256 RGBA32F texels, linear, clamp to edge
@@ -32,8 +34,8 @@ uniform float isoValue;              // the isosurface's raw value
 uniform vec4 gradientOpacityFactors[kGradientOpacityEntryCount / 4];
 uniform float gradientOpacityEntries;
 
-// Compile-time switches: render::VolumeRenderer builds one program per combination, defining
-// each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
+// Compile-time switches: render::VolumeRenderer builds one program per combination
+// (render::RayMarchVariant), defining each VOXSCOPE_ macro. Not uniforms, because llvmpipe runs the straight-line code of an `if`
 // for every pixel whichever way it goes: a uniform `shading` that is off still paid for six
 // gradient fetches per sample (foot.raw, unshaded DVR: 2930 -> 700 CPU ms per frame).
 const bool shading = VOXSCOPE_SHADING != 0;

@@ -73,6 +73,7 @@ add_executable(voxscope_gl_tests
     gl/gpu_limits_test.cpp
     gl/gradient_opacity_gpu_test.cpp
     gl/orientation_gpu_test.cpp
+    gl/ray_march_program_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
     gl/view_renderer_test.cpp

@@ -1,5 +1,6 @@
 #include "render/shader_program.h"
 
+#include <algorithm>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -67,6 +68,28 @@ Program buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
     const Shader fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
     return link({vertex.id(), fragment.id()},
                 std::string(vertexFile) + " + " + std::string(fragmentFile));
+}
+
+std::vector<std::string> activeUniformNames(GLuint program) {
+    GLint count = 0;
+    GLint longest = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::vector<std::string> names;
+    std::vector<char> name(std::size_t(std::max(longest, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, GLuint(i), GLsizei(name.size()), &length, &size, &type,
+                           name.data());
+        std::string uniform(name.data(), std::size_t(length));
+        if (uniform.ends_with("[0]")) {
+            uniform.resize(uniform.size() - 3);
+        }
+        names.push_back(uniform);
+    }
+    return names;
 }
 
 Program buildComputeProgram(std::string_view computeFile, std::string_view defines) {

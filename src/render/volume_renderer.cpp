@@ -2,7 +2,6 @@
 
 #include <array>
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 #include <string>
 
@@ -28,28 +27,6 @@ constexpr std::array<GLubyte, 36> kTriangles{
     0, 1, 5, 0, 5, 4,  // -y
     3, 7, 6, 3, 6, 2,  // +y
 };
-
-void setUniform(GLuint program, const char* name, float value) {
-    glUniform1f(glGetUniformLocation(program, name), value);
-}
-void setUniform(GLuint program, const char* name, int value) {
-    glUniform1i(glGetUniformLocation(program, name), value);
-}
-void setUniform(GLuint program, const char* name, unsigned value) {
-    glUniform1ui(glGetUniformLocation(program, name), value);
-}
-void setUniform(GLuint program, const char* name, glm::vec2 value) {
-    glUniform2fv(glGetUniformLocation(program, name), 1, glm::value_ptr(value));
-}
-void setUniform(GLuint program, const char* name, glm::vec3 value) {
-    glUniform3fv(glGetUniformLocation(program, name), 1, glm::value_ptr(value));
-}
-void setUniform(GLuint program, const char* name, glm::vec4 value) {
-    glUniform4fv(glGetUniformLocation(program, name), 1, glm::value_ptr(value));
-}
-void setUniform(GLuint program, const char* name, const glm::mat4& value) {
-    glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(value));
-}
 
 void bindTexture(int unit, GLenum target, GLuint texture) {
     glActiveTexture(GLenum(GL_TEXTURE0 + unit));
@@ -108,88 +85,73 @@ bool VolumeRenderer::usePrecomputedGradients(const core::RenderSettings& setting
     return core::readsPrecomputedGradients(settings) && m_textures->gradientTexture() != 0;
 }
 
-void VolumeRenderer::setUniforms(GLuint p, const VolumeView& view,
+void VolumeRenderer::setUniforms(const RayMarchProgram& p, const VolumeView& view,
                                  const core::RenderSettings& settings) const {
     const glm::mat4 clipFromWorld = view.projection * view.view;
     const glm::mat4 scaleToExtent = glm::scale(glm::mat4(1.0f), m_textures->geometry().extent);
-    setUniform(p, "clipFromLocal", clipFromWorld * view.worldFromLocal * scaleToExtent);
-    setUniform(p, "worldFromClip", glm::inverse(clipFromWorld));
-    setUniform(p, "localFromWorld", glm::inverse(view.worldFromLocal));
-    setUniform(p, "viewport", glm::vec4(view.viewport));
-    setUniform(p, "volumeTexture", shader::kVolumeTextureUnit);
-    setUniform(p, "transferTexture", shader::kTransferTextureUnit);
-    setUniform(p, "sceneDepth", shader::kSceneDepthUnit);
-    setUniform(p, "hasSceneDepth", view.sceneDepthTexture != 0 ? 1 : 0);
+    p.clipFromLocal.set(clipFromWorld * view.worldFromLocal * scaleToExtent);
+    p.worldFromClip.set(glm::inverse(clipFromWorld));
+    p.localFromWorld.set(glm::inverse(view.worldFromLocal));
+    p.viewport.set(glm::vec4(view.viewport));
+    p.hasSceneDepth.set(view.sceneDepthTexture != 0);
     const core::VolumeGeometry& geometry = m_textures->geometry();
     const core::ValueDomain domain = m_textures->domain();
-    setUniform(p, "valueScale", m_textures->valueScale());
-    setUniform(p, "valueDomain", glm::vec2(domain.low, domain.high));
+    p.valueScale.set(m_textures->valueScale());
+    p.valueDomain.set(glm::vec2(domain.low, domain.high));
     // A hair below the largest value, so that the texture's rounding of it still counts.
-    setUniform(p, "mipStopValue", m_textures->valueMax() * (1.0f - 1.0f / 65536.0f));
-    setUniform(p, "isoValue",
-               core::isoStoredValue(settings, m_textures->valueRange(), m_textures->units()));
-    setUniform(p, "extent", geometry.extent);
+    p.mipStopValue.set(m_textures->valueMax() * (1.0f - 1.0f / 65536.0f));
+    p.isoValue.set(core::isoStoredValue(settings, m_textures->valueRange(), m_textures->units()));
+    p.extent.set(geometry.extent);
     const core::LocalBox crop = core::croppedBox(geometry.extent, settings.crop);
-    setUniform(p, "cropLow", crop.low);
-    setUniform(p, "cropHigh", crop.high);
-    setUniform(p, "clipEnabled", settings.clip.enabled ? 1 : 0);
-    setUniform(p, "clipPlane", glm::vec4(settings.clip.normal, settings.clip.distance));
-    setUniform(p, "dims", geometry.dims);
-    setUniform(p, "spacingInMinSpacings", geometry.spacingInMinSpacings);
-    setUniform(p, "stepLocal", settings.stepVoxels * geometry.voxelLocal);
-    setUniform(p, "stepVoxels", settings.stepVoxels);
-    setUniform(p, "gradientStepVoxels", settings.gradientStepVoxels);
+    p.cropLow.set(crop.low);
+    p.cropHigh.set(crop.high);
+    p.clipEnabled.set(settings.clip.enabled);
+    p.clipPlane.set(glm::vec4(settings.clip.normal, settings.clip.distance));
+    p.dims.set(geometry.dims);
+    p.spacingInMinSpacings.set(geometry.spacingInMinSpacings);
+    p.stepLocal.set(settings.stepVoxels * geometry.voxelLocal);
+    p.stepVoxels.set(settings.stepVoxels);
+    p.gradientStepVoxels.set(settings.gradientStepVoxels);
     const core::PhongMaterial& m = settings.phong;
-    setUniform(p, "phong", glm::vec4(m.ambient, m.diffuse, m.specular, m.shininess));
-    setUniform(p, "jitter", settings.jitter ? 1 : 0);
-    setUniform(p, "jitterFrame", settings.jitterFrame);
-    setUniform(p, "occupancyTexture", shader::kOccupancyTextureUnit);
-    setUniform(p, "brickRangeTexture", shader::kBrickRangeTextureUnit);
-    setUniform(p, "gradientTexture", shader::kGradientTextureUnit);
-    setUniform(p, "gradientScale", m_textures->gradientValueRange() / (domain.high - domain.low));
-    glUniform3iv(glGetUniformLocation(p, "brickCount"), 1,
-                 glm::value_ptr(m_textures->brickCount()));
+    p.phong.set(glm::vec4(m.ambient, m.diffuse, m.specular, m.shininess));
+    p.jitter.set(settings.jitter);
+    p.jitterFrame.set(settings.jitterFrame);
+    p.gradientScale.set(m_textures->gradientValueRange() / (domain.high - domain.low));
+    p.brickCount.set(m_textures->brickCount());
     if (core::appliesGradientOpacity(settings)) {
         setGradientOpacityUniforms(p, settings.gradientOpacity);
     }
 }
 
 // Only the programs that apply gradient opacity have these uniforms.
-void VolumeRenderer::setGradientOpacityUniforms(GLuint p,
+void VolumeRenderer::setGradientOpacityUniforms(const RayMarchProgram& p,
                                                 const core::GradientOpacity& function) const {
     const float dataPerGradient = core::dataGradientPerRendererGradient(
         m_textures->domain(), m_textures->units().scale, m_textures->geometry().minSpacing);
-    setUniform(p, "gradientOpacityEntries",
-               core::gradientOpacityEntriesPerRendererGradient(function, dataPerGradient));
+    p.gradientOpacityEntries.set(
+        core::gradientOpacityEntriesPerRendererGradient(function, dataPerGradient));
     static_assert(core::GradientOpacity::kEntryCount % 4 == 0, "whole vec4s of factors");
-    glUniform4fv(glGetUniformLocation(p, "gradientOpacityFactors"),
-                 core::GradientOpacity::kEntryCount / 4, function.factors().data());
+    p.gradientOpacityFactors.set(function.factors());
 }
 
-GLuint VolumeRenderer::program(const core::RenderSettings& settings) const {
-    const bool compute = settings.pipeline == core::Pipeline::Compute;
-    const auto define = [](const char* name, int value) {
-        return "#define " + std::string(name) + " " + std::to_string(value) + "\n";
-    };
-    const std::string defines =
-        // The shader's mode constants are RenderMode's values (shader_constants_test).
-        define("VOXSCOPE_MODE", int(settings.mode)) +
-        define("VOXSCOPE_COMPOSITING", settings.compositing == core::Compositing::BackToFront
-                                           ? shader::kCompositingBackToFront
-                                           : shader::kCompositingFrontToBack) +
-        define("VOXSCOPE_SHADING", core::shades(settings) ? 1 : 0) +
-        define("VOXSCOPE_SKIPPING", useSkipping(settings) ? 1 : 0) +
-        define("VOXSCOPE_PRECOMPUTED_GRADIENTS", usePrecomputedGradients(settings) ? 1 : 0) +
-        define("VOXSCOPE_GRADIENT_OPACITY", core::appliesGradientOpacity(settings) ? 1 : 0) +
-        define("VOXSCOPE_COMPUTE", compute ? 1 : 0);
-    auto found = m_programs.find(defines);
+RayMarchVariant VolumeRenderer::variant(const core::RenderSettings& settings) const {
+    return {.mode = settings.mode,
+            .compositing = settings.compositing,
+            .shading = core::shades(settings),
+            .skipping = useSkipping(settings),
+            .precomputedGradients = usePrecomputedGradients(settings),
+            .gradientOpacity = core::appliesGradientOpacity(settings),
+            .compute = settings.pipeline == core::Pipeline::Compute};
+}
+
+const RayMarchProgram& VolumeRenderer::useProgram(const core::RenderSettings& settings) const {
+    const RayMarchVariant key = variant(settings);
+    auto found = m_programs.find(key);
     if (found == m_programs.end()) {
-        found = m_programs
-                    .emplace(defines, compute ? buildComputeProgram("volume.comp", defines)
-                                              : buildProgram("volume.vert", "volume.frag", defines))
-                    .first;
+        found = m_programs.emplace(key, RayMarchProgram(key)).first;
     }
-    return found->second.id();
+    glUseProgram(found->second.id());
+    return found->second;
 }
 
 bool VolumeRenderer::computeAvailable() {
@@ -218,9 +180,7 @@ void VolumeRenderer::bindTextures(const VolumeView& view) const {
 
 void VolumeRenderer::drawFragment(const VolumeView& view,
                                   const core::RenderSettings& settings) const {
-    const GLuint program = this->program(settings);
-    glUseProgram(program);
-    setUniforms(program, view, settings);
+    setUniforms(useProgram(settings), view, settings);
     bindTextures(view);
 
     // It is important to choose GL_ONE: the shader's colours are premultiplied by alpha.
@@ -249,16 +209,14 @@ void VolumeRenderer::drawCompute(const VolumeView& view,
         throw core::InputError(
             "pipeline compute: expected a colour texture to write, found a target without one");
     }
-    const GLuint program = this->program(settings);
-    glUseProgram(program);
+    const RayMarchProgram& program = useProgram(settings);
     setUniforms(program, view, settings);
-    setUniform(program, "target", shader::kTargetImageUnit);
     bindTextures(view);
     glBindImageTexture(shader::kTargetImageUnit, view.colourTexture, 0, GL_FALSE, 0, GL_READ_WRITE,
                        GL_RGBA8);
 
     GLint group[3] = {1, 1, 1};  // volume.comp's local_size
-    glGetProgramiv(program, GL_COMPUTE_WORK_GROUP_SIZE, group);
+    glGetProgramiv(program.id(), GL_COMPUTE_WORK_GROUP_SIZE, group);
     const glm::ivec4 v = view.viewport;
     glDispatchCompute(GLuint((v.z + group[0] - 1) / group[0]),
                       GLuint((v.w + group[1] - 1) / group[1]), 1);

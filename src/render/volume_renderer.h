@@ -4,10 +4,10 @@
 #include <glm/vec4.hpp>
 #include <map>
 #include <memory>
-#include <string>
 
 #include "core/scene/render_settings.h"
 #include "render/gl_object.h"
+#include "render/ray_march_program.h"
 #include "render/volume_textures.h"
 
 namespace voxscope::render {
@@ -44,21 +44,23 @@ public:
     static bool computeAvailable();
 
 private:
-    /// The program for these settings' variant (pipeline, mode, compositing, shading,
-    /// skipping), built on first use.
-    GLuint program(const core::RenderSettings& settings) const;
+    /// The variant (pipeline, mode, compositing, shading, skipping, ...) these settings take.
+    RayMarchVariant variant(const core::RenderSettings& settings) const;
+    /// The program of these settings' variant, built on first use and made current.
+    const RayMarchProgram& useProgram(const core::RenderSettings& settings) const;
     void drawFragment(const VolumeView& view, const core::RenderSettings& settings) const;
     void drawCompute(const VolumeView& view, const core::RenderSettings& settings) const;
     void bindTextures(const VolumeView& view) const;
-    void setUniforms(GLuint program, const VolumeView& view,
+    void setUniforms(const RayMarchProgram& program, const VolumeView& view,
                      const core::RenderSettings& settings) const;
-    void setGradientOpacityUniforms(GLuint program, const core::GradientOpacity& function) const;
+    void setGradientOpacityUniforms(const RayMarchProgram& program,
+                                    const core::GradientOpacity& function) const;
     bool nearPlaneCutsBox(const VolumeView& view) const;
     bool useSkipping(const core::RenderSettings& settings) const;
     bool usePrecomputedGradients(const core::RenderSettings& settings) const;
 
     std::shared_ptr<VolumeTextures> m_textures;
-    mutable std::map<std::string, Program> m_programs;  // by their #define lines
+    mutable std::map<RayMarchVariant, RayMarchProgram> m_programs;
     VertexArray m_boxArray;
     Buffer m_boxVertices, m_boxIndices;
 };
