@@ -39,6 +39,8 @@ add_executable(voxscope_unit_tests
     unit/volume_slice_test.cpp
     unit/visible_picking_test.cpp
     unit/raw_loader_test.cpp
+    unit/render_setting_fields_test.cpp
+    unit/render_settings_file_test.cpp
     unit/real_data_test.cpp
     unit/scene_io_test.cpp
     unit/scene_test.cpp
@@ -117,6 +119,7 @@ add_executable(voxscope_ui_tests
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
     ui/preset_gallery_ui_test.cpp
+    ui/render_settings_panel_ui_test.cpp
     ui/scene_volume_ui_test.cpp
     ui/slice_views_ui_test.cpp
     ui/ui_test_main.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/base/input_error.h"
+#include "core/scene/render_setting_fields.h"
 #include "core/volume/value_domain.h"
 
 namespace voxscope::cli {
@@ -35,11 +36,60 @@ int choice(std::string_view option, const std::string& value,
     failOption(option, expected, value);
 }
 
+std::string rangeText(float low, float high) {
+    return "a number from " + std::to_string(low) + " to " + std::to_string(high);
+}
+
 void requireRange(std::string_view option, float value, float low, float high) {
     if (!std::isfinite(value) || value < low || value > high) {
-        failOption(option, "a number from " + std::to_string(low) + " to " + std::to_string(high),
-                   std::to_string(value));
+        failOption(option, rangeText(low, high), std::to_string(value));
     }
+}
+
+// The value of a render-setting option as typed: a number in the row's range, or one of its
+// names.
+float settingValue(const core::SettingField& field, const std::string& text) {
+    if (field.kind != core::SettingKind::Number) {
+        const std::optional<float> value = field.valueNamed(text);
+        if (!value) {
+            failOption(field.option, field.expectedNames(), text);
+        }
+        return *value;
+    }
+    float value = 0.0f;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !field.accepts(value)) {
+        failOption(field.option, rangeText(field.low, field.high), text);
+    }
+    return value;
+}
+
+void applySettingOptions(const RenderOptions& options, core::RenderSettings& settings) {
+    for (const core::SettingField& field : core::renderSettingFields()) {
+        const auto given = options.settings.find(field.option);
+        if (!field.option.empty() && given != options.settings.end()) {
+            field.set(settings, settingValue(field, given->second));
+        }
+    }
+}
+
+// Every row of core::renderSettingFields() with an option name.
+void addSettingOptions(CLI::App& command, RenderOptions& options) {
+    for (const core::SettingField& field : core::renderSettingFields()) {
+        if (!field.option.empty()) {
+            command
+                .add_option_function<std::string>(
+                    "--" + std::string(field.option),
+                    [&options, option = std::string(field.option)](const std::string& text) {
+                        options.settings[option] = text;
+                    },
+                    std::string(field.help))
+                ->type_name(field.kind == core::SettingKind::Number ? "FLOAT" : "TEXT");
+        }
+    }
+    command.get_option("--shading")->each([&options](const std::string&) {
+        options.shadingGiven = true;
+    });
 }
 
 }  // namespace
@@ -131,21 +181,13 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
                        "The data-unit range the transfer function covers: LO,HI, or file (a "
                        "ParaView preset's x values as data units, e.g. Hounsfield units); "
                        "default the volume's [min, max], onto which a preset is stretched");
-    command.add_option("--mode", options.mode,
-                       "dvr, mip, minip (minimum intensity), average (mean intensity) or iso "
-                       "(shaded isosurface)");
+    addSettingOptions(command, options);
     command.add_option("--iso", options.iso,
                        "Isosurface value in data units (default: the middle of [min, max])");
-    command.add_option("--compositing", options.compositing, "front-to-back or back-to-front");
-    command.add_option("--shading", options.shading, "on or off: Phong lighting (dvr, iso)")
-        ->each([&options](const std::string&) { options.shadingGiven = true; });
     command.add_option("--gradient-opacity", options.gradientOpacity,
                        "preset or off: a Slicer preset's gradientOpacity (opacity times a "
                        "factor of the gradient magnitude, data units per mm) applies in dvr, "
                        "or it is switched off");
-    command.add_option("--step", options.step, "Sample distance in voxels");
-    command.add_option("--gradient-step", options.gradientStep,
-                       "Central-difference step h in voxels");
     command.add_option("--size", options.size, "Image size WxH in pixels");
     command.add_option("--projection", options.projection, "perspective or orthographic");
     command.add_option("--azimuth", options.azimuth, "Camera azimuth in degrees");
@@ -162,17 +204,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
                        "Keep the half-space n.p >= d, p in node-local coordinates: nx,ny,nz,d");
     command.add_option("--renderer", options.renderer,
                        "gpu, cpu (the fast CPU ray caster) or reference (the CPU reference)");
-    command.add_option("--jitter", options.jitter, "on or off: ray-start jitter");
     command.add_option("--threads", options.threads,
                        "CPU renderers: threads to use, 0 for all cores (the picture is the same)");
-    command.add_option("--skipping", options.skipping,
-                       "on or off: empty-space skipping (the picture is the same)");
-    command.add_option("--gradients", options.gradients,
-                       "precomputed (one texel read, h = 1) or on-the-fly (six samples, any h): "
-                       "where shading's central differences come from");
-    command.add_option("--pipeline", options.pipeline,
-                       "fragment or compute (OpenGL 4.3): the GPU stage that marches the rays "
-                       "(the picture is the same)");
     command.add_option("--accumulate", options.accumulate,
                        "Average N jittered frames into the picture: the converged still image "
                        "(jitter is on for them)");
@@ -194,26 +227,15 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     RenderJob job;
     core::parseTransferRange(options.transferRange);  // refused before the volume is read
     core::RenderSettings& s = job.settings;
-    s.mode =
-        core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average", "iso"}));
+    applySettingOptions(options, s);
     if (options.iso && !std::isfinite(*options.iso)) {
         failOption("iso", "a finite number (data units)", std::to_string(*options.iso));
     }
     s.isoValue = options.iso;
-    s.compositing =
-        choice("compositing", options.compositing, {"front-to-back", "back-to-front"}) == 0
-            ? core::Compositing::FrontToBack
-            : core::Compositing::BackToFront;
-    s.shading = choice("shading", options.shading, {"on", "off"}) == 0;
-    s.jitter = choice("jitter", options.jitter, {"on", "off"}) == 0;
     choice("gradient-opacity", options.gradientOpacity,
            {"preset", "off"});  // applied with the --tf
     requireRange("threads", float(options.threads), 0.0f, 1024.0f);
     job.threads = options.threads;
-    requireRange("step", options.step, 0.01f, 16.0f);
-    requireRange("gradient-step", options.gradientStep, 0.01f, 16.0f);
-    s.stepVoxels = options.step;
-    s.gradientStepVoxels = options.gradientStep;
     s.background = parseBackground(options.background);
     s.crop = parseCrop(options.crop);
     s.clip = parseClip(options.clip);
@@ -237,13 +259,6 @@ RenderJob makeRenderJob(const RenderOptions& options) {
     job.renderer = Renderer(choice("renderer", options.renderer, {"gpu", "cpu", "reference"}));
     requireRange("accumulate", float(options.accumulate), 1.0f, 4096.0f);
     job.accumulate = options.accumulate;
-    s.emptySpaceSkipping = choice("skipping", options.skipping, {"on", "off"}) == 0;
-    s.gradients = choice("gradients", options.gradients, {"precomputed", "on-the-fly"}) == 0
-                      ? core::Gradients::Precomputed
-                      : core::Gradients::OnTheFly;
-    s.pipeline = choice("pipeline", options.pipeline, {"fragment", "compute"}) == 0
-                     ? core::Pipeline::Fragment
-                     : core::Pipeline::Compute;
     return job;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -16,14 +18,12 @@ struct RenderOptions {
     std::string transferFunctionFile;  // empty: the default ramp; "auto": from the histogram
     std::string preset;                // a preset of the --tf file by name; empty: its first
     std::string transferRange;         // --tf-range: empty, "file" or "LO,HI" (data units)
-    std::string mode = "dvr";
-    std::string compositing = "front-to-back";
-    std::string shading = "on";
+    // The options of core::renderSettingFields() that were given, by option name, as typed;
+    // makeRenderJob checks them. The others keep RenderSettings' defaults.
+    std::map<std::string, std::string, std::less<>> settings;
     bool shadingGiven = false;  // --shading was on the command line: it overrides a preset's
     // "preset": a Slicer preset's gradientOpacity applies (none without one); "off": never.
     std::string gradientOpacity = "preset";
-    float step = 0.5f;
-    float gradientStep = 1.0f;
     std::string size = "512x512";
     std::string projection = "perspective";
     float azimuth = 30.0f;
@@ -36,11 +36,7 @@ struct RenderOptions {
     std::string clip;          // empty: none
     std::optional<float> iso;  // data units; none: the middle of the volume's [min, max]
     std::string renderer = "gpu";
-    std::string jitter = "off";
     int threads = 0;
-    std::string skipping = "on";
-    std::string pipeline = "fragment";
-    std::string gradients = "precomputed";
     int accumulate = 1;
     bool legend = false;  // render only: the colour legend in the picture
 };

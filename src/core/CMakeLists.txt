@@ -24,6 +24,7 @@ add_library(voxscope_core
     cpu/pixel_rays.cpp
     cpu/slice_image.cpp
     io/raw_loader.cpp
+    io/render_settings_json.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp
     io/transfer_function_io.cpp
@@ -34,6 +35,7 @@ add_library(voxscope_core
     scene/patient_placement.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
+    scene/render_setting_fields.cpp
     scene/render_settings.cpp
     scene/scene.cpp
     scene/transform.cpp

@@ -8,6 +8,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/io/json_input.h"
+#include "core/io/render_settings_json.h"
 #include "core/io/transfer_function_io.h"
 
 namespace voxscope::core {
@@ -19,16 +20,6 @@ using Json = nlohmann::json;
 constexpr std::string_view kFormat = "voxscope-scene";
 constexpr int kVersion = 1;
 constexpr std::uintmax_t kMaxSceneBytes = 64 * 1024 * 1024;
-
-Json toJson(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
-
-glm::vec3 vec3From(const Json& value) {
-    if (!value.is_array() || value.size() != 3) {
-        throw Json::type_error::create(302, "expected an array of 3 numbers, found " + value.dump(),
-                                       &value);
-    }
-    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
-}
 
 Json nodeToJson(const Scene& scene, NodeId id) {
     const SceneNode& node = scene.node(id);
@@ -135,122 +126,6 @@ ViewCamera viewFromJson(const Json& json) {
         }
     }
     throw Json::other_error::create(501, "unknown view kind '" + kindName + "'", &json);
-}
-
-Json settingsToJson(const RenderSettings& s) {
-    Json json = {{"mode", renderModeName(s.mode)},
-                 {"compositing",
-                  s.compositing == Compositing::BackToFront ? "back-to-front" : "front-to-back"},
-                 {"shading", s.shading},
-                 {"ambient", s.phong.ambient},
-                 {"diffuse", s.phong.diffuse},
-                 {"specular", s.phong.specular},
-                 {"shininess", s.phong.shininess},
-                 {"step", s.stepVoxels},
-                 {"gradient_step", s.gradientStepVoxels},
-                 {"jitter", s.jitter},
-                 {"background", toJson(s.background)},
-                 {"crop", Json::array({s.crop.low.x, s.crop.high.x, s.crop.low.y, s.crop.high.y,
-                                       s.crop.low.z, s.crop.high.z})},
-                 {"clip",
-                  {{"enabled", s.clip.enabled},
-                   {"normal", toJson(s.clip.normal)},
-                   {"distance", s.clip.distance}}}};
-    if (s.isoValue) {
-        json["iso"] = *s.isoValue;  // data units; absent: the middle of the volume's range
-    }
-    if (s.gradientOpacity != GradientOpacity()) {
-        const GradientOpacity& g = s.gradientOpacity;
-        json["gradient_opacity"] = {{"enabled", g.enabled()},
-                                    {"max_magnitude", g.maxMagnitude()},  // data units per mm
-                                    {"factors", g.factors()}};
-    }
-    return json;
-}
-
-// {"enabled": bool, "max_magnitude": data units per mm, "factors": 256 numbers in [0, 1]}.
-GradientOpacity gradientOpacityFromJson(const Json& json, const InputErrorSource& err) {
-    const float maxMagnitude = json.at("max_magnitude").get<float>();
-    if (!(maxMagnitude > 0.0f) || !std::isfinite(maxMagnitude)) {
-        err.fail("volume settings gradient_opacity max_magnitude",
-                 "a positive number (data units per mm)", json.at("max_magnitude").dump());
-    }
-    const Json& list = json.at("factors");
-    if (!list.is_array() || list.size() != std::size_t(GradientOpacity::kEntryCount)) {
-        err.fail("volume settings gradient_opacity factors",
-                 std::to_string(GradientOpacity::kEntryCount) + " factors",
-                 std::to_string(list.is_array() ? list.size() : 1) + " values");
-    }
-    GradientOpacity::Factors factors;
-    for (std::size_t i = 0; i < factors.size(); ++i) {
-        factors[i] = list[i].get<float>();
-        if (!(factors[i] >= 0.0f && factors[i] <= 1.0f)) {
-            err.fail("volume settings gradient_opacity factors", "factors in [0, 1]",
-                     list[i].dump() + " at entry " + std::to_string(i));
-        }
-    }
-    return GradientOpacity(json.at("enabled").get<bool>(), maxMagnitude, factors);
-}
-
-// Settings that scenes written before them lack: no crop box or clip plane is the whole
-// volume, no iso value the middle of its range, no gradient opacity none.
-void laterSettingsFromJson(const Json& json, RenderSettings& s, const InputErrorSource& err) {
-    if (json.contains("crop")) {
-        const Json& c = json.at("crop");
-        if (!c.is_array() || c.size() != 6) {
-            err.fail("volume settings crop", "6 fractions x0, x1, y0, y1, z0, z1",
-                     std::to_string(c.is_array() ? c.size() : 1) + " values");
-        }
-        s.crop.low = {c[0].get<float>(), c[2].get<float>(), c[4].get<float>()};
-        s.crop.high = {c[1].get<float>(), c[3].get<float>(), c[5].get<float>()};
-        if (!s.crop.isValid()) {
-            err.fail("volume settings crop", "0 <= low < high <= 1 on every axis", c.dump());
-        }
-    }
-    if (json.contains("iso")) {
-        const float iso = json.at("iso").get<float>();
-        if (!std::isfinite(iso)) {
-            err.fail("volume settings iso", "a finite number", json.at("iso").dump());
-        }
-        s.isoValue = iso;
-    }
-    if (json.contains("gradient_opacity")) {
-        s.gradientOpacity = gradientOpacityFromJson(json.at("gradient_opacity"), err);
-    }
-    if (json.contains("clip")) {
-        const Json& c = json.at("clip");
-        s.clip.enabled = c.at("enabled").get<bool>();
-        s.clip.normal = vec3From(c.at("normal"));
-        s.clip.distance = c.at("distance").get<float>();
-        if (s.clip.normal == glm::vec3(0.0f)) {
-            err.fail("volume settings clip normal", "a non-zero vector", "0, 0, 0");
-        }
-    }
-}
-
-RenderSettings settingsFromJson(const Json& json, const InputErrorSource& err) {
-    RenderSettings s;
-    const std::string modeName = json.at("mode").get<std::string>();
-    const std::optional<RenderMode> mode = renderModeNamed(modeName);
-    if (!mode) {
-        err.fail("volume settings mode", "dvr, mip, minip, average or iso", quoteFound(modeName));
-    }
-    s.mode = *mode;
-    s.compositing = json.at("compositing").get<std::string>() == "back-to-front"
-                        ? Compositing::BackToFront
-                        : Compositing::FrontToBack;
-    s.shading = json.at("shading").get<bool>();
-    s.phong = {json.at("ambient").get<float>(), json.at("diffuse").get<float>(),
-               json.at("specular").get<float>(), json.at("shininess").get<float>()};
-    s.stepVoxels = json.at("step").get<float>();
-    s.gradientStepVoxels = json.at("gradient_step").get<float>();
-    s.jitter = json.at("jitter").get<bool>();
-    s.background = vec3From(json.at("background"));
-    laterSettingsFromJson(json, s, err);
-    if (!(s.stepVoxels > 0.0f) || !(s.gradientStepVoxels > 0.0f)) {
-        throw Json::other_error::create(501, "step and gradient_step must be positive", &json);
-    }
-    return s;
 }
 
 Json slicesToJson(const SliceState& slices) {

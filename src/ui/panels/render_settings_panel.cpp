@@ -25,47 +25,73 @@ QDoubleSpinBox* makeBox(double low, double high, double step, int decimals) {
     return box;
 }
 
+QString text(std::string_view words) {
+    return QString::fromUtf8(words.data(), qsizetype(words.size()));
+}
+
+QWidget* makeControl(const core::SettingField& field) {
+    QWidget* control = nullptr;
+    switch (field.kind) {
+        case core::SettingKind::Number:
+            control = makeBox(field.low, field.high, field.step, field.decimals);
+            break;
+        case core::SettingKind::Toggle:
+            control = new QCheckBox(text(field.label));
+            break;
+        case core::SettingKind::Choice: {
+            auto* box = new QComboBox;
+            for (const std::string_view label : field.labels) {
+                box->addItem(text(label));
+            }
+            control = box;
+            break;
+        }
+    }
+    control->setToolTip(text(field.help));
+    return control;
+}
+
+// The control's value as the row's float (SettingAccess).
+float controlValue(const core::SettingField& field, const QWidget* control) {
+    switch (field.kind) {
+        case core::SettingKind::Number:
+            return float(static_cast<const QDoubleSpinBox*>(control)->value());
+        case core::SettingKind::Toggle:
+            return static_cast<const QCheckBox*>(control)->isChecked() ? 1.0f : 0.0f;
+        case core::SettingKind::Choice:
+            return float(static_cast<const QComboBox*>(control)->currentIndex());
+    }
+    return 0.0f;
+}
+
+void showValue(const core::SettingField& field, QWidget* control, float value) {
+    switch (field.kind) {
+        case core::SettingKind::Number:
+            static_cast<QDoubleSpinBox*>(control)->setValue(value);
+            break;
+        case core::SettingKind::Toggle:
+            static_cast<QCheckBox*>(control)->setChecked(value != 0.0f);
+            break;
+        case core::SettingKind::Choice:
+            static_cast<QComboBox*>(control)->setCurrentIndex(int(value));
+            break;
+    }
+}
+
 }  // namespace
 
 RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* parent)
     : QWidget(parent),
       m_document(document),
       m_mip(new QCheckBox(tr("Maximum intensity projection"))),
-      m_mode(new QComboBox),
-      m_compositing(new QComboBox),
-      m_lighting(new QCheckBox(tr("Lighting (Phong, central-difference gradients)"))),
-      m_ambient(makeBox(0, 1, 0.05, 2)),
-      m_diffuse(makeBox(0, 1, 0.05, 2)),
-      m_specular(makeBox(0, 1, 0.05, 2)),
-      m_shininess(makeBox(1, 256, 2, 0)),
-      m_gradientStep(makeBox(0.25, 8, 0.25, 2)),
-      m_step(makeBox(0.05, 4, 0.05, 2)),
-      m_jitter(new QCheckBox(tr("Jitter ray starts"))),
       m_clip(new QCheckBox(tr("Clip plane (keep n . p >= d, node-local)"))),
       m_clipDistance(makeBox(-1, 1, 0.02, 3)),
       m_isoSlider(new IsoValueSlider),
       m_isoBox(makeBox(0, 255, 1, 1)) {
-    m_compositing->addItems({tr("Front to back"), tr("Back to front")});
-    // In RenderMode's order. The assignment's MIP checkbox stays, as a shortcut to the second.
-    m_mode->addItems({tr("Direct volume rendering"), tr("Maximum intensity"),
-                      tr("Minimum intensity"), tr("Average intensity"), tr("Isosurface")});
-    m_mode->setObjectName("renderModeBox");
     m_isoBox->setObjectName("isoValueBox");
     m_isoBox->setKeyboardTracking(false);
     auto* form = new QFormLayout(this);
-    form->addRow(m_mip);
-    form->addRow(tr("Mode"), m_mode);
-    form->addRow(tr("Iso value"), m_isoSlider);
-    form->addRow(QString(), m_isoBox);
-    form->addRow(tr("Compositing"), m_compositing);
-    form->addRow(m_lighting);
-    form->addRow(tr("Ambient"), m_ambient);
-    form->addRow(tr("Diffuse"), m_diffuse);
-    form->addRow(tr("Specular"), m_specular);
-    form->addRow(tr("Shininess"), m_shininess);
-    form->addRow(tr("Gradient step h (voxels)"), m_gradientStep);
-    form->addRow(tr("Sample step (voxels)"), m_step);
-    form->addRow(m_jitter);
+    addFieldRows(*form);
     // The crop box: what part of the volume's box is rendered, per voxel axis.
     const char* axes[3] = {QT_TR_NOOP("Crop x"), QT_TR_NOOP("Crop y"), QT_TR_NOOP("Crop z")};
     for (int axis = 0; axis < 3; ++axis) {
@@ -98,14 +124,11 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
         box->setKeyboardTracking(false);
     }
     m_clipDistance->setKeyboardTracking(false);
-    const auto changed = [this](MergeKey mergeKey) {
+    connect(m_clip, &QCheckBox::toggled, this, [this] {
         if (!m_refreshing) {
-            apply(mergeKey);
+            apply({});
         }
-    };
-    for (QCheckBox* box : {m_lighting, m_jitter, m_clip}) {
-        connect(box, &QCheckBox::toggled, this, [changed] { changed({}); });
-    }
+    });
     // The checkbox picks MIP or DVR in the mode box, whose change applies it.
     connect(m_mip, &QCheckBox::toggled, this, [this](bool checked) {
         if (!m_refreshing) {
@@ -113,26 +136,26 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
                                                 : core::RenderMode::DirectVolumeRendering));
         }
     });
-    connect(m_mode, &QComboBox::currentIndexChanged, this, [changed] { changed({}); });
-    connect(m_compositing, &QComboBox::currentIndexChanged, this, [changed] { changed({}); });
     // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
-    // another field starts a new one.
-    int field = 0;
-    std::vector<QDoubleSpinBox*> boxes{m_ambient,   m_diffuse,      m_specular,
-                                       m_shininess, m_gradientStep, m_step};
-    boxes.insert(boxes.end(), m_crop.begin(), m_crop.end());
+    // another field starts a new one. The cut's boxes are numbered after the table's rows.
+    int field = int(core::renderSettingFields().size());
+    std::vector<QDoubleSpinBox*> boxes(m_crop.begin(), m_crop.end());
     boxes.insert(boxes.end(), m_clipNormal.begin(), m_clipNormal.end());
     boxes.push_back(m_clipDistance);
     for (QDoubleSpinBox* box : boxes) {
         connect(box, &QDoubleSpinBox::valueChanged, this,
-                [changed, key = MergeKey::renderSetting(field++)] { changed(key); });
+                [this, key = MergeKey::renderSetting(field++)] {
+                    if (!m_refreshing) {
+                        apply(key);
+                    }
+                });
     }
-    constexpr int kIsoBoxField = 100;  // after the boxes numbered above
-    connect(m_isoBox, &QDoubleSpinBox::valueChanged, this, [this](double value) {
-        if (!m_refreshing) {
-            applyIso(value, MergeKey::renderSetting(kIsoBoxField));
-        }
-    });
+    connect(m_isoBox, &QDoubleSpinBox::valueChanged, this,
+            [this, key = MergeKey::renderSetting(field)](double value) {
+                if (!m_refreshing) {
+                    applyIso(value, key);
+                }
+            });
     connect(m_isoSlider, &IsoValueSlider::valueDragged, this, [this](double value, bool pressed) {
         if (pressed) {
             m_isoDrag = MergeKey::renderSettingDrag();
@@ -145,20 +168,77 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     refreshVolume();
 }
 
+void RenderSettingsPanel::addFieldRows(QFormLayout& form) {
+    const std::span<const core::SettingField> fields = core::renderSettingFields();
+    const core::SettingField* mode = core::settingFieldWithKey("mode");
+    m_fields.assign(fields.size(), nullptr);
+    for (std::size_t row = 0; row < fields.size(); ++row) {
+        const core::SettingField& field = fields[row];
+        if (field.label.empty()) {
+            continue;
+        }
+        QWidget* control = makeControl(field);
+        m_fields[row] = control;
+        connectField(field, control, int(row));
+        if (&field == mode) {
+            // The assignment's MIP checkbox stays, as a shortcut to the second mode; the iso
+            // value belongs with the mode that uses it.
+            m_mode = static_cast<QComboBox*>(control);
+            m_mode->setObjectName("renderModeBox");
+            form.addRow(m_mip);
+            form.addRow(text(field.label), control);
+            form.addRow(tr("Iso value"), m_isoSlider);
+            form.addRow(QString(), m_isoBox);
+        } else if (field.kind == core::SettingKind::Toggle) {
+            form.addRow(control);
+        } else {
+            form.addRow(text(field.label), control);
+        }
+    }
+}
+
+QWidget* RenderSettingsPanel::fieldControl(std::string_view key) const {
+    const core::SettingField* field = core::settingFieldWithKey(key);
+    return field ? m_fields[std::size_t(field - core::renderSettingFields().data())] : nullptr;
+}
+
+void RenderSettingsPanel::connectField(const core::SettingField& field, QWidget* control,
+                                       int fieldNumber) {
+    const auto changed = [this](MergeKey mergeKey) {
+        if (!m_refreshing) {
+            apply(mergeKey);
+        }
+    };
+    switch (field.kind) {
+        case core::SettingKind::Number:
+            // A spin box's steps merge into one undo step.
+            connect(static_cast<QDoubleSpinBox*>(control), &QDoubleSpinBox::valueChanged, this,
+                    [changed, key = MergeKey::renderSetting(fieldNumber)] { changed(key); });
+            break;
+        case core::SettingKind::Toggle:
+            connect(static_cast<QCheckBox*>(control), &QCheckBox::toggled, this,
+                    [changed] { changed({}); });
+            break;
+        case core::SettingKind::Choice:
+            connect(static_cast<QComboBox*>(control), &QComboBox::currentIndexChanged, this,
+                    [changed] { changed({}); });
+            break;
+    }
+}
+
 void RenderSettingsPanel::refresh() {
     m_refreshing = true;
     const core::RenderSettings& s = m_document.renderSettings();
     m_mip->setChecked(s.mode == core::RenderMode::MaximumIntensityProjection);
-    m_mode->setCurrentIndex(int(s.mode));
-    m_compositing->setCurrentIndex(s.compositing == core::Compositing::BackToFront ? 1 : 0);
-    m_lighting->setChecked(s.shading);
-    m_ambient->setValue(s.phong.ambient);
-    m_diffuse->setValue(s.phong.diffuse);
-    m_specular->setValue(s.phong.specular);
-    m_shininess->setValue(s.phong.shininess);
-    m_gradientStep->setValue(s.gradientStepVoxels);
-    m_step->setValue(s.stepVoxels);
-    m_jitter->setChecked(s.jitter);
+    // What does not apply is greyed out: the projections have no compositing order and no
+    // lighting, the isosurface has lighting but no order (one point a ray).
+    const std::span<const core::SettingField> fields = core::renderSettingFields();
+    for (std::size_t row = 0; row < fields.size(); ++row) {
+        if (m_fields[row]) {
+            showValue(fields[row], m_fields[row], fields[row].get(s));
+            m_fields[row]->setEnabled(fields[row].appliesTo(s));
+        }
+    }
     for (int axis = 0; axis < 3; ++axis) {
         m_crop[std::size_t(2 * axis)]->setValue(s.crop.low[axis]);
         m_crop[std::size_t(2 * axis + 1)]->setValue(s.crop.high[axis]);
@@ -177,28 +257,17 @@ void RenderSettingsPanel::refresh() {
     }
     m_isoBox->setEnabled(iso && volume);
     m_isoSlider->setEnabled(iso && volume);
-    // What does not apply is greyed out: the projections have no compositing order and no
-    // lighting, the isosurface has lighting but no order (one point a ray).
-    const bool dvr = s.mode == core::RenderMode::DirectVolumeRendering;
-    m_compositing->setEnabled(dvr);
-    m_lighting->setEnabled(dvr || iso);
-    for (QDoubleSpinBox* box : {m_ambient, m_diffuse, m_specular, m_shininess, m_gradientStep}) {
-        box->setEnabled(core::shades(s));
-    }
     m_refreshing = false;
 }
 
 void RenderSettingsPanel::apply(MergeKey mergeKey) {
     core::RenderSettings s = m_document.renderSettings();
-    s.mode = core::RenderMode(m_mode->currentIndex());
-    s.compositing = m_compositing->currentIndex() == 1 ? core::Compositing::BackToFront
-                                                       : core::Compositing::FrontToBack;
-    s.shading = m_lighting->isChecked();
-    s.phong = {float(m_ambient->value()), float(m_diffuse->value()), float(m_specular->value()),
-               float(m_shininess->value())};
-    s.gradientStepVoxels = float(m_gradientStep->value());
-    s.stepVoxels = float(m_step->value());
-    s.jitter = m_jitter->isChecked();
+    const std::span<const core::SettingField> fields = core::renderSettingFields();
+    for (std::size_t row = 0; row < fields.size(); ++row) {
+        if (m_fields[row]) {
+            fields[row].set(s, controlValue(fields[row], m_fields[row]));
+        }
+    }
     core::CropBox crop;
     core::ClipPlane clip{m_clip->isChecked(), {}, float(m_clipDistance->value())};
     for (int axis = 0; axis < 3; ++axis) {

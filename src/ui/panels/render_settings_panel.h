@@ -2,21 +2,26 @@
 
 #include <QWidget>
 #include <array>
+#include <string_view>
+#include <vector>
+
+#include "core/scene/render_setting_fields.h"
 
 #include "ui/document/merge_key.h"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 
 namespace voxscope::ui {
 
 class IsoValueSlider;
 class SceneDocument;
 
-/// How the volume is drawn: maximum intensity projection, the compositing direction, Phong
-/// lighting and its coefficients, the gradient step h and the sample step (both in voxels),
-/// and jitter. Every change shows in all views at once.
+/// How the volume is drawn: a control for each render setting of core::renderSettingFields()
+/// (the mode, compositing, Phong lighting and its coefficients, the steps, jitter), the iso
+/// value, the crop box and the clip plane. Every change shows in all views at once.
 class RenderSettingsPanel : public QWidget {
     Q_OBJECT
 
@@ -28,6 +33,9 @@ public:
     QDoubleSpinBox* cropBox(int index) const { return m_crop[std::size_t(index)]; }
     QCheckBox* clipBox() const { return m_clip; }
     QDoubleSpinBox* clipDistanceBox() const { return m_clipDistance; }
+    /// The control of the row of core::renderSettingFields() with this scene-file key (a
+    /// QDoubleSpinBox, QCheckBox or QComboBox by its kind); null where the panel shows none.
+    QWidget* fieldControl(std::string_view key) const;
     IsoValueSlider* isoSlider() const { return m_isoSlider; }
     QDoubleSpinBox* isoBox() const { return m_isoBox; }
     /// Keeps the other side of the clip plane (one undo step).
@@ -42,14 +50,14 @@ private:
     /// mergeKey: a spin box's, whose successive steps are one undo step; none for the others.
     void apply(MergeKey mergeKey);
 
+    /// A control for each row of core::renderSettingFields() that has a label, in the form.
+    void addFieldRows(QFormLayout& form);
+    void connectField(const core::SettingField& field, QWidget* control, int fieldNumber);
+
     SceneDocument& m_document;
     QCheckBox* m_mip;
-    QComboBox* m_mode;  // RenderMode, by index
-    QComboBox* m_compositing;
-    QCheckBox* m_lighting;
-    QDoubleSpinBox *m_ambient, *m_diffuse, *m_specular, *m_shininess;
-    QDoubleSpinBox *m_gradientStep, *m_step;
-    QCheckBox* m_jitter;
+    QComboBox* m_mode = nullptr;     // RenderMode, by index: the "mode" row's control
+    std::vector<QWidget*> m_fields;  // by row of core::renderSettingFields(); null: not shown
     std::array<QDoubleSpinBox*, 6> m_crop{};  // x0, x1, y0, y1, z0, z1: fractions of the box
     QCheckBox* m_clip;
     std::array<QDoubleSpinBox*, 3> m_clipNormal{};
