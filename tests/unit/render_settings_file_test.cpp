@@ -1,6 +1,6 @@
 // The render settings in a scene file, byte for byte: tests/data/scene-settings holds the
-// "settings" blocks that formatScene wrote before the settings went through
-// core::renderSettingFields(), for the defaults and for every setting changed.
+// "settings" blocks of scene files as Voxscope writes them, for the defaults and for every
+// setting changed, so that a file saved again with the same settings keeps its bytes.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -58,8 +58,8 @@ constexpr std::array<std::string_view, 2> kGradientsNames{"on-the-fly", "precomp
 constexpr std::array<std::string_view, 2> kPipelineNames{"fragment", "compute"};
 constexpr std::array<std::string_view, 2> kToggleNames{"off", "on"};  // by value
 
-// The number rows' ranges take in what the panel and the command line each accepted before
-// they shared them; shininess starts at 0 because a Slicer preset's specularPower may.
+// A number row's range is what the panel, the scene file and the command line all accept:
+// shininess starts at 0 because a Slicer preset's specularPower may.
 const std::array<SettingField, 13> kFields{{
     {.kind = SettingKind::Choice,
      .key = "mode",
