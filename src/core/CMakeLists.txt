@@ -28,6 +28,7 @@ add_library(voxscope_core
     cpu/volume_scene.cpp
     io/foreign_format.cpp
     io/raw_loader.cpp
+    io/render_settings_json.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp
     io/transfer_function_io.cpp
@@ -38,6 +39,7 @@ add_library(voxscope_core
     scene/patient_placement.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
+    scene/render_setting_fields.cpp
     scene/render_settings.cpp
     scene/scene.cpp
     scene/transform.cpp
