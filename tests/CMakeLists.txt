@@ -46,6 +46,7 @@ add_executable(voxscope_unit_tests
     unit/slicer_presets_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
+    unit/transfer_look_test.cpp
     unit/transfer_peaks_test.cpp
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
@@ -75,6 +76,7 @@ add_executable(voxscope_gl_tests
     gl/orientation_gpu_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
+    gl/scene_render_test.cpp
     gl/view_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )

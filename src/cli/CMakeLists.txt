@@ -2,9 +2,13 @@
 add_library(voxscope_cli
     bench_command.cpp
     cli_main.cpp
+    frame_renderer.cpp
     info_command.cpp
+    job_look.cpp
+    look_options.cpp
     render_command.cpp
     render_options.cpp
+    scene_frame_source.cpp
     slice_command.cpp
 )
 target_include_directories(voxscope_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
 #include <vector>
 
+#include "cli/frame_renderer.h"
 #include "cli/render_command.h"
 #include "core/base/input_error.h"
-#include "core/cpu/cpu_ray_marcher.h"
 #include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/volume_source.h"
-#include "core/scene/patient_placement.h"
-#include "core/volume/brick_grid.h"
-#include "core/volume/gradient_volume.h"
-#include "render/headless_volume_renderer.h"
+#include "core/scene/still_frame.h"
 
 namespace voxscope::cli {
 
@@ -55,53 +52,30 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     const double loadMs = millisecondsSince(start);
     // After the volume: --tf auto and Slicer presets need its histogram, domain and units.
     const TransferLook look = loadTransferFunction(options, volume, job);
-    const core::TransferFunction& transferFunction = look.function;
+    // Borrowed: the volume outlives every frame.
+    const std::shared_ptr<const core::Volume> borrowed(&volume, [](const core::Volume*) {});
+    core::ViewFrame frame = volumeFrame(job, borrowed, look.function, look.domain);
 
-    std::optional<render::HeadlessVolumeRenderer> gpu;
-    double uploadMs = 0.0;
-    std::function<void(const core::OrbitCamera&)> renderFrame;
-    std::optional<core::BrickGrid> bricks;
-    std::optional<core::GradientVolume> gradients;
-    const glm::mat4 worldFromLocal = core::patientNodeTransform(volume).matrix();
-    if (job.renderer != Renderer::Gpu) {
-        if (job.settings.emptySpaceSkipping) {
-            bricks.emplace(volume);
-        }
-        if (core::readsPrecomputedGradients(job.settings)) {
-            gradients.emplace(volume);
-        }
-        core::VolumeScene scene{volume, transferFunction, look.domain, worldFromLocal};
-        scene.bricks = bricks ? &*bricks : nullptr;
-        scene.gradients = gradients ? &*gradients : nullptr;
-        renderFrame = [&job, scene](const core::OrbitCamera& camera) {
-            if (job.renderer == Renderer::Cpu) {
-                core::renderFast(scene, camera, job.settings, job.width, job.height, job.threads);
-            } else {
-                core::renderCpu(scene, camera, job.settings, job.width, job.height, job.threads);
-            }
-        };
-    } else {
-        gpu.emplace(job.width, job.height);
-        start = Clock::now();
-        gpu->upload(volume, transferFunction, core::readsPrecomputedGradients(job.settings));
-        gpu->setValueDomain(look.domain);
-        gpu->finish();
-        uploadMs = millisecondsSince(start);
-        renderFrame = [&](const core::OrbitCamera& camera) {
-            gpu->draw(camera, job.settings, worldFromLocal);
-            gpu->finish();
-        };
-    }
+    FrameRenderer renderer(job.renderer, job.threads, job.width, job.height);
+    start = Clock::now();
+    renderer.upload(frame);
+    const double uploadMs = job.renderer == Renderer::Gpu ? millisecondsSince(start) : 0.0;
+    const auto drawFrom = [&](const core::OrbitCamera& camera) {
+        const core::StillView view = core::orbitView(camera, job.width, job.height);
+        frame.view = view.view;
+        frame.projection = view.projection;
+        renderer.draw(frame);
+    };
 
     start = Clock::now();
-    renderFrame(job.camera);  // the warm-up: shader variants, texture residency, caches
+    drawFrom(job.camera);  // the warm-up: shader variants, texture residency, caches
     const double firstFrameMs = millisecondsSince(start);
     std::vector<double> times;
-    for (int frame = 0; frame < frames; ++frame) {
+    for (int frameIndex = 0; frameIndex < frames; ++frameIndex) {
         core::OrbitCamera camera = job.camera;
-        camera.azimuthDeg += 360.0f * float(frame) / float(frames);
+        camera.azimuthDeg += 360.0f * float(frameIndex) / float(frames);
         start = Clock::now();
-        renderFrame(camera);
+        drawFrom(camera);
         times.push_back(millisecondsSince(start));
     }
 
@@ -113,7 +87,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"pipeline", job.renderer != Renderer::Gpu                      ? "none"
                      : job.settings.pipeline == core::Pipeline::Compute ? "compute"
                                                                         : "fragment"},
-        {"gl_renderer", gpu ? gpu->glRenderer() : "none"},
+        {"gl_renderer", renderer.glRenderer()},
         {"size", {job.width, job.height}},
         {"mode", core::renderModeName(job.settings.mode)},
         {"shading", core::shades(job.settings)},

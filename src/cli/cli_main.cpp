@@ -22,13 +22,23 @@ void reportError(std::ostream& err, std::string message) {
     err << "voxscope: " << message << '\n';
 }
 
-int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+// The options given to a command, by their long names.
+std::vector<std::string> givenOptions(const CLI::App& command) {
+    std::vector<std::string> given;
+    for (const CLI::Option* option : command.get_options()) {
+        if (option->count() > 0) {
+            given.push_back(option->get_name());
+        }
+    }
+    return given;
+}
+
+int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostream& err,
+                const ApplicationEntry* application) {
     CLI::App app{
         "Voxscope: a volume viewer for CT, MRI, micro-CT and simulations.\n"
-        "`voxscope [FILE] [--scene S.json] [--tf F.json] [--screenshot OUT.png]\n"
-        "[--renderer gpu|cpu]` starts the application (without FILE: the built-in\n"
-        "phantom; --renderer cpu: the views draw on the CPU, as they do where OpenGL 3.3\n"
-        "is missing); the commands below run without a display.",
+        "Without a command it starts the application with the options below; the\n"
+        "commands run without a display.",
         "voxscope"};
     app.set_version_flag("--version", "voxscope 0.1.0");
     app.require_subcommand(0, 1);
@@ -44,6 +54,11 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     std::string renderOutput;
     CLI::App* render = app.add_subcommand("render", "Render a volume to a PNG, without a display");
     addRenderOptions(*render, renderOptions);
+    render->get_option("FILE")->required(false);  // or --scene
+    render->add_option("--scene", renderOptions.scene,
+                       "Render this scene file's perspective view (its volume, transfer "
+                       "function, settings and primitives) instead of FILE; camera options "
+                       "override its camera");
     render->add_option("-o,--output", renderOutput, "The PNG to write")->required();
     render->add_flag("--legend", renderOptions.legend,
                      "Draw the transfer function's colour legend at the right, with values in "
@@ -58,6 +73,10 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     SliceOptions sliceOptions;
     CLI::App* slice = app.add_subcommand("slice", "Write one slice of a volume as a PNG");
     addSliceOptions(*slice, sliceOptions);
+
+    if (application) {
+        application->declareOptions(app);
+    }
 
     // CLI11 parses the arguments in reverse order when given a vector.
     std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -76,6 +95,7 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
         return 0;
     }
     if (*render) {
+        renderOptions.given = givenOptions(*render);
         runRender(renderOptions, renderOutput, err);
         return 0;
     }
@@ -87,15 +107,19 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
         runBench(benchOptions, benchFrames, out);
         return 0;
     }
+    if (application) {
+        return application->start();
+    }
     out << app.help();
     return 0;
 }
 
 }  // namespace
 
-int runCli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+int runCli(std::span<const std::string> args, std::ostream& out, std::ostream& err,
+           const ApplicationEntry* application) {
     try {
-        return parseAndRun(args, out, err);
+        return parseAndRun(args, out, err, application);
     } catch (const core::InputError& e) {
         reportError(err, e.what());
     } catch (const std::bad_alloc&) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/look_options.h"
 #include "core/base/input_error.h"
 #include "core/volume/value_domain.h"
 
@@ -121,16 +122,8 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
         .add_option("FILE", options.source, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
         ->required();
     command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
-    command.add_option("--tf", options.transferFunctionFile,
-                       "Transfer function: a ParaView preset (.json), a 3D Slicer presets.xml "
-                       "(data units), or auto (made from the volume's histogram)");
-    command.add_option("--preset", options.preset,
-                       "The preset of the --tf file with this name (default: the first); a "
-                       "Slicer preset's shading applies unless --shading is given");
-    command.add_option("--tf-range", options.transferRange,
-                       "The data-unit range the transfer function covers: LO,HI, or file (a "
-                       "ParaView preset's x values as data units, e.g. Hounsfield units); "
-                       "default the volume's [min, max], onto which a preset is stretched");
+    addLookOptions(command, options.transferFunctionFile, options.preset, options.transferRange,
+                   "the ramp (i, i, i, i) / 255");
     command.add_option("--mode", options.mode,
                        "dvr, mip, minip (minimum intensity), average (mean intensity) or iso "
                        "(shaded isosurface)");
@@ -178,6 +171,10 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
                        "(jitter is on for them)");
 }
 
+core::LookOptions lookOptions(const RenderOptions& options) {
+    return {options.transferFunctionFile, options.preset, options.transferRange};
+}
+
 const char* rendererName(Renderer renderer) {
     switch (renderer) {
         case Renderer::Gpu:
@@ -192,7 +189,7 @@ const char* rendererName(Renderer renderer) {
 
 RenderJob makeRenderJob(const RenderOptions& options) {
     RenderJob job;
-    core::parseTransferRange(options.transferRange);  // refused before the volume is read
+    core::checkLookOptions(lookOptions(options));  // refused before the volume is read
     core::RenderSettings& s = job.settings;
     s.mode =
         core::RenderMode(choice("mode", options.mode, {"dvr", "mip", "minip", "average", "iso"}));

@@ -3,7 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/io/transfer_look.h"
 #include "core/scene/camera.h"
 #include "core/scene/render_settings.h"
 
@@ -12,6 +14,10 @@ namespace voxscope::cli {
 /// The options render and bench share (contracts section 4), as typed, then checked.
 struct RenderOptions {
     std::string source;
+    std::string scene;  // render only: a scene file (core/io/scene_io.h) drawn instead of FILE
+    /// The options given on the command line, by their long names ("--azimuth"): what a scene's
+    /// own values give way to.
+    std::vector<std::string> given;
     std::string series;                // a DICOM series UID; empty: the series with the most images
     std::string transferFunctionFile;  // empty: the default ramp; "auto": from the histogram
     std::string preset;                // a preset of the --tf file by name; empty: its first
@@ -63,6 +69,9 @@ struct RenderJob {
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);
+
+/// --tf, --preset and --tf-range of the options, for core::resolveLook.
+core::LookOptions lookOptions(const RenderOptions& options);
 
 /// --size's WxH, each from 1 to 16384; throws core::InputError naming --size otherwise.
 void parseSize(const std::string& text, int& width, int& height);

@@ -2,10 +2,11 @@
 
 #include <cmath>
 
-#include "cli/render_command.h"
+#include "cli/look_options.h"
 #include "cli/render_options.h"
 #include "core/base/input_error.h"
 #include "core/cpu/slice_image.h"
+#include "core/io/transfer_look.h"
 #include "core/io/volume_source.h"
 #include "core/volume/volume_slice.h"
 
@@ -26,12 +27,8 @@ void addSliceOptions(CLI::App& command, SliceOptions& options) {
         ->excludes(index);
     command.add_option("--window", options.window, "Window width in data units");
     command.add_option("--level", options.level, "Window centre in data units");
-    command.add_option("--tf", options.transferFunctionFile,
-                       "Show the transfer function's colours (a preset file, or auto)");
-    command.add_option("--preset", options.preset, "The preset's name in a file of several");
-    command.add_option("--tf-range", options.transferRange,
-                       "With --tf, as render takes it: LO,HI in data units, or file (the "
-                       "preset's x values as data units); default the volume's [min, max]");
+    addLookOptions(command, options.transferFunctionFile, options.preset, options.transferRange,
+                   "grey through --window and --level");
     command.add_option("--size", options.size, "Image size WxH (default: one pixel a voxel)");
     command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
 }
@@ -42,7 +39,9 @@ void runSlice(const SliceOptions& options) {
         throw core::InputError("--axis: expected axial, coronal, sagittal, i, j or k, found '" +
                                options.axis + "'");
     }
-    core::parseTransferRange(options.transferRange);  // refused before the volume is read
+    const core::LookOptions look{options.transferFunctionFile, options.preset,
+                                 options.transferRange};
+    core::checkLookOptions(look);  // refused before the volume is read
     if (!options.transferRange.empty() && options.transferFunctionFile.empty()) {
         throw core::InputError(
             "--tf-range: expected --tf FILE or --tf auto with it (without one the slice is grey "
@@ -76,14 +75,10 @@ void runSlice(const SliceOptions& options) {
         core::writePng(options.output, core::sliceImage(volume, plane, stored, window));
         return;
     }
-    RenderOptions tfOptions;
-    tfOptions.transferFunctionFile = options.transferFunctionFile;
-    tfOptions.preset = options.preset;
-    tfOptions.transferRange = options.transferRange;  // render's parsing and refusals
-    RenderJob unused;  // a preset's shading has no meaning for a slice
-    const TransferLook look = loadTransferFunction(tfOptions, volume, unused);
-    core::writePng(options.output,
-                   core::sliceImage(volume, plane, stored, look.function, look.domain));
+    // A preset's lighting has no meaning for a slice.
+    const core::Look resolved = core::resolveLook(look, &volume);
+    core::writePng(options.output, core::sliceImage(volume, plane, stored, resolved.function,
+                                                    core::lookDomain(resolved, volume)));
 }
 
 }  // namespace voxscope::cli

@@ -27,6 +27,7 @@ add_library(voxscope_core
     io/scene_io.cpp
     io/slicer_presets.cpp
     io/transfer_function_io.cpp
+    io/transfer_look.cpp
     io/volume_source.cpp
     scene/camera.cpp
     scene/framing.cpp
@@ -36,6 +37,7 @@ add_library(voxscope_core
     scene/primitive_shape.cpp
     scene/render_settings.cpp
     scene/scene.cpp
+    scene/still_frame.cpp
     scene/transform.cpp
     scene/view_camera.cpp
     scene/view_frame.cpp

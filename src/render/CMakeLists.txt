@@ -23,6 +23,7 @@ add_library(voxscope_render
     headless_context.cpp
     headless_volume_renderer.cpp
     offscreen_target.cpp
+    offscreen_view.cpp
     scene_frame.cpp
     scene_renderer.cpp
     shader_library.cpp

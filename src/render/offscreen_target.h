@@ -16,6 +16,8 @@ public:
     /// The colour buffer, row 0 at the top (PNG order). Waits for the GPU.
     core::Image readColour() const;
 
+    /// The framebuffer's GL name, for drawing that binds it itself.
+    GLuint framebuffer() const { return m_framebuffer.id(); }
     /// The RGBA8 colour texture (the compute pipeline writes it as an image).
     GLuint colourTexture() const { return m_colour.id(); }
     int width() const { return m_width; }

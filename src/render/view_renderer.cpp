@@ -163,6 +163,7 @@ void ViewRenderer::drawVolumeOverScene(const core::ViewFrame& frame) {
     view.worldFromLocal = frame.scene.worldMatrix(frame.volumeNode);
     view.viewport = {0, 0, m_drawing->width(), m_drawing->height()};
     view.sceneDepthTexture = m_drawing->depthTexture();
+    view.colourTexture = m_drawing->colourTexture();  // the compute pipeline's image
     // Only this band's rows (all of them for a frame drawn whole).
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, m_bandFirstRow, m_drawing->width(), m_bandEndRow - m_bandFirstRow);

@@ -280,37 +280,6 @@ TEST_F(PresetGalleryTest, ALoadedSlicerFileAddsItsPresets) {
     EXPECT_EQ(gallery->presetCount(), builtIn + 1);
 }
 
-// The application's --tf: auto, a Slicer file and a named preset, as the CLI reads them.
-TEST(TransferPresetOption, ReadsAutoSlicerFilesAndParaViewPresets) {
-    const LoadedVolume ct = ctBall();
-    EXPECT_EQ(lookFromOption("auto", "", ct.volume.get(), &ct.histogram).function,
-              core::automaticTransferFunction(*ct.volume));
-    EXPECT_THROW(lookFromOption("auto", "CT bone", ct.volume.get()), core::InputError);
-    EXPECT_THROW(lookFromOption("auto", "", nullptr), core::InputError);
-
-    const QTemporaryDir scratch;
-    const QString path = scratch.filePath("two.xml");
-    QFile file(path);
-    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
-    file.write(R"(<MRML>
-      <VolumeProperty name="first" scalarOpacity="4 -1024 0 3071 1" colorTransfer="4 0 1 1 1"/>
-      <VolumeProperty name="second" shade="1" ambient="0.4"
-          scalarOpacity="4 -1024 0.5 3071 0.5" colorTransfer="4 0 0 1 0"/>
-    </MRML>)");
-    file.close();
-    const PresetLook second = lookFromOption(path, "second", ct.volume.get());
-    EXPECT_EQ(second.function.entry(7), glm::vec4(0.0f, 1.0f, 0.0f, 0.5f));
-    ASSERT_TRUE(second.shading);
-    EXPECT_EQ(second.shading->ambient, 0.4);
-    EXPECT_EQ(lookFromOption(path, "", ct.volume.get()).function.entry(0).a, 0.0f);  // first
-    try {
-        lookFromOption(path, "third", ct.volume.get());
-        ADD_FAILURE() << "an unknown preset was accepted";
-    } catch (const core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("first, second"), std::string::npos) << e.what();
-    }
-}
-
 // Voxscope's own presets parse (they are built in) and are the five the gallery promises.
 TEST(TransferPresetOption, VoxscopesPresetsAreBuiltIn) {
     std::vector<QString> names;

@@ -102,8 +102,8 @@ TEST(TransferRange, TheCommandLineRefusesAReversedRangeInOneLine) {
 TEST(TransferRange, FileNeedsAFileToTakeItsRangeFrom) {
     RenderOptions options;
     options.transferRange = "file";
-    RenderJob job = makeRenderJob(options);
-    EXPECT_THROW(loadTransferFunction(options, constantCt(), job), core::InputError);
+    // Refused with the other options, before any volume is read.
+    EXPECT_THROW(makeRenderJob(options), core::InputError);
 }
 
 TEST(TransferRange, ASavedFunctionKeepsItsXInDataUnits) {

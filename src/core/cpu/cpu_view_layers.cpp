@@ -10,6 +10,8 @@ namespace {
 
 class CpuViewLayers final : public ViewLayers {
 public:
+    CpuViewLayers(CpuMarcher marcher, int threads) : m_marcher(marcher), m_threads(threads) {}
+
     void drawOpaqueScene(const ViewFrame& frame) override {
         const glm::ivec2 size = frame.drawSize();
         m_raster = rasterizeScene(frame.scene, frame.view, frame.projection, frame.orthographic,
@@ -32,8 +34,11 @@ public:
         }
         const glm::ivec2 size = frame.drawSize();
         const OpaqueLayer under{m_raster.colour, m_raster.depth};
-        m_withVolume =
-            renderFast(volumeScene, frame.view, frame.projection, used, size.x, size.y, 0, &under);
+        m_withVolume = m_marcher == CpuMarcher::Fast
+                           ? renderFast(volumeScene, frame.view, frame.projection, used, size.x,
+                                        size.y, m_threads, &under)
+                           : renderCpu(volumeScene, frame.view, frame.projection, used, size.x,
+                                       size.y, m_threads, &under);
     }
 
     /// The last layer drawn.
@@ -42,14 +47,16 @@ public:
     }
 
 private:
+    CpuMarcher m_marcher;
+    int m_threads;
     RasterFrame m_raster;
     Image m_withVolume;  // empty until the volume is drawn
 };
 
 }  // namespace
 
-Image drawViewOnCpu(const ViewFrame& frame) {
-    CpuViewLayers layers;
+Image drawViewOnCpu(const ViewFrame& frame, CpuMarcher marcher, int threads) {
+    CpuViewLayers layers(marcher, threads);
     composeView(layers, frame);
     return layers.takePicture();
 }

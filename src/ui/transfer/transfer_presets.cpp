@@ -3,9 +3,6 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
-#include "core/base/input_error.h"
-#include "core/io/transfer_function_io.h"
-#include "core/transfer/auto_transfer.h"
 #include "core/volume/value_domain.h"
 
 namespace voxscope::ui {
@@ -25,8 +22,6 @@ std::vector<TransferPreset> fromProperties(std::vector<core::SlicerVolumePropert
     }
     return presets;
 }
-
-bool endsWithXml(const QString& path) { return path.endsWith(".xml", Qt::CaseInsensitive); }
 
 }  // namespace
 
@@ -49,12 +44,7 @@ std::vector<TransferPreset> readPresetFile(const QString& path) {
 
 core::TransferFunction automaticFunction(const core::Volume& volume,
                                          const core::Histogram* histogram) {
-    const core::ValueDomain domain = core::defaultValueDomain(volume);
-    if (histogram && histogram->total() > 0 && histogram->domain.low == domain.low &&
-        histogram->domain.high == domain.high) {
-        return core::automaticTransferFunction(*histogram);  // the loader's, no second pass
-    }
-    return core::automaticTransferFunction(volume);
+    return core::automaticFunctionOver(volume, core::defaultValueDomain(volume), histogram);
 }
 
 PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
@@ -70,74 +60,6 @@ PresetLook presetLook(const TransferPreset& preset, const core::Volume& volume,
     return {
         core::sampleSlicerPreset(preset.property, core::defaultValueDomain(volume), volume.units()),
         preset.property.shading, std::nullopt, core::slicerGradientOpacity(preset.property)};
-}
-
-core::RenderSettings withShading(core::RenderSettings settings,
-                                 const core::SlicerShading& shading) {
-    settings.shading = shading.shade;
-    settings.phong = {.ambient = float(shading.ambient),
-                      .diffuse = float(shading.diffuse),
-                      .specular = float(shading.specular),
-                      .shininess = float(shading.specularPower)};
-    return settings;
-}
-
-core::RenderSettings withLook(core::RenderSettings settings, const PresetLook& look) {
-    if (look.shading) {
-        settings = withShading(settings, *look.shading);
-    }
-    if (look.gradientOpacity) {
-        settings.gradientOpacity = *look.gradientOpacity;
-    }
-    return settings;
-}
-
-PresetLook lookFromOption(const QString& option, const QString& presetName,
-                          const core::Volume* volume, const core::Histogram* histogram,
-                          const core::TransferRangeChoice& rangeChoice) {
-    const bool automatic = option == "auto";
-    if (automatic && !presetName.isEmpty()) {
-        throw core::InputError(
-            "--preset: expected --tf FILE (a file of presets) with it, found --tf auto");
-    }
-    if (automatic && rangeChoice.fromFile) {
-        throw core::InputError(
-            "--tf-range: expected --tf FILE with `file` (a preset's own x values), found --tf "
-            "auto");
-    }
-    if ((automatic || endsWithXml(option) || rangeChoice.range) && !volume) {
-        throw core::InputError("--tf " + option.toStdString() +
-                               ": expected a volume to make it for, found none loaded");
-    }
-    const std::optional<core::DataRange>& range = rangeChoice.range;
-    if (automatic) {
-        if (!range) {
-            return {automaticFunction(*volume, histogram), std::nullopt, std::nullopt,
-                    std::nullopt};
-        }
-        const core::ValueDomain domain = core::domainForDataRange(*range, volume->units());
-        return {core::automaticTransferFunction(core::computeHistogram(*volume, domain)),
-                std::nullopt, range, std::nullopt};
-    }
-    if (endsWithXml(option)) {
-        const core::SlicerVolumeProperty preset =
-            core::readSlicerPreset(option.toStdString(), presetName.toStdString());
-        // Slicer's x values are data units already; `file` and the default both keep them over
-        // the volume's range, LO,HI samples them over that range instead.
-        if (!range) {
-            return presetLook({TransferPreset::Kind::Slicer, {}, {}, preset}, *volume);
-        }
-        return {core::sampleSlicerPreset(preset, core::domainForDataRange(*range, volume->units()),
-                                         volume->units()),
-                preset.shading, range, core::slicerGradientOpacity(preset)};
-    }
-    if (rangeChoice.fromFile) {
-        const core::NamedTransferFunction read = core::readTransferFunction(
-            option.toStdString(), presetName.toStdString(), core::PresetX::DataUnits);
-        return {read.function, std::nullopt, read.fileRange, std::nullopt};
-    }
-    return {core::readTransferFunction(option.toStdString(), presetName.toStdString()).function,
-            std::nullopt, range, std::nullopt};
 }
 
 }  // namespace voxscope::ui
