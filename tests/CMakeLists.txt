@@ -44,6 +44,7 @@ add_executable(voxscope_unit_tests
     unit/scene_test.cpp
     unit/shader_constants_test.cpp
     unit/slicer_presets_test.cpp
+    unit/still_frame_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
     unit/transfer_look_test.cpp
