@@ -93,7 +93,8 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"shading", core::shades(job.settings)},
         {"gradient_opacity", core::appliesGradientOpacity(job.settings)},
         {"step", job.settings.stepVoxels},
-        {"gradients", core::readsPrecomputedGradients(job.settings) ? "precomputed" : "on-the-fly"},
+        // What the frames read: core::stillVolume leaves them out for a volume too large.
+        {"gradients", frame.volume.gradients ? "precomputed" : "on-the-fly"},
         {"frames", frames},
         {"threads", job.renderer == Renderer::Gpu ? 0 : job.threads},
         {"first_frame_ms", firstFrameMs},
