@@ -139,6 +139,21 @@ TEST(SceneRender, CameraOptionsOverrideTheScenesCamera) {
     expectSamePicture("scene-override", scene, file);
 }
 
+TEST(SceneRender, LookOptionsReplaceTheScenesFunction) {
+    ScratchDir dir;
+    const std::string scenePath = writePhantomScene(dir, false).string();
+    const core::Image ramp =
+        renderToPng({"--scene", scenePath, "--size", "64x64"}, dir.file("ramp.png"));
+    const core::Image scene = renderToPng({"--scene", scenePath, "--size", "64x64", "--tf", "auto"},
+                                          dir.file("scene.png"));
+    const core::Image file = renderToPng({"phantom:shepp-logan-modified:32", "--azimuth", "50",
+                                          "--elevation", "10", "--size", "64x64", "--tf", "auto"},
+                                         dir.file("file.png"));
+    expectSamePicture("scene-auto", scene, file);
+    // The scene's own function (the ramp) is another picture.
+    EXPECT_LT(test::psnr(scene, ramp), 30.0);
+}
+
 TEST(SceneRender, TheScenesPrimitivesStandInFrontOfTheVolume) {
     ScratchDir dir;
     const std::string scenePath = writePhantomScene(dir, true).string();
