@@ -47,8 +47,10 @@ add_executable(voxscope_unit_tests
     unit/scene_test.cpp
     unit/shader_constants_test.cpp
     unit/slicer_presets_test.cpp
+    unit/still_frame_test.cpp
     unit/transfer_function_io_test.cpp
     unit/transfer_function_test.cpp
+    unit/transfer_look_test.cpp
     unit/transfer_peaks_test.cpp
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
@@ -79,6 +81,7 @@ add_executable(voxscope_gl_tests
     gl/ray_march_program_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
+    gl/scene_render_test.cpp
     gl/view_renderer_test.cpp
     gl/volume_renderer_test.cpp
 )
