@@ -21,6 +21,7 @@ add_executable(voxscope_unit_tests
     unit/fast_ray_caster_test.cpp
     unit/fast_simd_test.cpp
     unit/downsample_test.cpp
+    unit/frame_pacer_test.cpp
     unit/framing_test.cpp
     unit/gl_object_test.cpp
     unit/gradient_opacity_test.cpp

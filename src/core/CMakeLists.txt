@@ -29,6 +29,7 @@ add_library(voxscope_core
     io/transfer_function_io.cpp
     io/volume_source.cpp
     scene/camera.cpp
+    scene/frame_pacer.cpp
     scene/framing.cpp
     scene/mesh.cpp
     scene/patient_placement.cpp

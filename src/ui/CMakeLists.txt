@@ -41,11 +41,25 @@ add_library(voxscope_ui
     views/cpu_surface.cpp
     views/cut_overlay.cpp
     views/gl_surface.cpp
+    views/interaction/camera_navigation.cpp
+    views/interaction/crosshair_pick.cpp
+    views/interaction/cut_handles.cpp
+    views/interaction/interaction_list.cpp
+    views/interaction/node_manipulator.cpp
+    views/interaction/peak_pick.cpp
+    views/interaction/slice_commands.cpp
+    views/interaction/slice_crosshair_drag.cpp
+    views/interaction/slice_ruler.cpp
+    views/interaction/slice_stepping.cpp
+    views/interaction/slice_windowing.cpp
     views/legend_overlay.cpp
     views/orientation_overlay.cpp
     views/slice_canvas.cpp
     views/slice_planes_overlay.cpp
+    views/slice_selector.cpp
+    views/slice_view.cpp
     views/view_grid.cpp
+    views/view_key_router.cpp
     views/view_surface.cpp
     views/viewport_widget.cpp
     ${embedded_presets}

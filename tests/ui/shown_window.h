@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QApplication>
+#include <QCursor>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSize>
+#include <QStatusBar>
 #include <QTest>
 #include <memory>
 
@@ -24,7 +27,20 @@ inline std::unique_ptr<ui::MainWindow> showMainWindow(
     window->resize(size);
     window->show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    // Keys go to the view under the pointer: it starts over the status bar, away from them all,
+    // wherever the X server left it.
+    QCursor::setPos(window->statusBar()->mapToGlobal(QPoint(4, 4)));
     return window;
+}
+
+// Puts the pointer over the middle of a widget, as a hand on the mouse does, and says whether
+// the application now finds it there.
+inline bool hover(QWidget* widget) {
+    QCursor::setPos(widget->mapToGlobal(widget->rect().center()));
+    QCoreApplication::processEvents();
+    // A widget that lets the mouse through (a view's surface) is found as the view under it.
+    QWidget* under = QApplication::widgetAt(QCursor::pos());
+    return under && (under == widget || widget->isAncestorOf(under) || under->isAncestorOf(widget));
 }
 
 // The File menu's action of this text, as a person would pick it.

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -18,6 +20,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 
+#include "core/base/image.h"
 #include "core/volume/value_domain.h"
 #include "main_window_fixture.h"
 #include "orientation_scan.h"
@@ -25,7 +28,9 @@
 #include "test_files.h"
 #include "ui/document/scene_document.h"
 #include "ui/loading/volume_loader.h"
+#include "ui/panels/properties_panel.h"
 #include "ui/shell/main_window.h"
+#include "ui/views/interaction/slice_commands.h"
 #include "ui/views/slice_canvas.h"
 #include "ui/views/slice_planes_overlay.h"
 #include "ui/views/viewport_widget.h"
@@ -47,10 +52,14 @@ public:  // measureWheelSteps below drives the views through it
         m_front = show(core::ViewKind::Front, core::SliceAxis::J);
         m_side = show(core::ViewKind::Side, core::SliceAxis::I);
     }
+    // To the view a slice canvas fills, as the window system sends them: the canvas lets the
+    // mouse through to its view, whose slice tools take it (and keep fractions of a pixel,
+    // which an event passed on from the canvas would round away).
     static void sendMouse(QWidget* widget, QEvent::Type type, QPointF at, Qt::MouseButton button,
                           Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = {}) {
+        QWidget* view = qobject_cast<SliceCanvas*>(widget) ? widget->parentWidget() : widget;
         QMouseEvent event(type, at, widget->mapToGlobal(at), button, buttons, modifiers);
-        QApplication::sendEvent(widget, &event);
+        QApplication::sendEvent(view, &event);
     }
     static void drag(QWidget* widget, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers) {
         sendMouse(widget, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton,
@@ -141,7 +150,7 @@ TEST_F(SliceViewsTest, PresetsAndDragsSetTheWindowOneUndoStepEach) {
     const core::WindowLevel automatic = m_top->windowLevel();
     EXPECT_EQ(automatic, core::robustWindowLevel(volume(), document().loadedVolume().histogram));
     const int steps = document().undoStack().count();
-    m_top->setFocus();
+    ASSERT_TRUE(test::hover(m_top));
     QTest::keyClick(m_top, Qt::Key_1);
     EXPECT_EQ(m_front->windowLevel(), (core::WindowLevel{80.0, 40.0}));  // one window for all
     QTest::keyClick(m_top, Qt::Key_3);
@@ -159,23 +168,60 @@ TEST_F(SliceViewsTest, PresetsAndDragsSetTheWindowOneUndoStepEach) {
     EXPECT_EQ(m_top->windowLevel(), automatic);
     QTest::keyClick(m_top, Qt::Key_0);
     EXPECT_EQ(m_top->windowLevel(), core::defaultWindowLevel(volume()));
-    // Where no slice view has focus, 1 is the window's again: the perspective camera looks
-    // from the front (azimuth 0), and the slices' window stays.
+    // Over the perspective view 1 looks from the front (azimuth 0), and the slices' window
+    // stays.
     ViewportWidget* perspective = viewOfKind(core::ViewKind::Perspective);
     core::ViewCamera camera = perspective->camera();
     camera.orbit.azimuthDeg = 40.0f;
     perspective->setCamera(camera);
-    perspective->setFocus();
-    QTest::keyClick(perspective, Qt::Key_1);
+    ASSERT_TRUE(test::hover(perspective));
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_1);
     EXPECT_EQ(perspective->camera().orbit.azimuthDeg, 0.0f);
     EXPECT_EQ(m_top->windowLevel(), core::defaultWindowLevel(volume()));
+}
+
+// A key goes to the view under the pointer, whoever has the keyboard focus: over a slice view
+// that nobody clicked, 2 and 3 are its bone and lung windows, neither a letter typed into the
+// properties dock's name field that has the focus nor the perspective camera's Look from.
+TEST_F(SliceViewsTest, AKeyOverAnUnclickedSliceViewSetsItsWindowWhereverTheFocusIs) {
+    openVolume("phantom:shepp-logan-modified:32");
+    showVoxelPlanes();
+    QLineEdit* name = nullptr;
+    for (QLineEdit* edit : m_window->properties()->findChildren<QLineEdit*>()) {
+        if (!qobject_cast<QAbstractSpinBox*>(edit->parentWidget()) && edit->isEnabled()) {
+            name = edit;
+            break;
+        }
+    }
+    ASSERT_NE(name, nullptr);
+    name->setFocus();
+    ASSERT_EQ(QApplication::focusWidget(), name);
+    const QString text = name->text();
+    ViewportWidget* perspective = viewOfKind(core::ViewKind::Perspective);
+    core::ViewCamera camera = perspective->camera();
+    camera.orbit.azimuthDeg = 40.0f;
+    perspective->setCamera(camera);
+    ASSERT_TRUE(test::hover(m_top));
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_2);
+    EXPECT_EQ(m_top->windowLevel(), (core::WindowLevel{2000.0, 500.0}));
+    EXPECT_EQ(name->text(), text);
+    // The perspective view with the focus (as the window starts): 3 is still the slice's.
+    perspective->setFocus();
+    ASSERT_EQ(QApplication::focusWidget(), perspective);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_3);
+    EXPECT_EQ(m_top->windowLevel(), (core::WindowLevel{1500.0, -600.0}));
+    EXPECT_EQ(perspective->camera().orbit.azimuthDeg, camera.orbit.azimuthDeg);
+    EXPECT_EQ(perspective->camera().orbit.elevationDeg, camera.orbit.elevationDeg);
+    // A key the slice view does not take goes its usual way: A is View > Look from's anterior.
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_A);
+    EXPECT_EQ(perspective->camera().orbit.azimuthDeg, 0.0f);
 }
 
 TEST_F(SliceViewsTest, ThroughTheTransferFunctionAPixelHasItsValuesColour) {
     openVolume("phantom:shepp-logan-modified:32");
     showVoxelPlanes();
     const int steps = document().undoStack().count();
-    m_top->setThroughTransferFunction(true);
+    slice_commands::setThroughTransferFunction(document(), true);
     EXPECT_EQ(document().undoStack().count(), steps + 1);
     const core::ValueDomain domain = core::defaultValueDomain(volume());
     for (const QPoint voxel : {QPoint(16, 16), QPoint(10, 20), QPoint(0, 0)}) {
@@ -292,7 +338,7 @@ void measureWheelSteps(SliceViewsTest& test, const char* drawnBy) {
             QWheelEvent wheel(QPointF(50, 50), canvas->mapToGlobal(QPointF(50, 50)), {},
                               {0, step < kSteps / 2 ? 120 : -120}, Qt::NoButton, Qt::NoModifier,
                               Qt::NoScrollPhase, false);
-            QApplication::sendEvent(canvas, &wheel);
+            QApplication::sendEvent(canvas->parentWidget(), &wheel);  // its view takes it
             resampleMs += canvas->lastSliceMs();
             canvas->repaint();  // drawn now, not at the next event loop
         }

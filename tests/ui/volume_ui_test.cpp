@@ -268,7 +268,7 @@ TEST_F(VolumeUiTest, ATwoDimensionalViewShowsASliceThatTheWheelStepsThrough) {
     }
     QWheelEvent wheel(QPointF(50, 50), canvas->mapToGlobal(QPointF(50, 50)), {}, {0, 120},
                       Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-    QApplication::sendEvent(canvas, &wheel);
+    QApplication::sendEvent(top, &wheel);  // the view under the canvas takes its input
     EXPECT_EQ(canvas->plane().index, 16);
     QTest::keyClick(canvas, Qt::Key_PageDown);
     QTest::keyClick(canvas, Qt::Key_PageDown);
@@ -476,10 +476,12 @@ TEST_F(VolumeUiTest, PatientVolumesShowTheirDirectionsAndTheSixStandardViews) {
     EXPECT_EQ(properties->volumeFact(2), "50 to 250 (8-bit)");
     EXPECT_EQ(panel()->valueAxis()->ticks(), (std::vector<double>{50, 100, 150, 200, 250}));
 
-    // Keys a user presses: P turns the 3D view to the posterior view, Ctrl+7 to the inferior.
+    // Keys a user presses: P turns the 3D view to the posterior view wherever the pointer is;
+    // with it over the 3D view, Ctrl+7 to the inferior.
     m_window->activateWindow();
     QTest::keyClick(m_window.get(), Qt::Key_P);
     EXPECT_EQ(m_window->viewport(0)->camera().orbit.azimuthDeg, 180.0f);
+    ASSERT_TRUE(test::hover(m_window->viewport(0)));
     QTest::keyClick(m_window.get(), Qt::Key_7, Qt::ControlModifier);
     EXPECT_EQ(m_window->viewport(0)->camera().orbit.elevationDeg, -89.0f);
     EXPECT_EQ(m_window->viewport(0)->camera().orbit.azimuthDeg, 0.0f);

@@ -30,7 +30,7 @@
 #include "ui/panels/render_settings_panel.h"
 #include "ui/shell/opengl_support.h"
 #include "ui/transfer/transfer_function_panel.h"
-#include "ui/views/slice_canvas.h"
+#include "ui/views/interaction/look_from.h"
 #include "ui/views/view_grid.h"
 #include "ui/views/view_surface.h"
 
@@ -157,11 +157,10 @@ void MainWindow::buildStatusBar() {
     statusBar()->showMessage(kMouseHint);
     // Under the cursor in a slice view: the voxel's value, index and position.
     for (int i = 0; i < ViewGrid::kViewCount; ++i) {
-        if (SliceCanvas* canvas = m_views->viewport(i)->sliceCanvas()) {
-            connect(canvas, &SliceCanvas::probed, this, [this](const QString& text) {
-                statusBar()->showMessage(text.isEmpty() ? kMouseHint : text);
-            });
-        }
+        connect(m_views->viewport(i), &ViewportWidget::sliceProbed, this,
+                [this](const QString& text) {
+                    statusBar()->showMessage(text.isEmpty() ? kMouseHint : text);
+                });
     }
 }
 
@@ -266,27 +265,14 @@ void MainWindow::buildMenus() {
     view->addAction(tr("&Frame selection"), QKeySequence(Qt::Key_F), m_views,
                     &ViewGrid::frameSelection);
     view->addSeparator();
-    // The six standard views of a scan (contracts section 5's world axes: front is anterior).
-    // Blender's keys (1, 3, 7, with Ctrl the opposite side) and the patient direction's letter.
-    struct StandardView {
-        QString text;
-        QKeySequence key, letter;
-        float azimuth, elevation;
-    };
-    const StandardView views[] = {
-        {tr("&Anterior (front)"), Qt::Key_1, Qt::Key_A, 0, 0},
-        {tr("&Posterior (back)"), Qt::CTRL | Qt::Key_1, Qt::Key_P, 180, 0},
-        {tr("&Left (side)"), Qt::Key_3, Qt::Key_L, 90, 0},
-        {tr("&Right"), Qt::CTRL | Qt::Key_3, Qt::Key_R, -90, 0},
-        {tr("&Superior (top)"), Qt::Key_7, Qt::Key_S, 0, 89},
-        {tr("&Inferior (bottom)"), Qt::CTRL | Qt::Key_7, Qt::Key_I, 0, -89},
-    };
+    // The six standard views of a scan by the patient direction's letter; the digits are the
+    // perspective view's under the cursor (look_from.h).
     QMenu* lookFrom = view->addMenu(tr("Look &from"));
-    for (const StandardView& standard : views) {
-        QAction* action = lookFrom->addAction(standard.text, this, [this, standard] {
-            m_views->lookFrom(standard.azimuth, standard.elevation);
+    for (const LookFrom& standard : kLookFrom) {
+        QAction* action = lookFrom->addAction(tr(standard.text), this, [this, standard] {
+            m_views->lookFrom(standard.azimuthDeg, standard.elevationDeg);
         });
-        action->setShortcuts({standard.key, standard.letter});
+        action->setShortcut(standard.letter);
     }
     // A closed panel comes back from here (as from the toolbar's context menu).
     view->addSeparator();

@@ -8,7 +8,7 @@
 
 namespace voxscope::ui {
 
-CpuSurface::CpuSurface(QWidget* parent) : ViewSurface(parent), m_drawer(new CpuFrameDrawer(this)) {
+CpuSurface::CpuSurface(QWidget* parent) : SceneSurface(parent), m_drawer(new CpuFrameDrawer(this)) {
     setAttribute(Qt::WA_OpaquePaintEvent);  // every pixel is painted by the frame
     connect(m_drawer, &CpuFrameDrawer::drawn, this, [this](double ms, float scale) {
         emit frameDrawn(scale, ms);

@@ -10,7 +10,7 @@ class CpuFrameDrawer;
 /// same scene, volume and settings), on a worker thread so that the window keeps answering;
 /// until a frame arrives it shows the last one, scaled to its size meanwhile. For where
 /// OpenGL 3.3 is missing, or --renderer cpu.
-class CpuSurface final : public ViewSurface {
+class CpuSurface final : public SceneSurface {
     Q_OBJECT
 
 public:

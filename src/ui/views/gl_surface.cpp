@@ -109,7 +109,7 @@ private:
 };
 
 GlSurface::GlSurface(render::SharedVolumeSlot& volumeSlot, QWidget* parent)
-    : ViewSurface(parent), m_canvas(new GlCanvas(*this, volumeSlot)) {}
+    : SceneSurface(parent), m_canvas(new GlCanvas(*this, volumeSlot)) {}
 
 GlSurface::~GlSurface() = default;
 
@@ -131,7 +131,7 @@ bool GlSurface::framePending() const { return m_canvas->bandsPending(); }
 QOpenGLWidget* GlSurface::canvas() const { return m_canvas; }
 
 void GlSurface::resizeEvent(QResizeEvent* event) {
-    ViewSurface::resizeEvent(event);
+    SceneSurface::resizeEvent(event);
     m_canvas->setGeometry(rect());
 }
 

@@ -12,7 +12,7 @@ class GlCanvas;
 /// A view surface drawn with OpenGL (render::ViewRenderer) in a QOpenGLWidget that fills it.
 /// The views' contexts form one share group, so the volume's textures (render::SharedVolume)
 /// are uploaded once for all of them.
-class GlSurface final : public ViewSurface {
+class GlSurface final : public SceneSurface {
     Q_OBJECT
 
 public:

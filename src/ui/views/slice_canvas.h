@@ -2,49 +2,44 @@
 
 #include <QImage>
 #include <QPointF>
-#include <QWidget>
-#include <cstddef>
-#include <glm/vec2.hpp>
 #include <optional>
 #include <vector>
 
-#include "core/volume/volume_slice.h"
-#include "ui/document/merge_key.h"
+#include "core/scene/slice_frame.h"
+#include "ui/views/view_surface.h"
 
 namespace voxscope::ui {
 
-class SceneDocument;
-
-/// A 2D view's slice of the document's volume, over the view's scene picture while a plane is
-/// chosen (issue 17): resampled on the CPU (core::sampleSlice) at the slice's natural size and
-/// drawn scaled to fit, with the patient directions at the edges for a volume that has them
-/// and the slice's number and position in the corner. It shows what the document's slice
-/// state says for its view (SceneDocument::slices), and changes it:
-/// - the wheel and Page Up / Page Down step a slice;
-/// - a left drag sets window (across) and level (up and down), as in Slicer and OsiriX, one
-///   undo step per drag; keys 1-4 and the context menu give the CT presets;
-/// - a click (press and release in place) or a Shift + left drag moves the crosshair there,
-///   and the other slice views step to the slices through it;
-/// - a Ctrl + left drag measures a line in mm (Escape clears it); a Ctrl + click (press and
-///   release in place) asks for a transfer-function peak at the value under it (issue 19).
-class SliceCanvas final : public QWidget {
+/// A 2D view's slice surface, over the view's scene picture while a plane is chosen: it draws a
+/// core::SliceFrame, resampled on the CPU (core::sampleSlice) at the slice's natural size and
+/// drawn scaled to fit, with the patient directions at the edges for a volume that has them,
+/// the slice's number and position in the corner, the crosshair and the ruler. Hidden for a
+/// frame without an axis. The view takes the input (the slice tools in interaction/); this
+/// surface maps the view's points to the slice's pixels and values for them.
+class SliceCanvas final : public ViewSurface {
     Q_OBJECT
 public:
-    /// `view`: which 2D view's slice (0 top, 1 front, 2 side).
-    SliceCanvas(SceneDocument& document, std::size_t view, QWidget* parent);
+    explicit SliceCanvas(QWidget* parent);
 
-    std::optional<core::SliceAxis> axis() const { return m_axis; }
-    /// Moves by `slices` (clamped to the volume).
-    void step(int slices);
-    const core::SlicePlane& plane() const { return m_plane; }
-    core::WindowLevel windowLevel() const;
-    void setWindowLevel(core::WindowLevel window, MergeKey mergeKey = {});
+    /// Shows this frame at once: resampled where its plane or data changed, its colours made
+    /// again where the window or the function did.
+    void draw(core::SliceFrame frame);
+    bool framePending() const override { return false; }
+    QString drawnWith() const override { return {}; }
+
+    std::optional<core::SliceAxis> axis() const { return m_frame.axis; }
+    /// The plane shown: valid while samples are (hasSlice).
+    const core::SlicePlane& plane() const { return m_frame.plane; }
+    bool hasSlice() const { return !m_stored.empty(); }
+    core::WindowLevel windowLevel() const { return m_frame.window; }
     /// The picture at the slice's natural size, as last made.
     const QImage& image() const { return m_image; }
     /// Milliseconds the last resampling took (sampleSlice and the grey mapping).
     double lastSliceMs() const { return m_lastSliceMs; }
     /// The corner's text: plane, slice number of count, position in mm.
     QString cornerText() const;
+    /// The point lies on the slice's picture.
+    bool shows(QPointF point) const;
     /// Data value under a widget point, or none outside the slice.
     std::optional<double> valueAt(QPointF point) const;
     /// The status bar's line for a widget point: the value of the voxel nearest to it (data
@@ -56,62 +51,24 @@ public:
     /// The ruler's length in mm, while one is drawn.
     std::optional<double> rulerMm() const;
 
-    /// CT windows in Hounsfield units (the issue's four).
-    struct Preset {
-        const char* name;
-        core::WindowLevel window;
-    };
-    static const std::vector<Preset>& ctPresets();
-    void applyPreset(std::size_t index);
-    void applyFullRange();
-    /// Back to the window of the volume's histogram (SceneDocument::sliceWindow).
-    void applyAutomatic();
-    void setThroughTransferFunction(bool through);
-
-signals:
-    /// The status bar's line for the point under the cursor (probeText); empty on leaving.
-    void probed(const QString& text);
-    /// Ctrl+click on the slice: the value under the cursor (valueAt), in data units.
-    void peakRequested(double dataValue);
-
 protected:
-    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent* event) override;
-    void wheelEvent(QWheelEvent* event) override;
-    void keyPressEvent(QKeyEvent* event) override;
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
-    void leaveEvent(QEvent* event) override;
-    void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
-    enum class Drag { None, Window, Crosshair, Ruler };
-    /// Shows what the document's state says for this view: hidden for the scene, the plane
-    /// resampled where it changed.
-    void sync();
+    /// Resamples the plane where it or the data changed; true where it did.
+    bool resample(const core::SliceFrame& frame);
     /// The stored values through the window (or the transfer function) into m_image.
     void remap();
     /// Where the slice image lies in the widget: scaled to fit, its pixels' true aspect kept.
     QRectF imageRect() const;
-    void moveCrosshairTo(QPointF point);
     void paintCrosshair(QPainter& painter) const;
     void paintRuler(QPainter& painter) const;
+    void paintEdgeLetters(QPainter& painter) const;
 
-    SceneDocument& m_document;
-    std::size_t m_view;
-    std::optional<core::SliceAxis> m_axis;
-    core::SlicePlane m_plane;
-    quint64 m_sampledVersion = 0;  // the document's volumeVersion the samples are of
-    std::vector<float> m_stored;
+    core::SliceFrame m_frame;
+    std::vector<float> m_stored;  // m_frame's plane of its volume, as stored
     QImage m_image;
     double m_lastSliceMs = 0.0;
-    Drag m_drag = Drag::None;
-    QPointF m_pressAt;
-    bool m_moved = false;  // the press went further than a click
-    core::WindowLevel m_dragStart;
-    MergeKey m_dragKey;
-    std::optional<std::pair<glm::dvec2, glm::dvec2>> m_ruler;  // slice pixel positions
 };
 
 }  // namespace voxscope::ui

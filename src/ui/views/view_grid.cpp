@@ -10,6 +10,7 @@
 #include "ui/document/scene_document.h"
 #include "ui/views/cpu_surface.h"
 #include "ui/views/gl_surface.h"
+#include "ui/views/view_key_router.h"
 
 namespace voxscope::ui {
 
@@ -21,9 +22,9 @@ ViewGrid::ViewGrid(SceneDocument& document, const QString& cpuReason, QWidget* p
     const core::ViewKind kinds[] = {core::ViewKind::Perspective, core::ViewKind::Top,
                                     core::ViewKind::Front, core::ViewKind::Side};
     for (int i = 0; i < kViewCount; ++i) {
-        ViewSurface* surface = cpuReason.isEmpty()
-                                   ? static_cast<ViewSurface*>(new GlSurface(m_sharedVolume))
-                                   : new CpuSurface;
+        SceneSurface* surface = cpuReason.isEmpty()
+                                    ? static_cast<SceneSurface*>(new GlSurface(m_sharedVolume))
+                                    : new CpuSurface;
         m_viewports[i] = new ViewportWidget(document, surface, kinds[i]);
         layout->addWidget(m_viewports[i], i / 2, i % 2);
         connect(m_viewports[i], &ViewportWidget::frameTimed, this, &ViewGrid::frameTimed);
@@ -32,6 +33,7 @@ ViewGrid::ViewGrid(SceneDocument& document, const QString& cpuReason, QWidget* p
                 &ViewGrid::addPeakFromSlice);
     }
     m_viewports[0]->setFocus();
+    new ViewKeyRouter({m_viewports.begin(), m_viewports.end()}, this);
 }
 
 ViewportWidget* ViewGrid::activeViewport() const {

@@ -10,26 +10,18 @@
 
 namespace voxscope::ui {
 
-/// What a view draws on: given each frame as a value (core::ViewFrame), it draws it and says so
-/// by signals; it never asks its view anything. The OpenGL and the CPU surfaces implement it,
-/// and any other kind of view (a slice view) is one more. It fills its ViewportWidget, which
-/// keeps the mouse and the keys: a surface takes no input.
+/// What a view draws on: given each frame as a value, it draws it and says so by signals; it
+/// never asks its view anything. It fills its ViewportWidget, which keeps the mouse and the
+/// keys: a surface takes no input. Scene surfaces (OpenGL, CPU) draw a core::ViewFrame; the
+/// slice surface (SliceCanvas) a core::SliceFrame.
 class ViewSurface : public QWidget {
     Q_OBJECT
 
 public:
     explicit ViewSurface(QWidget* parent = nullptr);
 
-    /// Draws this frame soon (on the next paint, or on a worker thread); of frames given
-    /// meanwhile only the newest is drawn.
-    virtual void draw(core::ViewFrame frame) = 0;
-    /// Draws this frame now, on this thread, and returns the picture.
-    virtual QImage drawNow(core::ViewFrame frame) = 0;
     /// A frame given is not yet shown (a worker thread may still hold its data).
     virtual bool framePending() const = 0;
-    /// What the GPU holds, asked through this surface's context; nullopt where it draws
-    /// without a GPU, or no context can be made.
-    virtual std::optional<render::GpuLimits> gpuLimits() = 0;
     /// A few words for the view's title: how it draws when that is not the usual way (empty
     /// for OpenGL).
     virtual QString drawnWith() const = 0;
@@ -41,6 +33,23 @@ signals:
     void drawFailed(const QString& reason);
     /// Why the volume is not drawn (the scene still is); empty once it is again.
     void volumeMessage(const QString& message);
+};
+
+/// A surface that draws the scene and its volume (core::ViewFrame): with OpenGL or on the CPU.
+class SceneSurface : public ViewSurface {
+    Q_OBJECT
+
+public:
+    using ViewSurface::ViewSurface;
+
+    /// Draws this frame soon (on the next paint, or on a worker thread); of frames given
+    /// meanwhile only the newest is drawn.
+    virtual void draw(core::ViewFrame frame) = 0;
+    /// Draws this frame now, on this thread, and returns the picture.
+    virtual QImage drawNow(core::ViewFrame frame) = 0;
+    /// What the GPU holds, asked through this surface's context; nullopt where it draws
+    /// without a GPU, or no context can be made.
+    virtual std::optional<render::GpuLimits> gpuLimits() = 0;
 };
 
 }  // namespace voxscope::ui
