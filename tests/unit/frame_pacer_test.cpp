@@ -71,7 +71,7 @@ TEST(FramePacer, AnInteractionThatPausesGetsOneFullFrame) {
 
 TEST(FramePacer, AStillPictureRefinesUpToItsFrameCount) {
     FramePacer pacer = pacerAfterFirstFrame(100.0, 4);
-    // Not while the surface is busy (or has no volume to sample).
+    // Not while there is no volume to sample.
     EXPECT_FALSE(pacer.refinementWanted(false));
     EXPECT_EQ(pacer.next(1.0, false), std::nullopt);
     // Three jittered frames on top of the first, each averaged into the ones before it.
@@ -79,16 +79,19 @@ TEST(FramePacer, AStillPictureRefinesUpToItsFrameCount) {
         EXPECT_EQ(pacer.wakeAt(2.0, true), 2.0);
         EXPECT_EQ(pacer.next(2.0, true), (Frame{1.0f, before}));
         EXPECT_EQ(pacer.next(2.0, true), std::nullopt);  // until that one is drawn
+        EXPECT_TRUE(pacer.awaitingDraw());
         pacer.drawn(1.0f, 100.0);
+        EXPECT_FALSE(pacer.awaitingDraw());
         EXPECT_EQ(pacer.framesAveraged(), before + 1);
     }
     EXPECT_EQ(pacer.next(3.0, true), std::nullopt);
     EXPECT_EQ(pacer.wakeAt(3.0, true), std::nullopt);
-    // A change starts again from one frame.
+    // A change starts again from one frame; one that was not drawn after all (a hidden view)
+    // holds nothing back.
     pacer.request();
     EXPECT_EQ(pacer.next(4.0, true), (Frame{1.0f, 0}));
     EXPECT_EQ(pacer.framesAveraged(), 1u);
-    pacer.drawn(1.0f, 100.0);
+    pacer.notDrawn();
     EXPECT_EQ(pacer.next(5.0, true), (Frame{1.0f, 1}));
 }
 

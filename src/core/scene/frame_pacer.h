@@ -40,6 +40,10 @@ public:
     /// A frame drawn outside next() (a grab) at the scale() of now: the still picture starts
     /// again from it.
     void began(float scale) { m_framesAveraged = scale == 1.0f ? 1 : 0; }
+    /// The frame next() gave was not drawn after all (the view is hidden).
+    void notDrawn() { m_inFlight = false; }
+    /// A frame given is not drawn yet.
+    bool awaitingDraw() const { return m_inFlight; }
     /// The surface drew a frame at `scale` in `milliseconds` (the newest given).
     void drawn(float scale, double milliseconds);
     /// When next() has something to give: now, the end of the interaction, or never until

@@ -185,13 +185,12 @@ void ViewportWidget::schedule() {
 
 void ViewportWidget::pace() {
     const std::optional<core::FramePacer::Frame> next = m_pacer.next(nowMs(), canRefine());
-    // A hidden view draws when it shows again (showEvent).
-    if (next && isVisible()) {
-        if (next->framesBefore == 0) {
-            drawFrame(next->scale);
-        } else {
-            drawRefinement(next->framesBefore);
-        }
+    if (next && !isVisible()) {
+        m_pacer.notDrawn();  // a hidden view draws when it shows again (showEvent)
+    } else if (next && next->framesBefore == 0) {
+        drawFrame(next->scale);
+    } else if (next) {
+        drawRefinement(next->framesBefore);
     }
     schedule();
 }

@@ -110,7 +110,9 @@ public:
     unsigned framesAveraged() const { return m_pacer.framesAveraged(); }
     /// A frame is on its way, or refinement will ask for one more (once an interaction that
     /// goes on now pauses, too).
-    bool refining() const { return m_pacer.interacting() || framePending() || canRefine(); }
+    bool refining() const {
+        return m_pacer.interacting() || framePending() || m_pacer.awaitingDraw() || canRefine();
+    }
 
     /// Milliseconds from the last Ctrl+click's peak to the first frame drawn after it; none
     /// before one was drawn.
