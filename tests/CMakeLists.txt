@@ -122,6 +122,7 @@ add_executable(voxscope_ui_tests
     ui/transfer_edit_ui_test.cpp
     ui/undo_merge_ui_test.cpp
     ui/unsaved_changes_ui_test.cpp
+    ui/volume_layers_ui_test.cpp
     ui/volume_ui_test.cpp
 )
 target_include_directories(voxscope_ui_tests PRIVATE common)

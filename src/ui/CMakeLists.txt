@@ -15,8 +15,11 @@ add_custom_command(
     VERBATIM)
 add_library(voxscope_ui
     document/scene_document.cpp
+    document/scene_document_views.cpp
+    document/scene_document_volume.cpp
     document/scene_files.cpp
     document/volume_facts.cpp
+    document/volume_layer.cpp
     loading/load_workflow.cpp
     loading/series_chooser.cpp
     loading/volume_fit.cpp

@@ -154,7 +154,7 @@ TEST_F(MainWindowTest, OutlinerFollowsTheSceneAndTheSelection) {
 
 TEST_F(MainWindowTest, LoadsAScenePaintsAndQuitsWithoutWarnings) {
     const auto path = std::filesystem::temp_directory_path() / "voxscope-ui-test-scene.json";
-    core::SceneDocument saved;
+    core::SceneFileContents saved;
     saved.scene.add(core::NodeKind::Cylinder, "cylinder");
     saved.scene.add(core::NodeKind::Plane, "floor");
     core::writeScene(path, saved);

@@ -33,7 +33,7 @@ protected:
     // scene.json: one volume node whose volume is `source` (relative: to the scene's folder),
     // with a transfer function that is not the default one.
     QString writeSceneOfVolume(const std::string& source) {
-        core::SceneDocument scene;
+        core::SceneFileContents scene;
         scene.scene.add(core::NodeKind::Volume, "head");
         core::VolumeState volume{source, {}, {}, {}, std::nullopt, {}, {}};
         volume.transferFunction.setEntry(200, {1.0f, 0.5f, 0.25f, 0.75f});
@@ -74,7 +74,7 @@ TEST_F(SceneVolumeUiTest, AScenesVolumeThatFailsShowsNoOtherVolumeAndSaysWhichSc
     ASSERT_TRUE(QDir(m_scratch.path()).mkdir("copies"));
     const QString resaved = m_scratch.filePath("copies/resaved.json");
     document().save(resaved, {});
-    const core::SceneDocument written = core::readScene(resaved.toStdString());
+    const core::SceneFileContents written = core::readScene(resaved.toStdString());
     ASSERT_TRUE(written.volume);
     EXPECT_EQ(written.volume->source, "../missing.raw");
     EXPECT_EQ(written.volume->transferFunction.entry(200), glm::vec4(1.0f, 0.5f, 0.25f, 0.75f));
@@ -87,7 +87,7 @@ TEST_F(SceneVolumeUiTest, ASceneWithoutAVolumeKeepsNoneOfThePreviousOne) {
     QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
     m_window->openVolume("phantom:marschner-lobb:16");
     ASSERT_TRUE(finished.wait(30000));
-    core::SceneDocument scene;
+    core::SceneFileContents scene;
     scene.scene.add(core::NodeKind::Cube, "cube");
     const QString path = m_scratch.filePath("cubes.json");
     core::writeScene(path.toStdString(), scene);

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 
+#include "core/base/image.h"
 #include "core/volume/value_domain.h"
 #include "main_window_fixture.h"
 #include "orientation_scan.h"

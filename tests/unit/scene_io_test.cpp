@@ -13,8 +13,8 @@ namespace {
 
 using testing::HasSubstr;
 
-SceneDocument sampleDocument() {
-    SceneDocument document;
+SceneFileContents sampleDocument() {
+    SceneFileContents document;
     Scene& scene = document.scene;
     Transform t;
     t.translation = {1.5f, -2.0f, 0.25f};
@@ -42,15 +42,15 @@ SceneDocument sampleDocument() {
     return document;
 }
 
-SceneDocument readSceneText(const SceneDocument& document) {
+SceneFileContents readSceneText(const SceneFileContents& document) {
     return parseScene(formatScene(document), "scene.json");
 }
 
 TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
     voxscope::test::ScratchDir dir;
-    const SceneDocument saved = sampleDocument();
+    const SceneFileContents saved = sampleDocument();
     writeScene(dir.file("scene.json"), saved);
-    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    const SceneFileContents loaded = readScene(dir.file("scene.json"));
     const auto savedOrder = saved.scene.depthFirst(), loadedOrder = loaded.scene.depthFirst();
     ASSERT_EQ(loadedOrder.size(), savedOrder.size());
     for (std::size_t i = 0; i < savedOrder.size(); ++i) {
@@ -80,12 +80,12 @@ TEST(SceneFile, SaveThenLoadRestoresEveryNodeAndView) {
 }
 
 TEST(SceneFile, ATransferRangeComesBackWithItsFunction) {
-    SceneDocument saved = sampleDocument();
+    SceneFileContents saved = sampleDocument();
     EXPECT_FALSE(readSceneText(saved).volume->transferRange);  // none set: none read
     saved.volume->transferRange = DataRange{-1000.0, 3000.0};
     const std::string text = formatScene(saved);
     EXPECT_THAT(text, HasSubstr("\"transfer_range\": [\n      -1000.0,\n      3000.0\n    ]"));
-    const SceneDocument loaded = parseScene(text, "ranged.scene.json");
+    const SceneFileContents loaded = parseScene(text, "ranged.scene.json");
     EXPECT_EQ(loaded.volume->transferRange, saved.volume->transferRange);
     EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);
 }
@@ -139,7 +139,7 @@ TEST(SceneFile, RefusesAnUnknownRenderMode) {
 
 TEST(SceneFile, TheSliceViewsStateRoundTrips) {
     voxscope::test::ScratchDir dir;
-    SceneDocument saved = sampleDocument();
+    SceneFileContents saved = sampleDocument();
     SliceState& slices = saved.volume->slices;
     slices.display = {WindowLevel{80.0, 40.0}, true};
     slices.crosshair = glm::dvec3(-12.5, 30.25, 101.0);
@@ -147,7 +147,7 @@ TEST(SceneFile, TheSliceViewsStateRoundTrips) {
     slices.views[1] = {SliceAxis::Coronal, std::nullopt};  // the middle slice
     slices.views[2] = {std::nullopt, std::nullopt};        // the scene
     writeScene(dir.file("scene.json"), saved);
-    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    const SceneFileContents loaded = readScene(dir.file("scene.json"));
     ASSERT_TRUE(loaded.volume);
     EXPECT_TRUE(loaded.volume->slices == slices);
     EXPECT_EQ(loaded.volume->slices.views[0].positionMm, 101.0);
@@ -159,14 +159,14 @@ TEST(SceneFile, AVolumeWithoutSliceStateShowsTheSceneInEveryView) {
     writeScene(dir.file("scene.json"), sampleDocument());
     nlohmann::json json = nlohmann::json::parse(voxscope::test::readFile(dir.file("scene.json")));
     ASSERT_EQ(json["volume"].erase("slices"), 1u);  // as written before the slice views
-    const SceneDocument loaded = parseScene(json.dump(), "older.scene.json");
+    const SceneFileContents loaded = parseScene(json.dump(), "older.scene.json");
     ASSERT_TRUE(loaded.volume);
     EXPECT_TRUE(loaded.volume->slices == SliceState());
 }
 
 TEST(SceneFile, RefusesAnUnknownSliceAxis) {
     voxscope::test::ScratchDir dir;
-    SceneDocument document = sampleDocument();
+    SceneFileContents document = sampleDocument();
     document.volume->slices.views[0].axis = SliceAxis::Sagittal;
     writeScene(dir.file("scene.json"), document);
     std::string json = voxscope::test::readFile(dir.file("scene.json"));
@@ -177,12 +177,12 @@ TEST(SceneFile, RefusesAnUnknownSliceAxis) {
 }
 
 TEST(SceneFile, PeaksComeBackAsObjectsOverTheirBase) {
-    SceneDocument saved = sampleDocument();
+    SceneFileContents saved = sampleDocument();
     saved.volume->transferRange = DataRange{-1000.0, 3000.0};
     // Values that need every digit: a centre of 1/3 HU, a width of 0.1, colours as floats.
     saved.volume->transferPeaks = {{1.0 / 3.0, 0.1, glm::vec4(0.35f, 0.8f, 1.0f, 0.6f)},
                                    {-420.0, 80.0, glm::vec4(1.0f, 0.0f, 0.0f, 0.25f)}};
-    const SceneDocument loaded = readSceneText(saved);
+    const SceneFileContents loaded = readSceneText(saved);
     ASSERT_TRUE(loaded.volume);
     EXPECT_EQ(loaded.volume->transferPeaks, saved.volume->transferPeaks);            // bit-exact
     EXPECT_TRUE(loaded.volume->transferFunction == saved.volume->transferFunction);  // the base
@@ -190,7 +190,7 @@ TEST(SceneFile, PeaksComeBackAsObjectsOverTheirBase) {
 }
 
 TEST(SceneFile, RefusesAPeakWithoutAPositiveWidthOrWithAColourOutOfRange) {
-    SceneDocument document = sampleDocument();
+    SceneFileContents document = sampleDocument();
     document.volume->transferPeaks = {{10.0, 5.0, glm::vec4(0.5f)}};
     nlohmann::json json = nlohmann::json::parse(formatScene(document));
     json["volume"]["transfer_peaks"][0]["width"] = 0.0;
@@ -202,13 +202,13 @@ TEST(SceneFile, RefusesAPeakWithoutAPositiveWidthOrWithAColourOutOfRange) {
 
 TEST(SceneFile, GradientOpacityRoundTripsExactly) {
     voxscope::test::ScratchDir dir;
-    SceneDocument saved = sampleDocument();
+    SceneFileContents saved = sampleDocument();
     EXPECT_EQ(readSceneText(saved).volume->settings.gradientOpacity, GradientOpacity());
     GradientOpacity function = GradientOpacity::fromPoints({{0.0, 0.0}, {90.0, 1.0}, {360.0, 1.0}});
     function.drawLine(200, 0.3f, 230, 0.1f);  // factors that are not on the points' lines
     saved.volume->settings.gradientOpacity = function;
     writeScene(dir.file("scene.json"), saved);
-    const SceneDocument loaded = readScene(dir.file("scene.json"));
+    const SceneFileContents loaded = readScene(dir.file("scene.json"));
     ASSERT_TRUE(loaded.volume);
     EXPECT_EQ(loaded.volume->settings.gradientOpacity, function);
     EXPECT_EQ(loaded.volume->settings.gradientOpacity.maxMagnitude(), 360.0f);
@@ -219,7 +219,7 @@ TEST(SceneFile, GradientOpacityRoundTripsExactly) {
 }
 
 TEST(SceneFile, RefusesAGradientOpacityOfTheWrongShape) {
-    SceneDocument document = sampleDocument();
+    SceneFileContents document = sampleDocument();
     document.volume->settings.gradientOpacity =
         GradientOpacity::fromPoints({{0.0, 0.0}, {50.0, 1.0}});
     nlohmann::json json = nlohmann::json::parse(formatScene(document));

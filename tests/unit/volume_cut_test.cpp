@@ -158,7 +158,7 @@ TEST(VolumeCut, SkippingOnIsSkippingOffWithCutsInEveryMode) {
 }
 
 TEST(VolumeCut, SceneFilesKeepTheCutsAndTheSeries) {
-    SceneDocument document;
+    SceneFileContents document;
     document.scene.add(NodeKind::Volume, "v");
     VolumeState state;
     state.source = "phantom:shepp-logan:16";
@@ -166,7 +166,7 @@ TEST(VolumeCut, SceneFilesKeepTheCutsAndTheSeries) {
     state.settings.clip = {true, {0.0f, 0.6f, 0.8f}, -0.125f};
     state.series = "1.2.826.0.1.3680043.2.1125.2";  // and the DICOM series chosen (issue 15)
     document.volume = state;
-    const SceneDocument read = parseScene(formatScene(document), "cut.scene.json");
+    const SceneFileContents read = parseScene(formatScene(document), "cut.scene.json");
     ASSERT_TRUE(read.volume);
     EXPECT_EQ(read.volume->settings.crop, state.settings.crop);
     EXPECT_EQ(read.volume->settings.clip, state.settings.clip);

@@ -344,40 +344,40 @@ TransferPeaks peaksFromJson(const Json& json, const InputErrorSource& err) {
 
 }  // namespace
 
-std::string formatScene(const SceneDocument& document) {
+std::string formatScene(const SceneFileContents& contents) {
     Json nodes = Json::array();
-    for (const NodeId id : document.scene.topLevel()) {
-        nodes.push_back(nodeToJson(document.scene, id));
+    for (const NodeId id : contents.scene.topLevel()) {
+        nodes.push_back(nodeToJson(contents.scene, id));
     }
     Json views = Json::array();
-    for (const ViewCamera& view : document.views) {
+    for (const ViewCamera& view : contents.views) {
         views.push_back(viewToJson(view));
     }
     Json json = {{"format", kFormat}, {"version", kVersion}, {"nodes", nodes}, {"views", views}};
-    if (document.volume) {
+    if (contents.volume) {
         // The transfer function as the ParaView preset its own files hold (contracts section 2),
         // with x in data units over its range where one was set (section 5).
-        const std::optional<DataRange>& range = document.volume->transferRange;
-        json["volume"] = {{"source", document.volume->source},
+        const std::optional<DataRange>& range = contents.volume->transferRange;
+        json["volume"] = {{"source", contents.volume->source},
                           {"transfer_function", Json::parse(formatTransferFunction(
-                                                    document.volume->transferFunction, "scene",
+                                                    contents.volume->transferFunction, "scene",
                                                     range.value_or(DataRange{})))},
-                          {"settings", settingsToJson(document.volume->settings)}};
+                          {"settings", settingsToJson(contents.volume->settings)}};
         if (range) {
             json["volume"]["transfer_range"] = {range->low, range->high};
         }
-        if (!document.volume->series.empty()) {
-            json["volume"]["series"] = document.volume->series;
+        if (!contents.volume->series.empty()) {
+            json["volume"]["series"] = contents.volume->series;
         }
-        json["volume"]["slices"] = slicesToJson(document.volume->slices);
-        if (!document.volume->transferPeaks.empty()) {
-            json["volume"]["transfer_peaks"] = peaksToJson(document.volume->transferPeaks);
+        json["volume"]["slices"] = slicesToJson(contents.volume->slices);
+        if (!contents.volume->transferPeaks.empty()) {
+            json["volume"]["transfer_peaks"] = peaksToJson(contents.volume->transferPeaks);
         }
     }
     return json.dump(2) + "\n";
 }
 
-SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
+SceneFileContents parseScene(std::string_view text, std::string_view sourceName) {
     const InputErrorSource err(sourceName);
     const Json json = parseJsonOrRefuse(text, err, "a JSON scene file");
     // Checked by hand, not with json.value(): that throws type_error for a "version" that is
@@ -391,13 +391,13 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
         err.fail("", "scene format version 1",
                  version == json.end() ? std::string("none") : version->dump());
     }
-    SceneDocument document;
+    SceneFileContents contents;
     try {
         for (const Json& node : json.at("nodes")) {
-            addNodeFromJson(document.scene, node, kNoNode);
+            addNodeFromJson(contents.scene, node, kNoNode);
         }
         for (const Json& view : json.value("views", Json::array())) {
-            document.views.push_back(viewFromJson(view));
+            contents.views.push_back(viewFromJson(view));
         }
         if (json.contains("volume")) {
             const Json& volume = json.at("volume");
@@ -420,7 +420,7 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
             if (volume.contains("transfer_peaks")) {
                 state.transferPeaks = peaksFromJson(volume.at("transfer_peaks"), err);
             }
-            document.volume = std::move(state);
+            contents.volume = std::move(state);
         }
     } catch (const Json::exception& e) {
         // nlohmann's messages start with "[json.exception.type_error.302] "; keep what follows.
@@ -429,15 +429,15 @@ SceneDocument parseScene(std::string_view text, std::string_view sourceName) {
         err.fail("", "a valid scene",
                  bracket == std::string::npos ? what : what.substr(bracket + 2));
     }
-    return document;
+    return contents;
 }
 
-SceneDocument readScene(const std::filesystem::path& path) {
+SceneFileContents readScene(const std::filesystem::path& path) {
     return parseScene(readWholeFile(path, kMaxSceneBytes), path.string());
 }
 
-void writeScene(const std::filesystem::path& path, const SceneDocument& document) {
-    writeFileAtomically(path, formatScene(document));
+void writeScene(const std::filesystem::path& path, const SceneFileContents& contents) {
+    writeFileAtomically(path, formatScene(contents));
 }
 
 }  // namespace voxscope::core

@@ -30,7 +30,7 @@ struct VolumeState {
 };
 
 /// What a scene file holds: the node tree, the viewports' cameras and the volume's state.
-struct SceneDocument {
+struct SceneFileContents {
     Scene scene;
     std::vector<ViewCamera> views;
     std::optional<VolumeState> volume;
@@ -38,12 +38,12 @@ struct SceneDocument {
 
 /// The scene as JSON: {"format": "voxscope-scene", "version": 1, "nodes": [...], "views": [...]},
 /// nodes nested as in the tree (ids are not stored; loading makes new ones).
-std::string formatScene(const SceneDocument& document);
+std::string formatScene(const SceneFileContents& contents);
 /// Throws InputError naming the source and what is wrong; nothing is half-loaded.
-SceneDocument parseScene(std::string_view json, std::string_view sourceName);
+SceneFileContents parseScene(std::string_view json, std::string_view sourceName);
 
-SceneDocument readScene(const std::filesystem::path& path);
+SceneFileContents readScene(const std::filesystem::path& path);
 /// Atomic (writeFileAtomically): a failed save keeps the old file.
-void writeScene(const std::filesystem::path& path, const SceneDocument& document);
+void writeScene(const std::filesystem::path& path, const SceneFileContents& contents);
 
 }  // namespace voxscope::core

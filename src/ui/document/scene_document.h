@@ -9,52 +9,21 @@
 
 #include "core/io/scene_io.h"
 #include "core/scene/picking.h"
-#include "core/scene/render_settings.h"
-#include "core/scene/scene.h"
 #include "core/scene/view_frame.h"
-#include "core/transfer/transfer_function.h"
-#include "core/transfer/transfer_peaks.h"
-#include "core/volume/brick_grid.h"
-#include "core/volume/gradient_volume.h"
-#include "core/volume/histogram.h"
-#include "core/volume/slice_state.h"
-#include "core/volume/volume.h"
 #include "ui/document/merge_key.h"
+#include "ui/document/volume_layer.h"
 
 namespace voxscope::ui {
 
-/// A volume as loaded, with what was computed from it once.
-struct LoadedVolume {
-    std::shared_ptr<const core::Volume> volume;
-    core::Histogram histogram;
-    /// Made on the loader's thread so that the first shaded frame does not stall the window
-    /// (a few hundred ms for 256^3); null for volumes too large for them, or not made.
-    std::shared_ptr<const core::GradientVolume> gradients;
-    /// For empty-space skipping on the CPU, made on the loader's thread too; null: no leaps.
-    std::shared_ptr<const core::BrickGrid> bricks;
-    QString source;  // the file's path, or phantom:NAME[:N]
-    QString series;  // the DICOM series read from a folder of several; empty: the largest
-    /// A copy the GPU can hold (ui/loading/volume_fit.h) has the box-filter factors it was made
-    /// with and the source's dims; a volume as loaded has factors (1, 1, 1).
-    glm::ivec3 factors{1};
-    glm::ivec3 sourceDims{0};
-    bool isDownsampled() const { return factors != glm::ivec3(1); }
-};
+template <class Owner, class Part>
+class SnapshotCommand;
 
-/// The transfer function with the data-unit range its 256 entries cover (contracts section 5);
-/// no range: the volume's default ([min, max], or [0, 255] for 8-bit raw files). `function` is
-/// the base that freehand strokes, Smooth and presets edit; the peaks (issue 19) lie over it
-/// as objects that can be dragged, and the views get the two flattened (core::applyPeaks).
-struct TransferState {
-    core::TransferFunction function;
-    std::optional<core::DataRange> range;
-    core::TransferPeaks peaks;
-    bool operator==(const TransferState&) const = default;
-};
-
-/// The open scene: the node tree, the selection, the volume with its transfer function and
-/// render settings, the undo stack and the file it came from. Every edit goes through here as
-/// an undoable command, and every view listens to its signals.
+/// The open scene: the node tree, the selection, one VolumeLayer per volume node (its data,
+/// transfer function, render settings and slices), the undo stack and the file it came from.
+/// Every edit goes through here as an undoable command, and every view listens to its signals.
+/// The views see one volume, the active layer: the one of the scene's volume node; without
+/// one, a standing layer that the panels edit and from which a volume opened next takes the
+/// user's drawing settings.
 class SceneDocument : public QObject {
     Q_OBJECT
 
@@ -83,13 +52,13 @@ public:
 
     /// The volume data (one volume at a time); volume is null before the first load, and from
     /// the opening of a scene until its own volume has loaded (never another scene's data).
-    const LoadedVolume& loadedVolume() const { return m_loaded; }
+    const LoadedVolume& loadedVolume() const { return layer().data; }
     /// The volume the scene refers to, as a raw file's absolute path or phantom:NAME[:N]: the
     /// loaded volume's source, or, while a scene's own volume has not loaded (failed, declined
     /// or still loading), the one its file names. Saving writes it, so that a re-save does not
     /// drop a volume that could not be read this time. Empty for none.
-    const QString& volumeSource() const { return m_volumeSource; }
-    const QString& volumeSeries() const { return m_volumeSeries; }
+    const QString& volumeSource() const { return layer().source; }
+    const QString& volumeSeries() const { return layer().series; }
     /// The scene's volume node, or kNoNode.
     core::NodeId volumeNode() const;
     /// How a loaded volume enters the document.
@@ -98,8 +67,10 @@ public:
         AsSaved,  // a scene's own volume: its node, transfer function and settings stay
     };
     /// Takes a newly loaded volume: the existing volume node gets its extent (and name), or a
-    /// node is added. The node change is undoable (one step with the reset of a fresh
-    /// volume's transform and transfer function); the data itself stays loaded.
+    /// node is added. A fresh volume gets a layer of its own (freshLayer) and its patient
+    /// placement, in one undo step that holds the layer it replaced, data and all: undo brings
+    /// the previous volume back whole, redo this one. A scene's own volume fills the scene's
+    /// layer without a step (its box changed since the scene was saved: one step for that).
     void setVolume(LoadedVolume loaded, VolumeArrival arrival = VolumeArrival::AsSaved);
     /// Bumped whenever the data changes, so GPU copies know when to upload again.
     quint64 volumeVersion() const { return m_volumeVersion; }
@@ -107,9 +78,9 @@ public:
     /// What the views show and a saved file holds: the base with the peaks laid over it.
     const core::TransferFunction& transferFunction() const { return m_shownFunction; }
     /// The entries under the peaks, which freehand strokes and Smooth edit.
-    const core::TransferFunction& baseTransferFunction() const { return m_transfer.function; }
-    const core::TransferPeaks& transferPeaks() const { return m_transfer.peaks; }
-    const TransferState& transferState() const { return m_transfer; }
+    const core::TransferFunction& baseTransferFunction() const { return layer().transfer.function; }
+    const core::TransferPeaks& transferPeaks() const { return layer().transfer.peaks; }
+    const TransferState& transferState() const { return layer().transfer; }
     /// The raw stored values the function's entries span: the range turned into the volume's
     /// storage, or its default domain ([0, 255] without a volume).
     core::ValueDomain valueDomain() const;
@@ -131,31 +102,28 @@ public:
     /// One undoable edit; nothing for an index out of range.
     void removeTransferPeak(std::size_t index);
     quint64 transferVersion() const { return m_transferVersion; }
-    /// For the undo commands only.
-    void restoreTransferFunction(const core::TransferFunction& function);
-    void restoreTransferState(const TransferState& state);
 
-    const core::RenderSettings& renderSettings() const { return m_renderSettings; }
+    const core::RenderSettings& renderSettings() const { return layer().settings; }
     /// Undoable, so the scene counts as modified (and File > Save keeps the change); successive
     /// edits with equal keys (the steps of one spin box) are one step.
     void setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey = {});
-    /// For the undo commands and for loading only.
-    void restoreRenderSettings(const core::RenderSettings& settings);
+    /// The active volume's transfer function and settings as its unedited state, without an
+    /// undo step (the command line's --tf once the startup volume is in). Only while the undo
+    /// history is empty: a step in it could not bring back what this replaces.
+    void setStartingLook(const TransferState& transfer, const core::RenderSettings& settings);
     /// The render settings with this gradient opacity, as one undoable edit named `text`;
     /// successive edits with equal keys (one stroke in its editor) are one step.
     void setGradientOpacity(const core::GradientOpacity& function, const QString& text,
                             MergeKey mergeKey = {});
 
     /// What the slice views show (issue 17): the display, the crosshair, each 2D view's slice.
-    const core::SliceState& slices() const { return m_slices; }
+    const core::SliceState& slices() const { return layer().slices; }
     /// The window the slice views use: the display's, or the automatic one of the volume's
     /// histogram (core::robustWindowLevel).
     core::WindowLevel sliceWindow() const;
     /// Undoable like the render settings; successive edits with equal keys (one drag) are one
     /// step.
     void setSliceDisplay(const core::SliceDisplay& display, MergeKey mergeKey = {});
-    /// For the undo commands only.
-    void restoreSliceDisplay(const core::SliceDisplay& display);
     /// Navigation, like the cameras: not undoable, saved with the scene. `view` counts the 2D
     /// views (0 top, 1 front, 2 side).
     void setSliceView(std::size_t view, const core::SliceViewChoice& choice);
@@ -189,8 +157,9 @@ public:
     /// Throws core::InputError; a failed save keeps the old file and the modified state.
     void save(const QString& path, const std::vector<core::ViewCamera>& views);
 
-    /// For the undo commands only: replaces the scene wholesale.
-    void restore(const core::Scene& scene);
+    /// The active layer (see the class comment), and every volume node's.
+    const VolumeLayer& layer() const;
+    const VolumeLayers& layers() const { return m_layers; }
 
 signals:
     void sceneChanged();
@@ -204,30 +173,64 @@ signals:
     void filePathChanged(const QString& path);
 
 private:
-    /// Pushes the command from the current scene to `after`. Build `text` before the call (an
-    /// argument that reads `after` could see it already moved into the parameter).
-    void apply(const QString& text, core::Scene after, MergeKey mergeKey = {});
+    template <class Owner, class Part>
+    friend class SnapshotCommand;
+
+    /// The parts of the state an undo step holds, each put back whole by its restorePart.
+    /// A part of one layer names the layer's node (kNoNode: the standing layer).
+    template <class Value>
+    struct LayerPart {
+        core::NodeId node = core::kNoNode;
+        Value value;
+    };
+    /// An opening: the scene and every layer, data included.
+    struct LayeredScene {
+        core::Scene scene;
+        VolumeLayers layers;
+    };
+
+    /// The one place that pushes undo steps (snapshot_command.h): from `before` to `after`,
+    /// merging into the previous step where both keys are equal and not none.
+    template <class Part>
+    void pushEdit(const QString& text, Part before, Part after, MergeKey mergeKey = {});
+    /// The same for the scene, for the scene with its layers, and for one part of the active
+    /// layer. Build `text` before the call (an argument that reads `after` could see it already
+    /// moved into the parameter).
+    void editScene(const QString& text, core::Scene after, MergeKey mergeKey = {});
+    void editLayers(const QString& text, LayeredScene after);
+    template <class Value>
+    void editLayer(const QString& text, Value after, MergeKey mergeKey = {});
+
+    void restorePart(const core::Scene& scene);
+    void restorePart(const LayeredScene& state);
+    void restorePart(const LayerPart<TransferState>& part);
+    void restorePart(const LayerPart<core::RenderSettings>& part);
+    void restorePart(const LayerPart<core::SliceDisplay>& part);
+
+    /// The layer of `node` (kNoNode: the standing one), which must exist.
+    VolumeLayer& layerAt(core::NodeId node);
+    /// After any change of the scene or the layers: finds the active layer again and tells the
+    /// views what differs from `before` (a copy of the active layer as it was).
+    void settle(const VolumeLayer& before);
+    /// The scene, its layers and the standing layer at once, with the signals of what changed
+    /// (an undo step of an opening; New and Open, outside the undo history).
+    void replaceState(core::Scene scene, VolumeLayers layers, VolumeLayer standing);
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
-    void dropVolumeData();
-    /// Flattens the base and the peaks over the current range into m_shownFunction (a new
-    /// volume moves the default range under the peaks); true where that changed it, and the
-    /// caller then emits transferFunctionChanged once the rest of its change is in place.
+    /// The scene's own volume: into its layer, without an undo step.
+    void fillLayer(core::NodeId node, LoadedVolume loaded);
+    /// Flattens the active layer's base and peaks over its range into m_shownFunction (a new
+    /// volume moves the default range under the peaks); true where that changed it.
     bool updateShownFunction();
-    /// Every part of the slice state at once (a load, a fresh volume), with their signals.
-    void restoreSlices(const core::SliceState& slices);
 
     core::Scene m_scene;
     core::NodeId m_selected = core::kNoNode;
-    LoadedVolume m_loaded;
-    QString m_volumeSource;
-    QString m_volumeSeries;  // with m_volumeSource: the DICOM series, when one was chosen
+    VolumeLayers m_layers;
+    VolumeLayer m_standing;
+    core::NodeId m_active = core::kNoNode;  // the active layer's node; kNoNode: m_standing
     quint64 m_volumeVersion = 0;
-    TransferState m_transfer;
-    core::TransferFunction m_shownFunction;  // m_transfer flattened (transferFunction())
+    core::TransferFunction m_shownFunction;  // the active transfer flattened (transferFunction())
     quint64 m_transferVersion = 1;
-    core::RenderSettings m_renderSettings;
-    core::SliceState m_slices;
     QUndoStack m_undoStack;
     QString m_filePath;
 };

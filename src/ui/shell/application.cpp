@@ -30,8 +30,8 @@ bool applyStartupTransferFunction(SceneDocument& document, const QString& option
         const PresetLook look =
             lookFromOption(option, preset, loaded.volume.get(), &loaded.histogram,
                            core::parseTransferRange(range.toStdString()));
-        document.restoreTransferState({look.function, look.range, {}});
-        document.restoreRenderSettings(withLook(document.renderSettings(), look));
+        document.setStartingLook({look.function, look.range, {}},
+                                 withLook(document.renderSettings(), look));
         return true;
     } catch (const core::InputError& e) {
         std::fprintf(stderr, "voxscope: %s\n", e.what());
