@@ -39,8 +39,15 @@ VolumeLayer& SceneDocument::layerAt(core::NodeId node) {
 }
 
 void SceneDocument::settle(const VolumeLayer& before) {
+    // A removed volume node's layer stays active, as the data stayed loaded before there were
+    // layers: the panels keep its function and settings, and undoing the removal shows it as
+    // it was; a scene without a volume node whose layer is gone shows the standing layer.
     const core::NodeId node = volumeNode();
-    m_active = m_layers.find(node) ? node : core::kNoNode;
+    if (m_layers.find(node)) {
+        m_active = node;
+    } else if (node != core::kNoNode || !m_layers.find(m_active)) {
+        m_active = core::kNoNode;
+    }
     const VolumeLayer& now = layer();
     const bool dataChanged = now.data.volume != before.data.volume ||
                              now.data.gradients != before.data.gradients ||
@@ -102,7 +109,7 @@ void SceneDocument::editScene(const QString& text, core::Scene after, MergeKey m
 }
 
 void SceneDocument::editLayers(const QString& text, LayeredScene after) {
-    pushEdit(text, LayeredScene{m_scene, m_layers}, std::move(after));
+    pushEdit(text, LayeredScene{m_scene, m_layers, m_active}, std::move(after));
 }
 
 namespace {
@@ -129,18 +136,20 @@ void SceneDocument::editLayer(const QString& text, Value after, MergeKey mergeKe
 }
 
 void SceneDocument::restorePart(const core::Scene& scene) {
-    replaceState(scene, m_layers, m_standing);
+    replaceState(scene, m_layers, m_standing, m_active);
 }
 
 void SceneDocument::restorePart(const LayeredScene& state) {
-    replaceState(state.scene, state.layers, m_standing);
+    replaceState(state.scene, state.layers, m_standing, state.active);
 }
 
-void SceneDocument::replaceState(core::Scene scene, VolumeLayers layers, VolumeLayer standing) {
+void SceneDocument::replaceState(core::Scene scene, VolumeLayers layers, VolumeLayer standing,
+                                 core::NodeId active) {
     const VolumeLayer before = layer();
     m_scene = std::move(scene);
     m_layers = std::move(layers);
     m_standing = std::move(standing);
+    m_active = active;
     // Drop a selection whose node is gone before anyone hears of the new scene, so that no
     // listener looks up a node that no longer exists.
     const bool selectionLost = m_selected != core::kNoNode && !m_scene.contains(m_selected);

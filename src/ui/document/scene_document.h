@@ -21,9 +21,10 @@ class SnapshotCommand;
 /// The open scene: the node tree, the selection, one VolumeLayer per volume node (its data,
 /// transfer function, render settings and slices), the undo stack and the file it came from.
 /// Every edit goes through here as an undoable command, and every view listens to its signals.
-/// The views see one volume, the active layer: the one of the scene's volume node; without
-/// one, a standing layer that the panels edit and from which a volume opened next takes the
-/// user's drawing settings.
+/// The views see one volume, the active layer: the one of the scene's volume node; while the
+/// scene has none, the layer of the node last removed (undo brings the node back to it); with
+/// neither, a standing layer that the panels edit and from which a volume opened next takes
+/// the user's drawing settings.
 class SceneDocument : public QObject {
     Q_OBJECT
 
@@ -183,10 +184,11 @@ private:
         core::NodeId node = core::kNoNode;
         Value value;
     };
-    /// An opening: the scene and every layer, data included.
+    /// An opening: the scene and every layer, data included, and which was active.
     struct LayeredScene {
         core::Scene scene;
         VolumeLayers layers;
+        core::NodeId active = core::kNoNode;
     };
 
     /// The one place that pushes undo steps (snapshot_command.h): from `before` to `after`,
@@ -214,7 +216,8 @@ private:
     void settle(const VolumeLayer& before);
     /// The scene, its layers and the standing layer at once, with the signals of what changed
     /// (an undo step of an opening; New and Open, outside the undo history).
-    void replaceState(core::Scene scene, VolumeLayers layers, VolumeLayer standing);
+    void replaceState(core::Scene scene, VolumeLayers layers, VolumeLayer standing,
+                      core::NodeId active);
     QString nameOf(core::NodeId id) const;  // in the current scene
     void setFilePath(const QString& path);
     /// The scene's own volume: into its layer, without an undo step.

@@ -39,7 +39,7 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
         }
         return;
     }
-    LayeredScene after{m_scene, m_layers};
+    LayeredScene after{m_scene, m_layers, core::kNoNode};
     core::NodeId id = existing;
     if (id == core::kNoNode) {
         id = after.scene.add(core::NodeKind::Volume, name);
@@ -53,13 +53,14 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
         after.scene.node(id).transform = core::patientNodeTransform(*loaded.volume);
         after.layers.put(freshLayer(id, std::move(loaded), layer().settings));
     } else {
-        VolumeLayer kept = layer();  // the standing layer's function and settings stay
+        VolumeLayer kept = layer();  // the function and settings shown so far stay
         kept.node = id;
         kept.source = loaded.source;
         kept.series = loaded.series;
         kept.data = std::move(loaded);
         after.layers.put(std::move(kept));
     }
+    after.active = id;
     // One step that holds both layers: undo brings back the volume this one replaced, data and
     // all, so that what is shown and what a save writes are always one volume's.
     editLayers(text, std::move(after));
@@ -69,7 +70,7 @@ void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
 void SceneDocument::fillLayer(core::NodeId node, LoadedVolume loaded) {
     const VolumeLayer before = layer();
     if (!m_layers.find(node)) {
-        VolumeLayer kept = m_standing;  // a volume node that its scene gave no state
+        VolumeLayer kept = layer();  // a volume node that its scene gave no state
         kept.node = node;
         m_layers.put(std::move(kept));
     }
@@ -103,7 +104,7 @@ void SceneDocument::clear() {
     // With the history gone nothing can bring a volume node back: the data goes too (and with
     // it, at the next frame, the GPU copy). A new scene starts as the application does: the
     // ramp and the default settings.
-    replaceState(core::Scene(), {}, {});
+    replaceState(core::Scene(), {}, {}, core::kNoNode);
     setFilePath({});
 }
 
@@ -138,7 +139,7 @@ void SceneDocument::load(const QString& path, std::vector<core::ViewCamera>* vie
             standing = std::move(layer);
         }
     }
-    replaceState(loaded.scene, std::move(layers), std::move(standing));
+    replaceState(loaded.scene, std::move(layers), std::move(standing), core::kNoNode);
     if (views) {
         *views = std::move(loaded.views);
     }
