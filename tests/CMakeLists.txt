@@ -20,6 +20,7 @@ add_executable(voxscope_unit_tests
     unit/dicom_series_test.cpp
     unit/fast_ray_caster_test.cpp
     unit/fast_simd_test.cpp
+    unit/foreign_format_test.cpp
     unit/downsample_test.cpp
     unit/framing_test.cpp
     unit/gl_object_test.cpp
@@ -39,6 +40,8 @@ add_executable(voxscope_unit_tests
     unit/volume_slice_test.cpp
     unit/visible_picking_test.cpp
     unit/raw_loader_test.cpp
+    unit/render_setting_fields_test.cpp
+    unit/render_settings_file_test.cpp
     unit/real_data_test.cpp
     unit/scene_io_test.cpp
     unit/scene_test.cpp
@@ -73,6 +76,7 @@ add_executable(voxscope_gl_tests
     gl/gpu_limits_test.cpp
     gl/gradient_opacity_gpu_test.cpp
     gl/orientation_gpu_test.cpp
+    gl/ray_march_program_test.cpp
     gl/results_test.cpp
     gl/scene_renderer_test.cpp
     gl/view_renderer_test.cpp
@@ -116,6 +120,7 @@ add_executable(voxscope_ui_tests
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
     ui/preset_gallery_ui_test.cpp
+    ui/render_settings_panel_ui_test.cpp
     ui/scene_volume_ui_test.cpp
     ui/slice_views_ui_test.cpp
     ui/ui_test_main.cpp

@@ -17,13 +17,18 @@ add_library(voxscope_core
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
     cpu/fast/fast_march.cpp
+    cpu/fast/fast_mip.cpp
     cpu/fast/fast_ray_caster.cpp
     cpu/fast/fast_simd.cpp
     cpu/fast/fast_skip_tables.cpp
     cpu/fast/fast_tables.cpp
     cpu/pixel_rays.cpp
+    cpu/ray_queries.cpp
     cpu/slice_image.cpp
+    cpu/volume_scene.cpp
+    io/foreign_format.cpp
     io/raw_loader.cpp
+    io/render_settings_json.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp
     io/transfer_function_io.cpp
@@ -34,6 +39,7 @@ add_library(voxscope_core
     scene/patient_placement.cpp
     scene/picking.cpp
     scene/primitive_shape.cpp
+    scene/render_setting_fields.cpp
     scene/render_settings.cpp
     scene/scene.cpp
     scene/transform.cpp

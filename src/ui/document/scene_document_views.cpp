@@ -2,7 +2,7 @@
 // and windows the active volume is shown through.
 #include <algorithm>
 
-#include "core/cpu/cpu_ray_marcher.h"
+#include "core/cpu/ray_queries.h"
 #include "core/volume/value_domain.h"
 #include "ui/document/scene_document.h"
 
