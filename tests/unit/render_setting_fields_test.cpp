@@ -45,8 +45,8 @@ std::vector<float> otherValues(const SettingField& field) {
     return values;
 }
 
-SceneDocument documentWith(const RenderSettings& settings) {
-    SceneDocument document;
+SceneFileContents documentWith(const RenderSettings& settings) {
+    SceneFileContents document;
     VolumeState volume;
     volume.source = "phantom:shepp-logan:16";
     volume.settings = settings;

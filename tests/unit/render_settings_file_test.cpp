@@ -11,8 +11,8 @@
 namespace voxscope::core {
 namespace {
 
-SceneDocument documentWith(const RenderSettings& settings) {
-    SceneDocument document;
+SceneFileContents documentWith(const RenderSettings& settings) {
+    SceneFileContents document;
     VolumeState volume;
     volume.source = "phantom:shepp-logan:16";
     volume.settings = settings;
@@ -83,7 +83,8 @@ TEST(RenderSettingsFile, WhatIsSavedReadsBackAndWhatIsNotKeepsItsDefault) {
     expected.emptySpaceSkipping = defaults.emptySpaceSkipping;
     expected.pipeline = defaults.pipeline;
     expected.gradients = defaults.gradients;
-    const SceneDocument read = parseScene(formatScene(documentWith(changed)), "changed.scene.json");
+    const SceneFileContents read =
+        parseScene(formatScene(documentWith(changed)), "changed.scene.json");
     EXPECT_EQ(read.volume->settings, expected);
 }
 
