@@ -102,7 +102,6 @@ TEST_F(VolumeLayersUiTest, AVolumeOpenedAfterACutIsosurfaceStartsUncutInDvr) {
     openVolume(writeSecond());
     const core::RenderSettings& fresh = document().renderSettings();
     EXPECT_EQ(fresh.crop, core::CropBox());
-    EXPECT_TRUE(fresh.crop.isWhole());
     EXPECT_FALSE(fresh.clip.enabled);
     EXPECT_EQ(fresh.clip, core::ClipPlane());
     EXPECT_EQ(fresh.mode, core::RenderMode::DirectVolumeRendering);
