@@ -62,7 +62,7 @@ std::string sourceBesideScene(const std::string& source, const std::filesystem::
 
 core::ViewFrame sceneFrame(const RenderOptions& options, RenderJob& job) {
     const std::filesystem::path path = options.scene;
-    const core::SceneDocument document = core::readScene(path);
+    const core::SceneFileContents document = core::readScene(path);
     const core::ViewCamera camera = sceneCamera(document.views, options, job.camera);
     job.camera = camera.orbit;
     const core::NodeId node = firstVolumeNode(document.scene);

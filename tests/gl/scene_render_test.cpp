@@ -51,7 +51,7 @@ void expectSamePicture(const std::string& name, const core::Image& scene,
 // cube (no specular light) in front of the volume on +Z; written as the
 // application saves it.
 std::filesystem::path writePhantomScene(const ScratchDir& dir, bool withCube) {
-    core::SceneDocument document;
+    core::SceneFileContents document;
     const core::Volume phantom = core::makeSheppLogan(32, core::SheppLoganContrast::Modified);
     core::NodeId node = core::kNoNode;
     document.scene = core::volumeAloneScene(phantom, node);

@@ -27,8 +27,8 @@ bool applyStartupLook(SceneDocument& document, const core::LookOptions& options)
     const LoadedVolume& loaded = document.loadedVolume();
     try {
         const core::Look look = core::resolveLook(options, loaded.volume.get(), &loaded.histogram);
-        document.restoreTransferState({look.function, look.range, {}});
-        document.restoreRenderSettings(core::withLook(document.renderSettings(), look));
+        document.setStartingLook({look.function, look.range, {}},
+                                 core::withLook(document.renderSettings(), look));
         return true;
     } catch (const core::InputError& e) {
         std::fprintf(stderr, "voxscope: %s\n", e.what());
