@@ -307,7 +307,7 @@ TEST(GpuRayMarcher, EmptySpaceSkippingLeavesThePictureExactlyTheSame) {
     }
 }
 
-// The crop box and the clip plane (issue 18) on the GPU: the same picture as the CPU reference
+// The crop box and the clip plane on the GPU: the same picture as the CPU reference
 // in every mode and both compositing orders, under a node transform, and skipping on equal to
 // skipping off on the thin planes.
 TEST(GpuRayMarcher, CutsMatchTheCpuReferenceInEveryMode) {

@@ -1,4 +1,4 @@
-// What a new user trips over in the first minutes (issue 14), each driven as a user drives it:
+// What a new user trips over in the first minutes, each driven as a user drives it:
 // File > New, opening a second volume, the histogram and curves of the editor, the View menu.
 #include <gtest/gtest.h>
 
@@ -77,8 +77,8 @@ TEST_F(FirstMinutesTest, FileNewResetsTheTransferFunctionAndTheRenderSettings) {
     EXPECT_EQ(document().renderSettings(), core::RenderSettings());
 }
 
-// A second volume arrives centred with its own automatic function (issue 19; before it, the
-// ramp), not with the first one's placement and function; one undo brings both back.
+// A second volume arrives centred with its own automatic function (not the
+// ramp), nor with the first one's placement and function; one undo brings both back.
 TEST_F(FirstMinutesTest, AnotherVolumeArrivesCentredWithItsOwnFunctionAndOneUndoBringsTheOldBack) {
     openVolume("phantom:marschner-lobb:16", false);
     const core::NodeId node = document().volumeNode();

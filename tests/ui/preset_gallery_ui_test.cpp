@@ -1,4 +1,4 @@
-// The automatic first picture and the preset gallery (issue 19): a volume opened alone starts
+// The automatic first picture and the preset gallery: a volume opened alone starts
 // with the automatic function, a scene keeps its own, and the gallery's presets, each shown on
 // the volume, apply as one undo step.
 #include <gtest/gtest.h>

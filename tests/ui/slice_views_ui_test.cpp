@@ -1,4 +1,4 @@
-// The slice views (issue 17) in the application: the linked crosshair, the status bar's probe,
+// The slice views in the application: the linked crosshair, the status bar's probe,
 // window/level presets and their undo, the default planes of a medical volume, the slice state
 // in the scene file and the ruler. Expected slices and values worked out by hand on the
 // phantom (1 mm voxels) and on the orientation scan (1 x 1.5 x 2 mm, tests/common).

@@ -1,4 +1,4 @@
-// The colour legend (issue 19): `voxscope render --legend` draws the transfer function's colours
+// The colour legend: `voxscope render --legend` draws the transfer function's colours
 // by value, in data units, at the right of the picture.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The isosurface mode (issue 18) on a volume whose surface a person can work out: a distance
+// The isosurface mode on a volume whose surface a person can work out: a distance
 // field, value 200 - 5 d at d voxels from the centre, whose iso value 125 is the sphere of
 // radius 15 voxels. Its silhouette, its depth, the shading where it faces the light; skipping
 // and compositing order leave the picture as it is; the fast CPU caster against the reference.

@@ -1,4 +1,4 @@
-// Minimum and average intensity projection (issue 18) on volumes whose pictures a person can
+// Minimum and average intensity projection on volumes whose pictures a person can
 // work out: each ray's smallest value, or the mean of its samples, shown in its transfer-function
 // colour; the fast CPU caster the same as the reference, pixel for pixel.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Transfer-function peaks kept as objects (issue 19): the rule that lays them over the base
+// Transfer-function peaks kept as objects: the rule that lays them over the base
 // entries, checked by hand on a zero base.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Picking the volume where it is visible (issue 14): a click selects what the picture shows,
+// Picking the volume where it is visible: a click selects what the picture shows,
 // the primitive in front of the visible data or the data itself, and sees through the
 // volume's transparent parts.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The crop box and the clip plane (issue 18): spans worked out by hand, the silhouettes of a
+// The crop box and the clip plane: spans worked out by hand, the silhouettes of a
 // cropped and a clipped cube on both CPU renderers, skipping on equal to skipping off with
 // cuts in every mode, and the cuts through scene files and the command line.
 #include "core/scene/volume_cut.h"
@@ -164,7 +164,7 @@ TEST(VolumeCut, SceneFilesKeepTheCutsAndTheSeries) {
     state.source = "phantom:shepp-logan:16";
     state.settings.crop = {{0.1f, 0.2f, 0.3f}, {0.9f, 0.8f, 0.7f}};
     state.settings.clip = {true, {0.0f, 0.6f, 0.8f}, -0.125f};
-    state.series = "1.2.826.0.1.3680043.2.1125.2";  // and the DICOM series chosen (issue 15)
+    state.series = "1.2.826.0.1.3680043.2.1125.2";  // and the DICOM series chosen
     document.volume = state;
     const SceneFileContents read = parseScene(formatScene(document), "cut.scene.json");
     ASSERT_TRUE(read.volume);

@@ -1,4 +1,4 @@
-// Slices (issue 17's `voxscope slice`): pixels equal the voxels through window and level on a
+// Slices (`voxscope slice`): pixels equal the voxels through window and level on a
 // ramp a person can work out and on a real file, the patient planes in the radiological
 // convention for one scan stored four ways, and the command line's refusals.
 #include "core/volume/volume_slice.h"

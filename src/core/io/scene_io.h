@@ -23,8 +23,8 @@ struct VolumeState {
     std::string series;  // a DICOM folder's series UID; empty: the one with the most images
     /// The data-unit range the transfer function covers; none: the volume's default.
     std::optional<DataRange> transferRange;
-    SliceState slices;  // what the slice views show (issue 17)
-    /// The peaks laid over transferFunction (issue 19), stored apart so that they can still be
+    SliceState slices;  // what the slice views show
+    /// The peaks laid over transferFunction, stored apart so that they can still be
     /// dragged after reopening; transferFunction is the base under them.
     TransferPeaks transferPeaks;
 };

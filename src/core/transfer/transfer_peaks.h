@@ -8,7 +8,7 @@
 
 namespace voxscope::core {
 
-/// A Gaussian peak laid over a transfer function's entries (issue 19's click-to-add peak),
+/// A Gaussian peak laid over a transfer function's entries (a Ctrl+click adds one),
 /// kept as an object so that it can be dragged and removed after it was added.
 struct TransferPeak {
     double centre = 0.0;     // data units

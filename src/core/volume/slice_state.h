@@ -8,7 +8,7 @@
 
 namespace voxscope::core {
 
-/// How the slice views show the volume's values (issue 17): one window for all of them, as
+/// How the slice views show the volume's values: one window for all of them, as
 /// Slicer keeps one per volume; undoable like the render settings.
 struct SliceDisplay {
     std::optional<WindowLevel> window;     // data units; none: automatic (robustWindowLevel)

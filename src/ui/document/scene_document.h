@@ -117,7 +117,7 @@ public:
     void setGradientOpacity(const core::GradientOpacity& function, const QString& text,
                             MergeKey mergeKey = {});
 
-    /// What the slice views show (issue 17): the display, the crosshair, each 2D view's slice.
+    /// What the slice views show: the display, the crosshair, each 2D view's slice.
     const core::SliceState& slices() const { return layer().slices; }
     /// The window the slice views use: the display's, or the automatic one of the volume's
     /// histogram (core::robustWindowLevel).

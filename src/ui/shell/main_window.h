@@ -35,7 +35,7 @@ public:
     /// saying why (OpenGl: --renderer gpu); on the CPU whatever OpenGL offers (Cpu: --renderer
     /// cpu); or (Automatic: --renderer auto, the application's default) as OpenGl, except on a
     /// driver that rasterises on the CPU (llvmpipe), where the fast CPU ray caster draws the
-    /// same pictures in about half the time (issue 16's note has the figures).
+    /// same pictures in about half the time (`make bench-compare` measures both).
     enum class ViewDrawing { OpenGl, Cpu, Automatic };
 
     static constexpr int kViewCount = ViewGrid::kViewCount;  // perspective, top, front, side

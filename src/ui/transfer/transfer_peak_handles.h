@@ -22,7 +22,7 @@ struct EditorAxes {
     double bottomRow;
 };
 
-/// The transfer-function editor's handles for the document's peaks (issue 19): each peak is a
+/// The transfer-function editor's handles for the document's peaks: each peak is a
 /// dot in its colour at its centre (x) and opacity (y), with a line one width either side. A
 /// left drag of a dot moves the peak (x: centre, y: opacity); with Shift held at the press, or
 /// the wheel over the dot, it changes the width. Each drag is one undo step. Positions are the
