@@ -143,6 +143,29 @@ TEST_F(SliceViewsTest, TheStatusBarGivesTheVoxelUnderTheCursor) {
     EXPECT_EQ(m_top->probeText(QPointF(-5, -5)), QString());  // outside the slice
 }
 
+// The pointer passing over a slice, with no button down, only probes: the crosshair, the
+// window and the undo history stay as they were, whatever modifier is held.
+TEST_F(SliceViewsTest, HoveringOverASliceMovesNothing) {
+    openVolume("phantom:shepp-logan-modified:32");
+    showVoxelPlanes();
+    const auto crosshair = document().slices().crosshair;
+    const core::WindowLevel window = m_top->windowLevel();
+    const int steps = document().undoStack().count();
+    const int frontIndex = m_front->plane().index;
+    for (const Qt::KeyboardModifiers modifiers :
+         {Qt::KeyboardModifiers(), Qt::KeyboardModifiers(Qt::ShiftModifier),
+          Qt::KeyboardModifiers(Qt::ControlModifier)}) {
+        for (const glm::dvec2 at : {glm::dvec2(5.0, 7.0), glm::dvec2(20.0, 25.0)}) {
+            sendMouse(m_top, QEvent::MouseMove, m_top->widgetAt(at), Qt::NoButton, Qt::NoButton,
+                      modifiers);
+        }
+    }
+    EXPECT_EQ(document().slices().crosshair, crosshair);
+    EXPECT_EQ(m_front->plane().index, frontIndex);
+    EXPECT_EQ(m_top->windowLevel(), window);
+    EXPECT_EQ(document().undoStack().count(), steps);
+}
+
 TEST_F(SliceViewsTest, PresetsAndDragsSetTheWindowOneUndoStepEach) {
     openVolume("phantom:shepp-logan-modified:32");
     showVoxelPlanes();

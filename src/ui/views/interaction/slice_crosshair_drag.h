@@ -10,7 +10,10 @@ class SliceCrosshairDrag final : public ViewInteraction {
 public:
     bool press(const ViewContext& context, const QMouseEvent& event) override;
     bool move(const ViewContext& context, const QMouseEvent& event) override;
-    bool release(const ViewContext&, const QMouseEvent&) override { return true; }
+    bool release(const ViewContext&, const QMouseEvent&) override;
+
+private:
+    bool m_dragging = false;  // between its press and release: hovering moves nothing
 };
 
 }  // namespace voxscope::ui

@@ -15,12 +15,16 @@ bool SliceRuler::press(const ViewContext& context, const QMouseEvent& event) {
     }
     m_pressAt = event.position();
     m_moved = false;
+    m_dragging = true;
     m_from = context.view.sliceCanvas()->pixelAt(m_pressAt);
     context.view.setSliceRuler(std::pair(m_from, m_from));
     return true;
 }
 
 bool SliceRuler::move(const ViewContext& context, const QMouseEvent& event) {
+    if (!m_dragging) {
+        return false;
+    }
     m_moved = m_moved ||
               (event.position() - m_pressAt).manhattanLength() >= QApplication::startDragDistance();
     context.view.setSliceRuler(
@@ -29,6 +33,7 @@ bool SliceRuler::move(const ViewContext& context, const QMouseEvent& event) {
 }
 
 bool SliceRuler::release(const ViewContext& context, const QMouseEvent& event) {
+    m_dragging = false;
     if (m_moved) {
         return true;
     }

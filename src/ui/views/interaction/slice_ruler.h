@@ -21,6 +21,7 @@ private:
     QPointF m_pressAt;
     glm::dvec2 m_from{0.0};  // slice pixel position of the press
     bool m_moved = false;
+    bool m_dragging = false;  // between its press and release: hovering draws nothing
 };
 
 }  // namespace voxscope::ui

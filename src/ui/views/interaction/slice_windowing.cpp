@@ -18,12 +18,16 @@ bool SliceWindowing::press(const ViewContext& context, const QMouseEvent& event)
     }
     m_pressAt = event.position();
     m_moved = false;
+    m_dragging = true;
     m_start = context.view.sliceCanvas()->windowLevel();
     m_mergeKey = MergeKey::sliceWindowDrag();
     return true;
 }
 
 bool SliceWindowing::move(const ViewContext& context, const QMouseEvent& event) {
+    if (!m_dragging) {
+        return false;
+    }
     const QPointF travel = event.position() - m_pressAt;
     m_moved = m_moved || travel.manhattanLength() >= QApplication::startDragDistance();
     if (!m_moved) {
@@ -42,6 +46,7 @@ bool SliceWindowing::move(const ViewContext& context, const QMouseEvent& event) 
 }
 
 bool SliceWindowing::release(const ViewContext& context, const QMouseEvent& event) {
+    m_dragging = false;
     if (!m_moved) {
         // A click, not a drag.
         slice_commands::moveCrosshairTo(context.document, *context.view.sliceCanvas(),

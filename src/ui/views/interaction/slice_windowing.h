@@ -19,7 +19,8 @@ public:
 
 private:
     QPointF m_pressAt;
-    bool m_moved = false;  // the press went further than a click
+    bool m_moved = false;     // the press went further than a click
+    bool m_dragging = false;  // between its press and release: hovering changes nothing
     core::WindowLevel m_start;
     MergeKey m_mergeKey;
 };
