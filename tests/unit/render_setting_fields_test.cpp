@@ -15,6 +15,7 @@
 #include "cli/render_options.h"
 #include "core/base/input_error.h"
 #include "core/io/scene_io.h"
+#include "scene_contents.h"
 
 namespace voxscope::core {
 namespace {
@@ -45,21 +46,14 @@ std::vector<float> otherValues(const SettingField& field) {
     return values;
 }
 
-SceneFileContents documentWith(const RenderSettings& settings) {
-    SceneFileContents document;
-    VolumeState volume;
-    volume.source = "phantom:shepp-logan:16";
-    volume.settings = settings;
-    document.volume = volume;
-    return document;
-}
-
 nlohmann::json settingsJson(const RenderSettings& settings) {
-    return nlohmann::json::parse(formatScene(documentWith(settings)))["volume"]["settings"];
+    return nlohmann::json::parse(
+        formatScene(test::phantomSceneWith(settings)))["volume"]["settings"];
 }
 
 RenderSettings readSettings(const nlohmann::json& settings) {
-    nlohmann::json scene = nlohmann::json::parse(formatScene(documentWith(RenderSettings())));
+    nlohmann::json scene =
+        nlohmann::json::parse(formatScene(test::phantomSceneWith(RenderSettings())));
     scene["volume"]["settings"] = settings;
     return parseScene(scene.dump(), "settings.scene.json").volume->settings;
 }

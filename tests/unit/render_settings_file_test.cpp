@@ -6,19 +6,11 @@
 #include <string>
 
 #include "core/io/scene_io.h"
+#include "scene_contents.h"
 #include "test_files.h"
 
 namespace voxscope::core {
 namespace {
-
-SceneFileContents documentWith(const RenderSettings& settings) {
-    SceneFileContents document;
-    VolumeState volume;
-    volume.source = "phantom:shepp-logan:16";
-    volume.settings = settings;
-    document.volume = volume;
-    return document;
-}
 
 // Every setting away from its default, the ones never saved included.
 RenderSettings changedSettings() {
@@ -66,13 +58,13 @@ std::string fixture(const char* name) {
 TEST(RenderSettingsFile, TheDefaultsAreWrittenByteForByteAsBefore) {
     const std::string expected = fixture("default.txt");
     ASSERT_FALSE(expected.empty());
-    EXPECT_EQ(settingsBlock(formatScene(documentWith(RenderSettings()))), expected);
+    EXPECT_EQ(settingsBlock(formatScene(test::phantomSceneWith(RenderSettings()))), expected);
 }
 
 TEST(RenderSettingsFile, EverySettingChangedIsWrittenByteForByteAsBefore) {
     const std::string expected = fixture("changed.txt");
     ASSERT_FALSE(expected.empty());
-    EXPECT_EQ(settingsBlock(formatScene(documentWith(changedSettings()))), expected);
+    EXPECT_EQ(settingsBlock(formatScene(test::phantomSceneWith(changedSettings()))), expected);
 }
 
 TEST(RenderSettingsFile, WhatIsSavedReadsBackAndWhatIsNotKeepsItsDefault) {
@@ -84,7 +76,7 @@ TEST(RenderSettingsFile, WhatIsSavedReadsBackAndWhatIsNotKeepsItsDefault) {
     expected.pipeline = defaults.pipeline;
     expected.gradients = defaults.gradients;
     const SceneFileContents read =
-        parseScene(formatScene(documentWith(changed)), "changed.scene.json");
+        parseScene(formatScene(test::phantomSceneWith(changed)), "changed.scene.json");
     EXPECT_EQ(read.volume->settings, expected);
 }
 

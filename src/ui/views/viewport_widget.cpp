@@ -13,16 +13,9 @@
 
 #include "ui/document/scene_document.h"
 #include "ui/views/cut_overlay.h"
-#include "ui/views/interaction/camera_navigation.h"
-#include "ui/views/interaction/crosshair_pick.h"
 #include "ui/views/interaction/cut_handles.h"
-#include "ui/views/interaction/node_manipulator.h"
-#include "ui/views/interaction/peak_pick.h"
+#include "ui/views/interaction/interactions.h"
 #include "ui/views/interaction/slice_commands.h"
-#include "ui/views/interaction/slice_crosshair_drag.h"
-#include "ui/views/interaction/slice_ruler.h"
-#include "ui/views/interaction/slice_stepping.h"
-#include "ui/views/interaction/slice_windowing.h"
 #include "ui/views/legend_overlay.h"
 #include "ui/views/orientation_overlay.h"
 #include "ui/views/slice_canvas.h"
@@ -100,18 +93,18 @@ ViewportWidget::ViewportWidget(SceneDocument& document, SceneSurface* surface, c
 ViewportWidget::~ViewportWidget() = default;
 
 void ViewportWidget::addInteractions(core::ViewKind kind) {
-    m_sceneInteractions.add(std::make_unique<PeakPick>());
+    m_sceneInteractions.add(makePeakPick());
     m_cutHandles = m_sceneInteractions.add(std::make_unique<CutHandles>());
     if (kind == core::ViewKind::Perspective) {
-        m_sceneInteractions.add(std::make_unique<CrosshairPick>());
+        m_sceneInteractions.add(makeCrosshairPick());
     }
-    m_sceneInteractions.add(std::make_unique<NodeManipulator>());
-    m_sceneInteractions.add(std::make_unique<CameraNavigation>());
+    m_sceneInteractions.add(makeNodeManipulator());
+    m_sceneInteractions.add(makeCameraNavigation());
     if (m_sliceCanvas) {
-        m_sliceInteractions.add(std::make_unique<SliceCrosshairDrag>());
-        m_sliceInteractions.add(std::make_unique<SliceRuler>());
-        m_sliceInteractions.add(std::make_unique<SliceWindowing>());
-        m_sliceInteractions.add(std::make_unique<SliceStepping>());
+        m_sliceInteractions.add(makeSliceCrosshairDrag());
+        m_sliceInteractions.add(makeSliceRuler());
+        m_sliceInteractions.add(makeSliceWindowing());
+        m_sliceInteractions.add(makeSliceStepping());
     }
 }
 

@@ -1,10 +1,11 @@
-#include "ui/views/interaction/camera_navigation.h"
-
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPointF>
 #include <QWheelEvent>
 #include <cmath>
+#include <optional>
 
+#include "ui/views/interaction/interactions.h"
 #include "ui/views/interaction/look_from.h"
 
 namespace voxscope::ui {
@@ -33,65 +34,68 @@ const LookFrom* lookFromKey(const ViewContext& context, const QKeyEvent& event) 
     return nullptr;
 }
 
+class CameraNavigation final : public ViewInteraction {
+public:
+    bool press(const ViewContext&, const QMouseEvent& event) override {
+        if (event.button() != Qt::RightButton && event.button() != Qt::MiddleButton) {
+            return false;
+        }
+        m_dragFrom = event.position();
+        m_button = event.button();
+        return true;
+    }
+
+    void drag(const ViewContext& context, const QMouseEvent& event) override {
+        const QPointF delta = event.position() - m_dragFrom;
+        m_dragFrom = event.position();
+        core::ViewCamera& camera = context.view.camera();
+        const bool pan = m_button == Qt::MiddleButton || (event.modifiers() & Qt::ShiftModifier) ||
+                         camera.kind != core::ViewKind::Perspective;
+        if (pan) {
+            camera.panByPixels({float(delta.x()), float(delta.y())},
+                               float(context.view.viewSize().height()));
+        } else {
+            camera.orbitBy(-kOrbitDegreesPerPixel * float(delta.x()),
+                           kOrbitDegreesPerPixel * float(delta.y()));
+        }
+        context.view.cameraMoved();
+    }
+
+    bool release(const ViewContext&, const QMouseEvent&) override { return true; }
+
+    bool wheel(const ViewContext& context, const QWheelEvent& event) override {
+        const float notches = float(event.angleDelta().y()) / 120.0f;
+        context.view.noteInteraction();
+        context.view.camera().zoomBy(std::pow(kZoomPerNotch, notches));
+        context.view.cameraMoved();
+        return true;
+    }
+
+    bool takesKey(const ViewContext& context, const QKeyEvent& event) const override {
+        return lookFromKey(context, event) != nullptr;
+    }
+
+    bool key(const ViewContext& context, const QKeyEvent& event) override {
+        const LookFrom* direction = lookFromKey(context, event);
+        if (!direction) {
+            return false;
+        }
+        core::ViewCamera& camera = context.view.camera();
+        camera.orbit.azimuthDeg = direction->azimuthDeg;
+        camera.orbit.elevationDeg = direction->elevationDeg;
+        context.view.cameraMoved();
+        return true;
+    }
+
+private:
+    QPointF m_dragFrom;  // where the last press or move of the drag was
+    Qt::MouseButton m_button = Qt::NoButton;
+};
+
 }  // namespace
 
-bool CameraNavigation::press(const ViewContext&, const QMouseEvent& event) {
-    if (event.button() != Qt::RightButton && event.button() != Qt::MiddleButton) {
-        return false;
-    }
-    m_dragFrom = event.position();
-    m_button = event.button();
-    return true;
-}
-
-bool CameraNavigation::move(const ViewContext& context, const QMouseEvent& event) {
-    if (!m_dragFrom) {
-        return false;
-    }
-    const QPointF delta = event.position() - *m_dragFrom;
-    m_dragFrom = event.position();
-    core::ViewCamera& camera = context.view.camera();
-    const bool pan = m_button == Qt::MiddleButton || (event.modifiers() & Qt::ShiftModifier) ||
-                     camera.kind != core::ViewKind::Perspective;
-    if (pan) {
-        camera.panByPixels({float(delta.x()), float(delta.y())},
-                           float(context.view.viewSize().height()));
-    } else {
-        camera.orbitBy(-kOrbitDegreesPerPixel * float(delta.x()),
-                       kOrbitDegreesPerPixel * float(delta.y()));
-    }
-    context.view.cameraMoved();
-    return true;
-}
-
-bool CameraNavigation::release(const ViewContext&, const QMouseEvent&) {
-    m_dragFrom.reset();
-    m_button = Qt::NoButton;
-    return true;
-}
-
-bool CameraNavigation::wheel(const ViewContext& context, const QWheelEvent& event) {
-    const float notches = float(event.angleDelta().y()) / 120.0f;
-    context.view.noteInteraction();
-    context.view.camera().zoomBy(std::pow(kZoomPerNotch, notches));
-    context.view.cameraMoved();
-    return true;
-}
-
-bool CameraNavigation::takesKey(const ViewContext& context, const QKeyEvent& event) const {
-    return lookFromKey(context, event) != nullptr;
-}
-
-bool CameraNavigation::key(const ViewContext& context, const QKeyEvent& event) {
-    const LookFrom* direction = lookFromKey(context, event);
-    if (!direction) {
-        return false;
-    }
-    core::ViewCamera& camera = context.view.camera();
-    camera.orbit.azimuthDeg = direction->azimuthDeg;
-    camera.orbit.elevationDeg = direction->elevationDeg;
-    context.view.cameraMoved();
-    return true;
+std::unique_ptr<ViewInteraction> makeCameraNavigation() {
+    return std::make_unique<CameraNavigation>();
 }
 
 }  // namespace voxscope::ui

@@ -88,15 +88,12 @@ bool CutHandles::press(const ViewContext& context, const QMouseEvent& event) {
     return true;
 }
 
-bool CutHandles::move(const ViewContext& context, const QMouseEvent& event) {
-    if (!m_drag) {
-        return false;
-    }
+void CutHandles::drag(const ViewContext& context, const QMouseEvent& event) {
     const QPointF travel = event.position() - m_drag->pressPosition;
     const QPointF axis = m_drag->axis;
     const double lengthSquared = QPointF::dotProduct(axis, axis);
     if (lengthSquared <= 0.0) {
-        return true;
+        return;
     }
     const float value = m_drag->start + float(QPointF::dotProduct(travel, axis) / lengthSquared);
     core::RenderSettings settings = context.document.renderSettings();
@@ -106,7 +103,6 @@ bool CutHandles::move(const ViewContext& context, const QMouseEvent& event) {
         settings.crop = core::movedCropFace(settings.crop, m_drag->handle, value);
     }
     context.document.setRenderSettings(settings, m_drag->mergeKey);
-    return true;
 }
 
 bool CutHandles::release(const ViewContext& context, const QMouseEvent&) {

@@ -15,7 +15,7 @@ namespace voxscope::ui {
 class CutHandles final : public ViewInteraction {
 public:
     bool press(const ViewContext& context, const QMouseEvent& event) override;
-    bool move(const ViewContext& context, const QMouseEvent& event) override;
+    void drag(const ViewContext& context, const QMouseEvent& event) override;
     bool release(const ViewContext& context, const QMouseEvent& event) override;
     void cancel() override { m_drag.reset(); }
 

@@ -19,15 +19,11 @@ bool InteractionList::press(const ViewContext& context, const QMouseEvent& event
 }
 
 bool InteractionList::move(const ViewContext& context, const QMouseEvent& event) {
-    if (m_owner) {
-        return m_owner->move(context, event);
+    if (!m_owner) {
+        return false;
     }
-    for (const auto& interaction : m_interactions) {
-        if (interaction->move(context, event)) {
-            return true;
-        }
-    }
-    return false;
+    m_owner->drag(context, event);
+    return true;
 }
 
 bool InteractionList::release(const ViewContext& context, const QMouseEvent& event) {

@@ -21,6 +21,7 @@ public:
     }
 
     bool press(const ViewContext& context, const QMouseEvent& event);
+    /// A move drags the gesture in progress; without one (hovering) it is no object's.
     bool move(const ViewContext& context, const QMouseEvent& event);
     bool release(const ViewContext& context, const QMouseEvent& event);
     bool wheel(const ViewContext& context, const QWheelEvent& event);

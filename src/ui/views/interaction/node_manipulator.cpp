@@ -1,13 +1,15 @@
-#include "ui/views/interaction/node_manipulator.h"
-
 #include <QMouseEvent>
+#include <QPointF>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/scene/scene.h"
+#include "ui/document/merge_key.h"
 #include "ui/document/scene_document.h"
+#include "ui/views/interaction/interactions.h"
 
 namespace voxscope::ui {
 
@@ -41,6 +43,29 @@ std::optional<glm::vec3> onViewPlane(const ViewContext& context, QPointF positio
     return ray.origin + t * ray.direction;
 }
 
+class NodeManipulator final : public ViewInteraction {
+public:
+    bool press(const ViewContext& context, const QMouseEvent& event) override;
+    void drag(const ViewContext& context, const QMouseEvent& event) override;
+    bool release(const ViewContext&, const QMouseEvent&) override;
+    void cancel() override { m_drag.reset(); }
+
+private:
+    struct Drag {
+        core::NodeId node;
+        core::Transform start;  // the node's local transform at the press
+        glm::mat4 parentWorld;  // worldFromParent
+        glm::vec3 pivotWorld;   // the node's origin in the world
+        glm::vec3 grabWorld;    // where the press ray met the drag plane
+        QPointF pressPosition;
+        MergeKey mergeKey;
+    };
+    void translate(const ViewContext& context, QPointF position) const;
+    void rotate(const ViewContext& context, QPointF position) const;
+
+    std::optional<Drag> m_drag;
+};
+
 }  // namespace
 
 bool NodeManipulator::press(const ViewContext& context, const QMouseEvent& event) {
@@ -68,16 +93,15 @@ bool NodeManipulator::press(const ViewContext& context, const QMouseEvent& event
     return true;
 }
 
-bool NodeManipulator::move(const ViewContext& context, const QMouseEvent& event) {
+void NodeManipulator::drag(const ViewContext& context, const QMouseEvent& event) {
     if (!m_drag) {
-        return false;
+        return;  // a click that selected: nothing to move
     }
     if (context.tool == Tool::Translate) {
         translate(context, event.position());
     } else if (context.tool == Tool::Rotate) {
         rotate(context, event.position());
     }
-    return true;
 }
 
 bool NodeManipulator::release(const ViewContext&, const QMouseEvent&) {
@@ -117,6 +141,10 @@ void NodeManipulator::rotate(const ViewContext& context, QPointF position) const
     turned.rotation = glm::normalize(glm::inverse(parentRotation) * turnWorld * parentRotation *
                                      drag.start.rotation);
     context.document.setTransform(drag.node, turned, drag.mergeKey);
+}
+
+std::unique_ptr<ViewInteraction> makeNodeManipulator() {
+    return std::make_unique<NodeManipulator>();
 }
 
 }  // namespace voxscope::ui

@@ -1,31 +1,28 @@
-#include "ui/views/interaction/slice_crosshair_drag.h"
-
 #include <QMouseEvent>
 
+#include "ui/views/interaction/interactions.h"
 #include "ui/views/interaction/slice_commands.h"
 
 namespace voxscope::ui {
 
-bool SliceCrosshairDrag::press(const ViewContext& context, const QMouseEvent& event) {
-    if (event.button() != Qt::LeftButton || !(event.modifiers() & Qt::ShiftModifier)) {
-        return false;
-    }
-    m_dragging = true;
-    return move(context, event);
-}
+namespace {
 
-bool SliceCrosshairDrag::move(const ViewContext& context, const QMouseEvent& event) {
-    if (!m_dragging) {
-        return false;
+class SliceCrosshairDrag final : public ModifiedLeftGesture<Qt::ShiftModifier> {
+public:
+    bool begin(const ViewContext& context, const QMouseEvent& event) override {
+        drag(context, event);
+        return true;
     }
-    slice_commands::moveCrosshairTo(context.document, *context.view.sliceCanvas(),
-                                    event.position());
-    return true;
-}
+    void drag(const ViewContext& context, const QMouseEvent& event) override {
+        slice_commands::moveCrosshairTo(context.document, *context.view.sliceCanvas(),
+                                        event.position());
+    }
+};
 
-bool SliceCrosshairDrag::release(const ViewContext&, const QMouseEvent&) {
-    m_dragging = false;
-    return true;
+}  // namespace
+
+std::unique_ptr<ViewInteraction> makeSliceCrosshairDrag() {
+    return std::make_unique<SliceCrosshairDrag>();
 }
 
 }  // namespace voxscope::ui

@@ -1,8 +1,7 @@
-#include "ui/views/interaction/slice_stepping.h"
-
 #include <QKeyEvent>
 #include <QWheelEvent>
 
+#include "ui/views/interaction/interactions.h"
 #include "ui/views/interaction/slice_commands.h"
 #include "ui/views/slice_canvas.h"
 
@@ -29,26 +28,31 @@ std::size_t sliceViewOf(const ViewContext& context) {
     return std::size_t(context.view.camera().kind) - 1;
 }
 
+class SliceStepping final : public ViewInteraction {
+public:
+    bool wheel(const ViewContext& context, const QWheelEvent& event) override {
+        slice_commands::step(context.document, sliceViewOf(context), *context.view.sliceCanvas(),
+                             event.angleDelta().y() / 120);
+        return true;
+    }
+
+    bool takesKey(const ViewContext&, const QKeyEvent& event) const override {
+        return stepOf(event) != 0;
+    }
+
+    bool key(const ViewContext& context, const QKeyEvent& event) override {
+        const int slices = stepOf(event);
+        if (slices == 0) {
+            return false;
+        }
+        slice_commands::step(context.document, sliceViewOf(context), *context.view.sliceCanvas(),
+                             slices);
+        return true;
+    }
+};
+
 }  // namespace
 
-bool SliceStepping::wheel(const ViewContext& context, const QWheelEvent& event) {
-    slice_commands::step(context.document, sliceViewOf(context), *context.view.sliceCanvas(),
-                         event.angleDelta().y() / 120);
-    return true;
-}
-
-bool SliceStepping::takesKey(const ViewContext&, const QKeyEvent& event) const {
-    return stepOf(event) != 0;
-}
-
-bool SliceStepping::key(const ViewContext& context, const QKeyEvent& event) {
-    const int slices = stepOf(event);
-    if (slices == 0) {
-        return false;
-    }
-    slice_commands::step(context.document, sliceViewOf(context), *context.view.sliceCanvas(),
-                         slices);
-    return true;
-}
+std::unique_ptr<ViewInteraction> makeSliceStepping() { return std::make_unique<SliceStepping>(); }
 
 }  // namespace voxscope::ui

@@ -65,13 +65,13 @@ struct ViewContext {
 
 /// One way of using the mouse and the keys in a view (Inviwo's InteractionHandler). The view
 /// offers each event to its objects in order, and each says whether it took it; the first that
-/// takes a press owns the gesture, and the moves and the release of that button go to it alone.
-/// Moves without a gesture (hovering) are offered in order too.
+/// takes a press owns the gesture, and the moves (drag) and the release of that button go to it
+/// alone. A move without a gesture (hovering) is no object's: the view's probe follows it.
 class ViewInteraction {
 public:
     virtual ~ViewInteraction() = default;
     virtual bool press(const ViewContext&, const QMouseEvent&) { return false; }
-    virtual bool move(const ViewContext&, const QMouseEvent&) { return false; }
+    virtual void drag(const ViewContext&, const QMouseEvent&) {}
     virtual bool release(const ViewContext&, const QMouseEvent&) { return false; }
     virtual bool wheel(const ViewContext&, const QWheelEvent&) { return false; }
     /// Whether key() would take this key now. Asked before the window's shortcuts and the
