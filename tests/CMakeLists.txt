@@ -36,6 +36,7 @@ add_executable(voxscope_unit_tests
     unit/patient_placement_test.cpp
     unit/phantom_test.cpp
     unit/picking_test.cpp
+    unit/projection_look_test.cpp
     unit/projection_modes_test.cpp
     unit/isosurface_test.cpp
     unit/volume_slice_test.cpp
@@ -124,6 +125,7 @@ add_executable(voxscope_ui_tests
     ui/main_window_test.cpp
     ui/memory_ui_test.cpp
     ui/preset_gallery_ui_test.cpp
+    ui/projection_look_ui_test.cpp
     ui/render_settings_panel_ui_test.cpp
     ui/scene_volume_ui_test.cpp
     ui/slice_views_ui_test.cpp

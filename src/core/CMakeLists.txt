@@ -23,6 +23,7 @@ add_library(voxscope_core
     cpu/fast/fast_skip_tables.cpp
     cpu/fast/fast_tables.cpp
     cpu/pixel_rays.cpp
+    cpu/projection_look.cpp
     cpu/ray_queries.cpp
     cpu/slice_image.cpp
     cpu/volume_scene.cpp

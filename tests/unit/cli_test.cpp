@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -89,14 +90,53 @@ TEST(CliRender, CpuRendererWritesThePngAtTheRequestedSize) {
     const core::Image image = core::readPng(png);
     EXPECT_EQ(image.width, 40);
     EXPECT_EQ(image.height, 30);
-    // MIP of the grey ramp, premultiplied: the centre ray crosses the brain (200 of 1000, so at
-    // least 0.2 * 0.2) and the skull, which at 32^3 is thinner than a voxel and so blurred below
-    // 1000. The corners see only the background.
+    // MIP without a function: grey through the window over the projected values. The centre
+    // ray crosses the brain and the skull, which at 32^3 is thinner than a voxel and so
+    // blurred below the skull's 1000: lighter than air, not the window's white. The corners
+    // see only the background.
     const glm::vec4 centre = image.at(20, 15);
-    EXPECT_GE(centre.r, 0.2f * 0.2f);
+    EXPECT_GT(centre.r, 0.0f);
     EXPECT_LT(centre.r, 1.0f);
     EXPECT_EQ(centre.g, centre.r);
     EXPECT_EQ(image.at(0, 0), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+}
+
+// A projection without a function of the user's reads like a radiograph (contracts section 6):
+// grey through a window over the projected values. The default ramp over the volume's range
+// made the average nearly black (its mean brightness under 0.01 here: the mean along a ray is
+// far below the skull's 1000, and the ramp's opacity darkens it again).
+TEST(CliRender, AProjectionWithoutAFunctionIsGreyThroughAWindowOverWhatItShows) {
+    voxscope::test::ScratchDir dir;
+    for (const std::string& mode : {std::string("average"), std::string("mip")}) {
+        for (const std::vector<std::string>& look :
+             {std::vector<std::string>{}, std::vector<std::string>{"--tf", "auto"}}) {
+            const auto png = dir.file(mode + ".png");
+            std::vector<std::string> args = {"render",     "phantom:shepp-logan-modified:48",
+                                             "-o",         png.string(),
+                                             "--renderer", "cpu",
+                                             "--size",     "64x64",
+                                             "--mode",     mode};
+            args.insert(args.end(), look.begin(), look.end());
+            const CliRun result = run(args);
+            ASSERT_EQ(result.status, 0) << result.err;
+            const core::Image image = core::readPng(png);
+            double sum = 0.0;
+            std::vector<float> head;  // the pixels whose rays show more than the darkest value
+            for (const glm::vec4& pixel : image.pixels) {
+                EXPECT_EQ(pixel.g, pixel.r);
+                EXPECT_EQ(pixel.b, pixel.r);
+                sum += pixel.r;
+                if (pixel.r > 0.0f) {
+                    head.push_back(pixel.r);
+                }
+            }
+            EXPECT_GE(sum / double(image.pixels.size()), 0.08) << mode;
+            ASSERT_FALSE(head.empty()) << mode;
+            std::sort(head.begin(), head.end());
+            const float spread = head[head.size() * 95 / 100] - head[head.size() * 5 / 100];
+            EXPECT_GE(spread, 0.25f) << mode;
+        }
+    }
 }
 
 // --mode iso --iso V: the Shepp-Logan phantom's skull (1000 of 1000, blurred to at most 599

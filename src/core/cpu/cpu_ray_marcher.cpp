@@ -261,23 +261,31 @@ glm::vec4 marchMip(const MarchContext& context, const Ray& ray, glm::vec2 span, 
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 
-// The smallest value along the ray (every sample read), or the mean of the samples, then its
-// transfer-function colour, premultiplied: minimum and average intensity projection.
-glm::vec4 marchProjection(const MarchContext& context, const Ray& ray, glm::vec2 span,
-                          float offset) {
+float projectedValue(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset) {
     const int count = sampleCount(span, context.stepLocal);
-    if (count == 0) {
-        return glm::vec4(0.0f);
-    }
-    const bool minimumWanted = context.settings.mode == RenderMode::MinimumIntensityProjection;
-    float minimum = 1e30f, sum = 0.0f;
+    const RenderMode mode = context.settings.mode;
+    float minimum = 1e30f, maximum = -1e30f, sum = 0.0f;
     for (int k = 0; k < count; ++k) {
         const float t = span.x + (float(k) + offset) * context.stepLocal;
         const float value = sampleVolume(context, ray.origin + t * ray.direction);
         minimum = std::min(minimum, value);
+        maximum = std::max(maximum, value);
         sum += value;
     }
-    const glm::vec4 rgba = classify(context, minimumWanted ? minimum : sum / float(count));
+    if (mode == RenderMode::MinimumIntensityProjection) {
+        return minimum;
+    }
+    return mode == RenderMode::MaximumIntensityProjection ? maximum : sum / float(count);
+}
+
+// The smallest value along the ray (every sample read), or the mean of the samples, then its
+// transfer-function colour, premultiplied: minimum and average intensity projection.
+glm::vec4 marchProjection(const MarchContext& context, const Ray& ray, glm::vec2 span,
+                          float offset) {
+    if (sampleCount(span, context.stepLocal) == 0) {
+        return glm::vec4(0.0f);
+    }
+    const glm::vec4 rgba = classify(context, projectedValue(context, ray, span, offset));
     return {glm::vec3(rgba) * rgba.a, rgba.a};
 }
 

@@ -46,6 +46,9 @@ float sampleVolume(const MarchContext& context, glm::vec3 local);
 glm::vec4 classify(const MarchContext& context, float value);
 /// A DVR sample's colour (shaded if asked) and step-corrected opacity.
 glm::vec4 sampleColour(const MarchContext& context, glm::vec3 local, glm::vec3 direction);
+/// The raw value a projection draws for the ray over span (which holds at least one sample):
+/// its samples' largest (MIP), smallest (MinIP) or mean (average), every sample read.
+float projectedValue(const MarchContext& context, const Ray& ray, glm::vec2 span, float offset);
 /// Minimum or average intensity projection of the ray over span, premultiplied.
 glm::vec4 marchProjection(const MarchContext& context, const Ray& ray, glm::vec2 span,
                           float offset);

@@ -286,7 +286,19 @@ void SceneDocument::restorePart(const LayerPart<TransferState>& part) {
 }
 
 void SceneDocument::setRenderSettings(const core::RenderSettings& settings, MergeKey mergeKey) {
-    editLayer(tr("Change the render settings"), settings, mergeKey);
+    const std::optional<TransferState> transfer =
+        m_layers.find(m_active) ? transferForModeChange(layer(), settings) : std::nullopt;
+    if (!transfer) {
+        editLayer(tr("Change the render settings"), settings, mergeKey);
+        return;
+    }
+    // The mode and the function it brings are one step: undo gives back both.
+    LayeredScene after{m_scene, m_layers, m_active};
+    VolumeLayer changed = *after.layers.find(m_active);
+    changed.settings = settings;
+    changed.transfer = *transfer;
+    after.layers.put(std::move(changed));
+    editLayers(tr("Change the render settings"), std::move(after));
 }
 
 void SceneDocument::setGradientOpacity(const core::GradientOpacity& function, const QString& text,

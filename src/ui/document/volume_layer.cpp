@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/cpu/projection_look.h"
 #include "ui/transfer/transfer_presets.h"
 
 namespace voxscope::ui {
@@ -40,6 +41,30 @@ VolumeLayer freshLayer(core::NodeId node, LoadedVolume data, const core::RenderS
     layer.slices = freshSlices(*data.volume);
     layer.data = std::move(data);
     return layer;
+}
+
+std::optional<TransferState> transferForModeChange(const VolumeLayer& layer,
+                                                   const core::RenderSettings& next) {
+    const std::shared_ptr<const core::Volume>& volume = layer.data.volume;
+    if (!volume || next.mode == layer.settings.mode) {
+        return std::nullopt;
+    }
+    const TransferState automatic{
+        automaticFunction(*volume, &layer.data.histogram), std::nullopt, {}};
+    const bool showsGrey =
+        layer.transfer.function == core::opaqueGreyRamp() && layer.transfer.peaks.empty();
+    if (!showsGrey && layer.transfer != automatic) {
+        return std::nullopt;  // the user's own function
+    }
+    if (!core::isProjection(next.mode)) {
+        return showsGrey ? std::optional(automatic) : std::nullopt;
+    }
+    const std::optional<core::ValueDomain> window =
+        core::projectionWindowOf(*volume, next, core::OrbitCamera(), {1, 1});
+    if (!window) {
+        return std::nullopt;
+    }
+    return TransferState{core::opaqueGreyRamp(), core::dataRangeOf(*window, volume->units()), {}};
 }
 
 const VolumeLayer* VolumeLayers::find(core::NodeId node) const {

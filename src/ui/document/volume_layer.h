@@ -70,6 +70,17 @@ struct VolumeLayer {
 /// automatic one of the volume's histogram and the slice views start as freshSlices says.
 VolumeLayer freshLayer(core::NodeId node, LoadedVolume data, const core::RenderSettings& liked);
 
+/// The transfer state a change of the layer's render settings to `next` brings with it, so that
+/// a projection reads like a radiograph until the user picks a function (contracts section 6,
+/// "Projections' default look"): into a projection mode, or from one projection to another,
+/// while the layer shows its automatic function or the radiograph's grey, that grey over the
+/// window of what the projection shows (core/cpu/projection_look.h, seen from the 3D view's
+/// first camera: orbiting does not re-window); out of the projections while it shows the grey,
+/// the automatic function again. None where the mode keeps its kind, the user's function is
+/// shown, or the projection shows one value everywhere (a MinIP that meets air all round).
+std::optional<TransferState> transferForModeChange(const VolumeLayer& layer,
+                                                   const core::RenderSettings& next);
+
 /// What the slice views of a freshly opened volume show: axial, coronal and sagittal for a
 /// volume with patient orientation, the scene in every view for a raw one.
 core::SliceState freshSlices(const core::Volume& volume);

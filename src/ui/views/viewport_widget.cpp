@@ -122,6 +122,9 @@ void ViewportWidget::connectDocument() {
             updateCutOverlay();  // at once: a slow frame must not hold back the handles
         });
     }
+    connect(&m_document, &SceneDocument::renderSettingsChanged, this, [this] {
+        showVolumeMessage(m_volumeMessage);  // the title's hint follows the mode and the cut
+    });
     connect(&m_document, &SceneDocument::volumeChanged, this, &ViewportWidget::redraw);
     // A click's new outline shows at once at reduced resolution where full frames are slow
     // (pancreas16 on llvmpipe: the selection came 1.5-2 s after the click).
@@ -250,7 +253,23 @@ QString ViewportWidget::title() const {
     // Why a surface draws as it does is in the status bar (MainWindow): four copies of it
     // would hide the pictures.
     const QString drawnWith = m_surface->drawnWith();
-    return drawnWith.isEmpty() ? name : tr("%1 (%2)").arg(name, drawnWith);
+    const QString named = drawnWith.isEmpty() ? name : tr("%1 (%2)").arg(name, drawnWith);
+    const QString hint = projectionHint();
+    return hint.isEmpty() ? named : named + "\n" + hint;
+}
+
+QString ViewportWidget::projectionHint() const {
+    // Around a scan the box holds air, which is every ray's smallest value: an uncut MinIP
+    // shows one flat value, a blank picture that looks like a failure.
+    const core::RenderSettings& settings = m_document.renderSettings();
+    const bool uncut = settings.crop == core::CropBox() && !settings.clip.enabled;
+    if (m_camera.kind != core::ViewKind::Perspective || !m_document.loadedVolume().volume ||
+        settings.mode != core::RenderMode::MinimumIntensityProjection || !uncut) {
+        return {};
+    }
+    return tr(
+        "MinIP shows each ray's smallest value, the air round a scan: crop into the body "
+        "(Crop tool) to see inside.");
 }
 
 QString ViewportWidget::labelText() const { return m_label->text(); }
@@ -265,6 +284,7 @@ void ViewportWidget::showDrawError(const QString& message) {
 }
 
 void ViewportWidget::showVolumeMessage(const QString& message) {
+    m_volumeMessage = message;
     if (m_drawError.isEmpty()) {
         m_label->setText(message.isEmpty() ? title() : message);
         m_label->adjustSize();

@@ -191,6 +191,8 @@ private:
     void showDrawError(const QString& message);
     void showVolumeMessage(const QString& message);
     QString title() const;
+    /// A line under the title on what the mode shows here; empty for none.
+    QString projectionHint() const;
 
     SceneDocument& m_document;
     core::ViewCamera m_camera;
@@ -209,7 +211,8 @@ private:
     SliceCanvas* m_sliceCanvas = nullptr;
     QComboBox* m_sliceSelector = nullptr;
     SlicePlanesOverlay* m_slicePlanes = nullptr;
-    QString m_drawError;  // why the view cannot draw at all, or empty
+    QString m_drawError;      // why the view cannot draw at all, or empty
+    QString m_volumeMessage;  // what the surface says of the volume, or empty (the title)
     LegendOverlay* m_legend = nullptr;
     QElapsedTimer m_peakClock;  // runs from a Ctrl+click until its frame is drawn
     std::optional<double> m_lastPeakMs;
