@@ -267,9 +267,8 @@ QString ViewportWidget::projectionHint() const {
         settings.mode != core::RenderMode::MinimumIntensityProjection || !uncut) {
         return {};
     }
-    return tr(
-        "MinIP shows each ray's smallest value, the air round a scan: crop into the body "
-        "(Crop tool) to see inside.");
+    // Short lines: the title sits in a corner of a view a few hundred pixels wide.
+    return tr("MinIP sees the air round the scan:\ncrop into the body (Crop, C)");
 }
 
 QString ViewportWidget::labelText() const { return m_label->text(); }
