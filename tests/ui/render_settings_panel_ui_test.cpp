@@ -9,6 +9,7 @@
 
 #include "core/scene/render_setting_fields.h"
 #include "ui/document/scene_document.h"
+#include "ui/panels/iso_value_slider.h"
 #include "ui/panels/render_settings_panel.h"
 
 namespace voxscope::ui {
@@ -99,7 +100,7 @@ TEST_F(RenderSettingsPanelTest, WhatDoesNotApplyIsGreyedOut) {
     EXPECT_TRUE(box("step")->isEnabled());
     EXPECT_TRUE(m_panel.fieldControl("compositing")->isEnabled());
     check("shading")->click();
-    m_panel.mipBox()->click();  // MIP: no lighting, no order
+    m_panel.modeBox()->setCurrentIndex(int(core::RenderMode::MaximumIntensityProjection));
     EXPECT_EQ(settings().mode, core::RenderMode::MaximumIntensityProjection);
     EXPECT_FALSE(check("shading")->isEnabled());
     EXPECT_FALSE(box("shininess")->isEnabled());
@@ -109,6 +110,35 @@ TEST_F(RenderSettingsPanelTest, WhatDoesNotApplyIsGreyedOut) {
     EXPECT_TRUE(check("shading")->isEnabled());
     EXPECT_TRUE(box("shininess")->isEnabled());
     EXPECT_FALSE(m_panel.fieldControl("compositing")->isEnabled());
+}
+
+// File > New lets the volume go: the iso slider must not keep drawing its histogram, nor the
+// box its range and value, over a scene that has no data.
+TEST_F(RenderSettingsPanelTest, FileNewTakesTheOldVolumesHistogramAndIsoValueAway) {
+    LoadedVolume loaded;
+    loaded.volume = std::make_shared<const core::Volume>(glm::ivec3(2), glm::vec3(1.0f),
+                                                         core::VoxelType::UInt16);
+    loaded.histogram.domain = {0.0f, 4000.0f};
+    loaded.histogram.counts.fill(10);
+    loaded.source = "histogram";
+    m_document.setVolume(loaded);
+    core::RenderSettings iso;
+    iso.mode = core::RenderMode::Isosurface;
+    iso.isoValue = 2400.0f;
+    m_document.setRenderSettings(iso);
+    ASSERT_EQ(m_panel.isoSlider()->histogram().largestCount(), 10u);
+    ASSERT_DOUBLE_EQ(m_panel.isoBox()->value(), 2400.0);
+    ASSERT_DOUBLE_EQ(m_panel.isoBox()->maximum(), 4000.0);
+
+    m_document.clear();
+    EXPECT_EQ(m_panel.isoSlider()->histogram().largestCount(), 0u);
+    EXPECT_DOUBLE_EQ(m_panel.isoSlider()->low(), 0.0);
+    EXPECT_DOUBLE_EQ(m_panel.isoSlider()->high(), 255.0);
+    EXPECT_DOUBLE_EQ(m_panel.isoBox()->minimum(), 0.0);
+    EXPECT_DOUBLE_EQ(m_panel.isoBox()->maximum(), 255.0);
+    EXPECT_NEAR(m_panel.isoBox()->value(), 127.5, 0.5);  // the box shows whole numbers
+    EXPECT_DOUBLE_EQ(m_panel.isoSlider()->value(), 127.5);
+    EXPECT_FALSE(m_panel.isoBox()->isEnabled());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QSignalSpy>
@@ -167,7 +168,8 @@ TEST_F(UnsavedChangesTest, NewAndOpenSceneAskFirst) {
 // marks the scene modified, the close question guards it, and undo takes it back.
 TEST_F(UnsavedChangesTest, ARenderSettingsChangeIsAnUnsavedEditThatUndoTakesBack) {
     ASSERT_FALSE(document().isModified());
-    m_window->renderSettingsPanel()->mipBox()->click();
+    m_window->renderSettingsPanel()->modeBox()->setCurrentIndex(
+        int(core::RenderMode::MaximumIntensityProjection));
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
     EXPECT_TRUE(document().isModified());
     {
@@ -177,7 +179,8 @@ TEST_F(UnsavedChangesTest, ARenderSettingsChangeIsAnUnsavedEditThatUndoTakesBack
     }
     document().undoStack().undo();
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
-    EXPECT_FALSE(m_window->renderSettingsPanel()->mipBox()->isChecked());
+    EXPECT_EQ(m_window->renderSettingsPanel()->modeBox()->currentIndex(),
+              int(core::RenderMode::DirectVolumeRendering));
     EXPECT_FALSE(document().isModified());
 }
 

@@ -168,18 +168,8 @@ TEST_F(VolumeUiTest, TheVolumeNodeIsPickedMovedAndUndoneLikeAnyNode) {
     EXPECT_EQ(document().scene().node(volume).transform.translation.x, 0.0f);
 }
 
-TEST_F(VolumeUiTest, TheMipCheckboxSwitchesTheRenderersMode) {
-    openVolume("phantom:marschner-lobb:16");
-    QCheckBox* mip = m_window->renderSettingsPanel()->mipBox();
-    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
-    mip->click();
-    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
-    mip->click();
-    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
-}
-
-// The mode box picks any of the five; the MIP checkbox follows it, lighting and compositing
-// grey out for the projections, and one undo brings the previous mode back.
+// The mode box picks any of the five (the one control for the mode: no check box repeats one
+// of its entries); one undo brings the previous mode back.
 TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
     openVolume("phantom:marschner-lobb:16");
     RenderSettingsPanel* panel = m_window->renderSettingsPanel();
@@ -187,18 +177,17 @@ TEST_F(VolumeUiTest, TheModeBoxChoosesMinimumAndAverageProjections) {
     ASSERT_EQ(mode->count(), 5);
     mode->setCurrentIndex(int(core::RenderMode::MinimumIntensityProjection));
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MinimumIntensityProjection);
-    EXPECT_FALSE(panel->mipBox()->isChecked());
     mode->setCurrentIndex(int(core::RenderMode::MaximumIntensityProjection));
-    EXPECT_TRUE(panel->mipBox()->isChecked());
+    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
     mode->setCurrentIndex(int(core::RenderMode::AverageIntensityProjection));
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::AverageIntensityProjection);
-    EXPECT_FALSE(panel->mipBox()->isChecked());
     document().undoStack().undo();
     EXPECT_EQ(document().renderSettings().mode, core::RenderMode::MaximumIntensityProjection);
     EXPECT_EQ(mode->currentIndex(), int(core::RenderMode::MaximumIntensityProjection));
-    panel->mipBox()->click();  // off: back to DVR
-    EXPECT_EQ(document().renderSettings().mode, core::RenderMode::DirectVolumeRendering);
-    EXPECT_EQ(mode->currentIndex(), 0);
+    for (const QCheckBox* check : panel->findChildren<QCheckBox*>()) {
+        EXPECT_FALSE(check->text().contains("intensity", Qt::CaseInsensitive))
+            << check->text().toStdString();
+    }
 }
 
 // The iso value: greyed out until the isosurface is chosen, then set by its number (data

@@ -21,6 +21,7 @@ public:
     /// Moves the line without a signal (the settings changed elsewhere).
     void setValue(double value);
     double value() const { return m_value; }
+    const core::Histogram& histogram() const { return m_histogram; }
     double low() const { return m_low; }
     double high() const { return m_high; }
     /// The data value under widget column x (clamped to the range), and the column of a value.

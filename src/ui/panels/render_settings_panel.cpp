@@ -83,8 +83,7 @@ void showValue(const core::SettingField& field, QWidget* control, float value) {
 RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* parent)
     : QWidget(parent),
       m_document(document),
-      m_mip(new QCheckBox(tr("Maximum intensity projection"))),
-      m_clip(new QCheckBox(tr("Clip plane (keep n . p >= d, node-local)"))),
+      m_clip(new QCheckBox(tr("Clip plane"))),
       m_clipDistance(makeBox(-1, 1, 0.02, 3)),
       m_isoSlider(new IsoValueSlider),
       m_isoBox(makeBox(0, 255, 1, 1)) {
@@ -101,19 +100,32 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
             row->addWidget(m_crop[std::size_t(2 * axis + end)]);
         }
         form->addRow(tr(axes[axis]), row);
+        form->labelForField(row)->setToolTip(
+            tr("The part of the volume kept along this axis: from the first number to the "
+               "second, as fractions of its box (0 to 1)"));
     }
+    // The plane in words a user acts on; the formula stays in the tooltip for who wants it.
+    m_clip->setToolTip(
+        tr("Cuts the volume along a plane and keeps the side its normal points to (where "
+           "n . p >= d, in the volume's own box, which the plane moves with)"));
     form->addRow(m_clip);
     auto* normalRow = new QHBoxLayout;
     for (QDoubleSpinBox*& box : m_clipNormal) {
         box = makeBox(-1, 1, 0.1, 2);
         normalRow->addWidget(box);
     }
-    form->addRow(tr("Normal n"), normalRow);
+    form->addRow(tr("Facing"), normalRow);
+    form->labelForField(normalRow)->setToolTip(
+        tr("The direction the kept side faces (x, y, z of the plane's normal n)"));
     auto* distanceRow = new QHBoxLayout;
     distanceRow->addWidget(m_clipDistance);
     auto* flip = new QPushButton(tr("Flip side"));
+    flip->setToolTip(tr("Keep the other side of the plane instead"));
     distanceRow->addWidget(flip);
-    form->addRow(tr("Distance d"), distanceRow);
+    form->addRow(tr("Offset"), distanceRow);
+    form->labelForField(distanceRow)
+        ->setToolTip(
+            tr("How far the plane lies from the volume's centre along the facing direction (d)"));
     connect(flip, &QPushButton::clicked, this, &RenderSettingsPanel::flipClip);
     // A cut is applied when its number is entered, not at each key: on the way to 0.55 a face
     // would pass "0", behind its opposite face, and be refused.
@@ -127,13 +139,6 @@ RenderSettingsPanel::RenderSettingsPanel(SceneDocument& document, QWidget* paren
     connect(m_clip, &QCheckBox::toggled, this, [this] {
         if (!m_refreshing) {
             apply({});
-        }
-    });
-    // The checkbox picks MIP or DVR in the mode box, whose change applies it.
-    connect(m_mip, &QCheckBox::toggled, this, [this](bool checked) {
-        if (!m_refreshing) {
-            m_mode->setCurrentIndex(int(checked ? core::RenderMode::MaximumIntensityProjection
-                                                : core::RenderMode::DirectVolumeRendering));
         }
     });
     // Each spin box has its own merge key: its steps merge into one undo step, and an edit of
@@ -181,11 +186,9 @@ void RenderSettingsPanel::addFieldRows(QFormLayout& form) {
         m_fields[row] = control;
         connectField(field, control, int(row));
         if (&field == mode) {
-            // The assignment's MIP checkbox stays, as a shortcut to the second mode; the iso
-            // value belongs with the mode that uses it.
+            // The iso value belongs with the mode that uses it.
             m_mode = static_cast<QComboBox*>(control);
             m_mode->setObjectName("renderModeBox");
-            form.addRow(m_mip);
             form.addRow(text(field.label), control);
             form.addRow(tr("Iso value"), m_isoSlider);
             form.addRow(QString(), m_isoBox);
@@ -229,7 +232,6 @@ void RenderSettingsPanel::connectField(const core::SettingField& field, QWidget*
 void RenderSettingsPanel::refresh() {
     m_refreshing = true;
     const core::RenderSettings& s = m_document.renderSettings();
-    m_mip->setChecked(s.mode == core::RenderMode::MaximumIntensityProjection);
     // What does not apply is greyed out: the projections have no compositing order and no
     // lighting, the isosurface has lighting but no order (one point a ray).
     const std::span<const core::SettingField> fields = core::renderSettingFields();
@@ -250,11 +252,11 @@ void RenderSettingsPanel::refresh() {
     m_clipDistance->setEnabled(s.clip.enabled);
     const core::Volume* volume = m_document.loadedVolume().volume.get();
     const bool iso = s.mode == core::RenderMode::Isosurface;
-    if (volume) {
-        const double isoValue = core::isoDataValue(s, *volume);
-        m_isoBox->setValue(isoValue);
-        m_isoSlider->setValue(isoValue);
-    }
+    const double middle = 0.5 * (m_isoSlider->low() + m_isoSlider->high());
+    const double isoValue = volume ? double(core::isoDataValue(s, *volume))
+                                   : (s.isoValue ? double(*s.isoValue) : middle);
+    m_isoBox->setValue(isoValue);
+    m_isoSlider->setValue(isoValue);
     m_isoBox->setEnabled(iso && volume);
     m_isoSlider->setEnabled(iso && volume);
     m_refreshing = false;
@@ -286,20 +288,21 @@ void RenderSettingsPanel::apply(MergeKey mergeKey) {
 
 void RenderSettingsPanel::refreshVolume() {
     const LoadedVolume& loaded = m_document.loadedVolume();
-    if (loaded.volume) {
-        const core::DataUnits& units = loaded.volume->units();
-        const double low = units.value(loaded.histogram.domain.low);
-        const double high = units.value(loaded.histogram.domain.high);
-        m_isoSlider->setHistogram(loaded.histogram, std::min(low, high), std::max(low, high));
-        m_refreshing = true;
-        m_isoBox->setRange(std::min(low, high), std::max(low, high));
-        // Whole numbers where the stored steps are whole in data units (8-bit, HU), else 3.
-        const bool whole =
-            units.scale == std::round(units.scale) && units.offset == std::round(units.offset);
-        m_isoBox->setDecimals(whole ? 0 : 3);
-        m_isoBox->setSingleStep(whole ? 1.0 : (high - low) / 255.0);
-        m_refreshing = false;
-    }
+    // Without a volume (File > New) the slider and box go back to the empty default domain:
+    // a previous volume's histogram and iso value there would describe data no longer open.
+    const core::Histogram histogram = loaded.volume ? loaded.histogram : core::Histogram{};
+    const core::DataUnits units = loaded.volume ? loaded.volume->units() : core::DataUnits{};
+    const double low = units.value(histogram.domain.low);
+    const double high = units.value(histogram.domain.high);
+    m_isoSlider->setHistogram(histogram, std::min(low, high), std::max(low, high));
+    m_refreshing = true;
+    m_isoBox->setRange(std::min(low, high), std::max(low, high));
+    // Whole numbers where the stored steps are whole in data units (8-bit, HU), else 3.
+    const bool whole =
+        units.scale == std::round(units.scale) && units.offset == std::round(units.offset);
+    m_isoBox->setDecimals(whole ? 0 : 3);
+    m_isoBox->setSingleStep(whole ? 1.0 : (high - low) / 255.0);
+    m_refreshing = false;
     refresh();
 }
 

@@ -28,7 +28,6 @@ class RenderSettingsPanel : public QWidget {
 public:
     explicit RenderSettingsPanel(SceneDocument& document, QWidget* parent = nullptr);
 
-    QCheckBox* mipBox() const { return m_mip; }
     QComboBox* modeBox() const { return m_mode; }
     QDoubleSpinBox* cropBox(int index) const { return m_crop[std::size_t(index)]; }
     QCheckBox* clipBox() const { return m_clip; }
@@ -55,7 +54,6 @@ private:
     void connectField(const core::SettingField& field, QWidget* control, int fieldNumber);
 
     SceneDocument& m_document;
-    QCheckBox* m_mip;
     QComboBox* m_mode = nullptr;     // RenderMode, by index: the "mode" row's control
     std::vector<QWidget*> m_fields;  // by row of core::renderSettingFields(); null: not shown
     std::array<QDoubleSpinBox*, 6> m_crop{};  // x0, x1, y0, y1, z0, z1: fractions of the box
