@@ -14,6 +14,8 @@
 #include "ui/document/scene_document.h"
 #include "ui/loading/volume_loader.h"
 #include "ui/shell/main_window.h"
+#include "ui/transfer/transfer_function_editor.h"
+#include "ui/transfer/transfer_function_panel.h"
 
 namespace voxscope::ui {
 namespace {
@@ -99,6 +101,30 @@ TEST_F(SceneVolumeUiTest, ASceneWithoutAVolumeKeepsNoneOfThePreviousOne) {
     EXPECT_TRUE(document().volumeSource().isEmpty());
     document().save(path, {});
     EXPECT_FALSE(core::readScene(path.toStdString()).volume);
+}
+
+// A scene saved with a transfer-function range: when its volume arrives, everything drawn over
+// the function's entries (the editor's histogram and axis, the views' classification) must hear
+// of it. They did not, and the editor showed no histogram and an axis of 0 to 255.
+TEST_F(SceneVolumeUiTest, AScenesVolumeUnderItsSavedRangeIsShownInTheTransferFunctionEditor) {
+    core::SceneFileContents scene;
+    scene.scene.add(core::NodeKind::Volume, "lobb");
+    scene.volume = core::VolumeState{"phantom:marschner-lobb:16",  {}, {}, {},
+                                     core::DataRange{20.0, 200.0}, {}, {}};
+    const QString path = m_scratch.filePath("ranged.json");
+    core::writeScene(path.toStdString(), scene);
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    ASSERT_TRUE(m_window->openScene(path));
+    QSignalSpy transferHeard(&document(), &SceneDocument::transferFunctionChanged);
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_TRUE(document().loadedVolume().volume);
+    EXPECT_GE(transferHeard.count(), 1);
+    const TransferFunctionEditor* editor = m_window->transferFunctionPanel()->editor();
+    int bars = 0;
+    for (int bin = 0; bin < TransferFunctionEditor::kSize; ++bin) {
+        bars += editor->barHeight(bin) > 0;
+    }
+    EXPECT_GT(bars, 100);  // the lobb's values spread over the range
 }
 
 }  // namespace

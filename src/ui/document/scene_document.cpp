@@ -55,11 +55,12 @@ void SceneDocument::settle(const VolumeLayer& before) {
     if (dataChanged) {
         ++m_volumeVersion;
     }
-    // A range, or another volume under the default range, changes what the entries mean even
-    // where the flattened function stays the same: the views hear of it either way.
+    // A range, or another volume, changes what the entries mean even where the flattened
+    // function stays the same: the views hear of it either way. With a range set too: the
+    // stored values it maps to are the new volume's (a scene's volume arriving under its
+    // saved range had its views, histogram and axis left on the previous domain).
     const bool shownChanged = updateShownFunction();
-    const bool transferChanged =
-        shownChanged || now.transfer != before.transfer || (dataChanged && !now.transfer.range);
+    const bool transferChanged = shownChanged || now.transfer != before.transfer || dataChanged;
     if (dataChanged || now.source != before.source || now.series != before.series) {
         emit volumeChanged();
     }
