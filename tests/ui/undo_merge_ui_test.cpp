@@ -3,7 +3,9 @@
 // widget that is never shown.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QDoubleSpinBox>
+#include <memory>
 
 #include "ui/document/merge_key.h"
 #include "ui/document/scene_document.h"
@@ -124,6 +126,79 @@ TEST_F(UndoMergeTest, EditsWithoutAKeyNeverMerge) {
     dragStep(id, MergeKey(), 0.5f);
     EXPECT_EQ(steps(), 2);
     EXPECT_FALSE(MergeKey().mergesWith(MergeKey()));
+}
+
+// The Edit menu's Undo is QUndoStack's action, as the main window makes it: its text must name
+// what triggering it (Ctrl+Z) undoes, whatever merged into the top step.
+class UndoTextTest : public UndoMergeTest {
+protected:
+    void SetUp() override {
+        m_undo.reset(m_document.undoStack().createUndoAction(nullptr, "&Undo"));
+    }
+    std::string undoText() const { return m_undo->text().toStdString(); }
+    void setWindow(std::optional<core::WindowLevel> window, const MergeKey& drag) {
+        core::SliceDisplay display = m_document.slices().display;
+        display.window = window;
+        m_document.setSliceDisplay(display, drag);
+    }
+
+    std::unique_ptr<QAction> m_undo;
+};
+
+TEST_F(UndoTextTest, AWindowDragThatEndsWhereItBeganLeavesTheEditBeforeItToUndo) {
+    m_document.addTransferPeak(100.0, {1.0f, 0.0f, 0.0f, 0.5f}, 10.0);
+    const core::WindowLevel start{200.0, 100.0};
+    setWindow(start, {});
+    ASSERT_EQ(undoText(), "&Undo Change the slice window");
+    const MergeKey drag = MergeKey::sliceWindowDrag();
+    setWindow(core::WindowLevel{260.0, 90.0}, drag);
+    setWindow(start, drag);  // back where the press was
+    EXPECT_EQ(steps(), 2);
+    EXPECT_EQ(undoText(), "&Undo Change the slice window");
+    m_undo->trigger();  // the window set before the drag
+    EXPECT_FALSE(m_document.slices().display.window);
+    EXPECT_EQ(undoText(), "&Undo Add a peak at 100");
+    m_undo->trigger();
+    EXPECT_TRUE(m_document.transferPeaks().empty());
+}
+
+TEST_F(UndoTextTest, APeakDragMergedIntoOneStepIsNamedAndUndoneAsOne) {
+    m_document.addTransferPeak(100.0, {1.0f, 0.0f, 0.0f, 0.5f}, 10.0);
+    setWindow(core::WindowLevel{200.0, 100.0}, {});
+    const MergeKey drag = MergeKey::transferPeakDrag();
+    for (const double centre : {110.0, 120.0, 130.0}) {
+        core::TransferPeak peak = m_document.transferPeaks()[0];
+        peak.centre = centre;
+        m_document.setTransferPeak(0, peak, drag);
+    }
+    EXPECT_EQ(steps(), 3);
+    EXPECT_EQ(undoText(), "&Undo Change the peak at 100");
+    m_undo->trigger();
+    EXPECT_DOUBLE_EQ(m_document.transferPeaks()[0].centre, 100.0);
+    EXPECT_TRUE(m_document.slices().display.window);  // the window step below stays
+    EXPECT_EQ(undoText(), "&Undo Change the slice window");
+}
+
+// A save marks the top step clean; an edit after it with the same key is a step of its own (so
+// undo comes back to what the file holds), and the Undo text names that step.
+TEST_F(UndoTextTest, AfterASaveTheSameDragKeyStartsAStepOfItsOwn) {
+    m_document.addTransferPeak(100.0, {1.0f, 0.0f, 0.0f, 0.5f}, 10.0);
+    const MergeKey drag = MergeKey::sliceWindowDrag();
+    setWindow(core::WindowLevel{200.0, 100.0}, drag);
+    m_document.undoStack().setClean();
+    setWindow(core::WindowLevel{300.0, 100.0}, drag);
+    EXPECT_EQ(steps(), 3);
+    EXPECT_EQ(undoText(), "&Undo Change the slice window");
+    m_undo->trigger();
+    EXPECT_TRUE(m_document.undoStack().isClean());
+    EXPECT_EQ(m_document.slices().display.window, (core::WindowLevel{200.0, 100.0}));
+    // And a drag back to the saved window, merged into nothing, leaves the scene unmodified.
+    const MergeKey back = MergeKey::sliceWindowDrag();
+    setWindow(core::WindowLevel{250.0, 100.0}, back);
+    EXPECT_FALSE(m_document.undoStack().isClean());
+    setWindow(core::WindowLevel{200.0, 100.0}, back);
+    EXPECT_TRUE(m_document.undoStack().isClean());
+    EXPECT_EQ(undoText(), "&Undo Change the slice window");
 }
 
 TEST(MergeKey, KeysOfDifferentSourcesDifferWhateverTheirNumbers) {

@@ -183,6 +183,7 @@ private:
     struct LayerPart {
         core::NodeId node = core::kNoNode;
         Value value;
+        bool operator==(const LayerPart&) const = default;
     };
     /// An opening: the scene and every layer, data included, and which was active.
     struct LayeredScene {

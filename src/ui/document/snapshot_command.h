@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QUndoCommand>
+#include <concepts>
 #include <utility>
 
 #include "ui/document/merge_key.h"
@@ -37,6 +38,12 @@ public:
             return false;
         }
         m_after = same->m_after;
+        // A drag that ends where it began changes nothing: QUndoStack drops an obsolete step,
+        // so the Edit menu's Undo names the edit below it, which is what Ctrl+Z then undoes
+        // (a step that changes nothing would take a press and show nothing).
+        if constexpr (std::equality_comparable<Part>) {
+            setObsolete(m_after == m_before);
+        }
         return true;
     }
 
