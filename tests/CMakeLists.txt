@@ -119,6 +119,7 @@ add_executable(voxscope_ui_tests
     ui/broken_gl_ui_test.cpp
     ui/cpu_views_ui_test.cpp
     ui/downsample_ui_test.cpp
+    ui/first_hour_ui_test.cpp
     ui/first_minutes_ui_test.cpp
     ui/gradient_opacity_ui_test.cpp
     ui/main_window_test.cpp

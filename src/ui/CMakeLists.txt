@@ -29,7 +29,9 @@ add_library(voxscope_ui
     panels/properties_panel.cpp
     panels/render_settings_panel.cpp
     shell/application.cpp
+    shell/help_menu.cpp
     shell/main_window.cpp
+    shell/main_window_status.cpp
     shell/opengl_support.cpp
     shell/user_messages.cpp
     transfer/gradient_opacity_editor.cpp
@@ -71,3 +73,9 @@ target_include_directories(voxscope_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(voxscope_ui
     PUBLIC voxscope_render voxscope_core Qt6::Widgets Qt6::OpenGLWidgets)
 voxscope_warnings(voxscope_ui)
+# Help > About names the versions of the medical readers' libraries; only their numbers are
+# taken here (their headers stay in core/io/medical).
+find_package(ITK QUIET CONFIG)
+find_package(GDCM QUIET CONFIG)
+set_source_files_properties(shell/help_menu.cpp PROPERTIES COMPILE_DEFINITIONS
+    "VOXSCOPE_ITK_VERSION=\"${ITK_VERSION}\";VOXSCOPE_GDCM_VERSION=\"${GDCM_VERSION}\"")

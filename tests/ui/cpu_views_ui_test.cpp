@@ -77,7 +77,7 @@ TEST(CpuViews, DrawTheSamePictureAsTheOpenGlViews) {
     for (int i = 0; i < MainWindow::kViewCount; ++i) {
         EXPECT_EQ(qobject_cast<CpuSurface*>(gl->viewport(i)->surface()), nullptr);
         EXPECT_NE(qobject_cast<CpuSurface*>(cpu->viewport(i)->surface()), nullptr);
-        EXPECT_TRUE(cpu->viewport(i)->labelText().contains("drawn on the CPU"));
+        EXPECT_TRUE(cpu->viewport(i)->labelText().endsWith(" (CPU)"));
     }
     for (MainWindow* window : {gl.get(), cpu.get()}) {
         window->document().select(core::kNoNode);  // outlines are compared in the GL tests
@@ -239,7 +239,7 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     for (int i = 0; i < 4; ++i) {
         ViewportWidget* view = window->viewport(i);
         EXPECT_NE(qobject_cast<CpuSurface*>(view->surface()), nullptr);
-        EXPECT_TRUE(view->labelText().contains("drawn on the CPU"));
+        EXPECT_TRUE(view->labelText().endsWith(" (CPU)"));
         EXPECT_TRUE(view->drawError().isEmpty());
         EXPECT_GT(shareNotBackground(voxscope::test::imageOf(view->grabFramebuffer())), 0.05)
             << "view " << i;

@@ -191,10 +191,13 @@ TEST_F(FirstMinutesTest, TheFileMenuOpensVolumesAndTheStatusBarDescribesTheVolum
     auto* info = m_window->statusBar()->findChild<QLabel*>("volumeInfoLabel");
     ASSERT_NE(info, nullptr);
     const core::ValueRange range = document().loadedVolume().volume->valueRange();
-    EXPECT_EQ(info->text(), QString("16x16x16 voxels, spacing 1 x 1 x 1, values %1 to %2 (8-bit)")
-                                .arg(range.min)
-                                .arg(range.max))
+    EXPECT_EQ(info->text(),
+              QString("16x16x16 voxels, values %1 to %2 (8-bit)").arg(range.min).arg(range.max))
         << info->text().toStdString();
+    EXPECT_EQ(info->toolTip(),
+              QString("16x16x16 voxels, spacing 1 x 1 x 1, values %1 to %2 (8-bit)")
+                  .arg(range.min)
+                  .arg(range.max));
 }
 
 // Item 9: once a view is still its picture refines, frame by frame (each jittered on), up to

@@ -43,10 +43,12 @@ inline bool hover(QWidget* widget) {
     return under && (under == widget || widget->isAncestorOf(under) || under->isAncestorOf(widget));
 }
 
-// The File menu's action of this text, as a person would pick it.
-inline QAction* fileMenuAction(const ui::MainWindow& window, const QString& text) {
+// The action of this text in a menu of the menu bar (its title as "&File"), as a person would
+// pick it.
+inline QAction* menuAction(const ui::MainWindow& window, const QString& menuTitle,
+                           const QString& text) {
     for (QAction* menu : window.menuBar()->actions()) {
-        if (menu->text() == "&File") {
+        if (menu->text() == menuTitle) {
             for (QAction* action : menu->menu()->actions()) {
                 if (action->text() == text) {
                     return action;
@@ -54,8 +56,12 @@ inline QAction* fileMenuAction(const ui::MainWindow& window, const QString& text
             }
         }
     }
-    ADD_FAILURE() << "no File menu action " << text.toStdString();
+    ADD_FAILURE() << "no " << menuTitle.toStdString() << " menu action " << text.toStdString();
     return nullptr;
+}
+
+inline QAction* fileMenuAction(const ui::MainWindow& window, const QString& text) {
+    return menuAction(window, "&File", text);
 }
 
 inline void closeWithoutAsking(std::unique_ptr<ui::MainWindow>& window) {

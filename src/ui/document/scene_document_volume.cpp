@@ -4,6 +4,7 @@
 
 #include "core/scene/patient_placement.h"
 #include "ui/document/scene_document.h"
+#include "ui/document/volume_facts.h"
 
 namespace voxscope::ui {
 
@@ -24,7 +25,7 @@ core::NodeId SceneDocument::volumeNode() const { return firstVolumeNode(m_scene)
 
 void SceneDocument::setVolume(LoadedVolume loaded, VolumeArrival arrival) {
     const glm::vec3 extent = loaded.volume->normalizedExtent();
-    const std::string name = QFileInfo(loaded.source).completeBaseName().toStdString();
+    const std::string name = volumeName(loaded.source).toStdString();
     const QString text = tr("Open volume %1").arg(QString::fromStdString(name));
     const core::NodeId existing = volumeNode();
     const bool fresh = arrival == VolumeArrival::Fresh;

@@ -1,5 +1,7 @@
 #include "ui/document/volume_facts.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QObject>
 
 #include "core/volume/downsample.h"
@@ -38,6 +40,19 @@ VolumeFacts volumeFacts(const core::Volume& volume) {
 QString volumeSummary(const core::Volume& volume) {
     const VolumeFacts facts = volumeFacts(volume);
     return QObject::tr("%1, %2, values %3").arg(facts.voxels, facts.size, facts.values);
+}
+
+QString volumeName(const QString& source) {
+    const QFileInfo file(source);
+    if (file.isDir()) {
+        return QDir(source).dirName();  // also where the path ends in a slash
+    }
+    QString name = file.fileName();
+    if (name.endsWith(".gz", Qt::CaseInsensitive)) {
+        name.chop(3);
+    }
+    const qsizetype dot = name.lastIndexOf('.');
+    return dot > 0 ? name.left(dot) : name;
 }
 
 }  // namespace voxscope::ui

@@ -18,4 +18,9 @@ VolumeFacts volumeFacts(const core::Volume& volume);
 /// The three joined, for the status bar.
 QString volumeSummary(const core::Volume& volume);
 
+/// The name a volume's node takes from its source: a file's name without its extension, the
+/// compressed kind's two included ("T1.nii.gz" is "T1"), a folder's whole name (a DICOM
+/// series folder "MR.1.2" keeps its dots), a phantom's source as it is.
+QString volumeName(const QString& source);
+
 }  // namespace voxscope::ui

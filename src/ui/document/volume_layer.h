@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -29,6 +30,9 @@ struct LoadedVolume {
     std::shared_ptr<const core::BrickGrid> bricks;
     QString source;  // the file's path, or phantom:NAME[:N]
     QString series;  // the DICOM series read from a folder of several; empty: the largest
+    /// What the file holds beyond the volume shown ("4D file: the first of its 2 volumes is
+    /// shown"), in the reader's words.
+    QStringList notes;
     /// A copy the GPU can hold (ui/loading/volume_fit.h) has the box-filter factors it was made
     /// with and the source's dims; a volume as loaded has factors (1, 1, 1).
     glm::ivec3 factors{1};

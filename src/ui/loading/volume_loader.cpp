@@ -102,15 +102,21 @@ void VolumeLoader::read(const QString& source, const QString& seriesUid,
                         std::optional<core::TextureBudget> budget) {
     // Raw files and DICOM series report as they are read (a series after each file); NRRD,
     // MetaImage and NIfTI are read in one library call, so their bar moves at the end only.
-    core::Volume volume =
-        core::openVolume(source.toStdString(), seriesUid.toStdString(), [this](double fraction) {
+    core::OpenedVolume opened = core::openVolumeWithFacts(
+        source.toStdString(), seriesUid.toStdString(), [this](double fraction) {
             m_readFraction = fraction;
             m_progress = kReadShare * fraction;
             return !m_cancel.load();
         });
+    core::Volume volume = std::move(opened.volume);
+    QStringList notes;
+    for (const std::string& note : opened.facts.notes) {
+        notes << QString::fromStdString(note);
+    }
     if (!budget || core::fitsBudget(volume.dims(), volume.type(), *budget)) {
         LoadedVolume loaded = withDerivedData(std::move(volume), source);
         loaded.series = seriesUid;
+        loaded.notes = notes;
         m_progress = 1.0;
         finish([this, loaded = std::move(loaded)] { emit this->loaded(loaded); });
         return;
@@ -123,6 +129,7 @@ void VolumeLoader::read(const QString& source, const QString& seriesUid,
     tooLarge.volume = std::make_shared<const core::Volume>(std::move(volume));
     tooLarge.source = source;
     tooLarge.series = seriesUid;
+    tooLarge.notes = notes;
     m_progress = 1.0;
     QMetaObject::invokeMethod(
         this,
@@ -145,6 +152,7 @@ void VolumeLoader::makeCopy(LoadedVolume volume, glm::ivec3 factors) {
     volume.volume.reset();
     LoadedVolume loaded = withDerivedData(std::move(copy), volume.source);
     loaded.series = volume.series;
+    loaded.notes = volume.notes;
     loaded.factors = factors;
     loaded.sourceDims = sourceDims;
     m_progress = 1.0;

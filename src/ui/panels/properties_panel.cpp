@@ -1,5 +1,6 @@
 #include "ui/panels/properties_panel.h"
 
+#include <QCheckBox>
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -7,7 +8,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStackedWidget>
 #include <QVBoxLayout>
+#include <glm/common.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "ui/document/scene_document.h"
@@ -40,11 +43,16 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
     m_hint = new QLabel(tr("Nothing selected: click a node in a view or in the Scene panel."));
     m_hint->setObjectName("propertiesHint");
     m_hint->setWordWrap(true);
+    m_hint->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_hint->setStyleSheet("color: palette(mid); padding: 8px;");
     m_fields = new QWidget;
+    // One above the other in a stack, which is as large as the larger of the two: selecting
+    // nothing must not narrow the dock, which would resize every view.
+    m_pages = new QStackedWidget;
+    m_pages->addWidget(m_fields);
+    m_pages->addWidget(m_hint);
     auto* panel = new QVBoxLayout(this);
-    panel->addWidget(m_hint);
-    panel->addWidget(m_fields);
+    panel->addWidget(m_pages);
     panel->addStretch();
     auto* form = new QFormLayout(m_fields);
     form->setContentsMargins(0, 0, 0, 0);
@@ -68,6 +76,23 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
         }
         form->addRow(tr(groupNames[group]), row);
     }
+    // A patient volume stored with left-handed axes stands in its node as a mirror (a scale of
+    // -1): shown as one, with the scale's size in the boxes above.
+    auto* mirrorRow = new QHBoxLayout;
+    const char* axisNames[3] = {QT_TR_NOOP("x"), QT_TR_NOOP("y"), QT_TR_NOOP("z")};
+    for (int axis = 0; axis < 3; ++axis) {
+        m_mirror[std::size_t(axis)] = new QCheckBox(tr(axisNames[axis]));
+        m_mirror[std::size_t(axis)]->setToolTip(
+            tr("Mirror the node along its %1 axis").arg(tr(axisNames[axis])));
+        mirrorRow->addWidget(m_mirror[std::size_t(axis)]);
+        connect(m_mirror[std::size_t(axis)], &QCheckBox::toggled, this, [this] {
+            if (!m_refreshing) {
+                applyMirror();
+            }
+        });
+    }
+    mirrorRow->addStretch();
+    form->addRow(tr("Mirror"), mirrorRow);
     form->addRow(tr("Colour"), m_colour);
     const char* phongNames[] = {QT_TR_NOOP("Ambient"), QT_TR_NOOP("Diffuse"),
                                 QT_TR_NOOP("Specular"), QT_TR_NOOP("Shininess")};
@@ -84,8 +109,9 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
             [this] { m_document.rename(m_document.selected(), m_name->text()); });
     connect(m_colour, &QPushButton::clicked, this, &PropertiesPanel::chooseColour);
     // A volume node's data: what it holds, how large it is, its values in data units.
-    const char* volumeRows[3] = {QT_TR_NOOP("Voxels"), QT_TR_NOOP("Size"), QT_TR_NOOP("Values")};
-    for (int row = 0; row < 3; ++row) {
+    const char* volumeRows[4] = {QT_TR_NOOP("Voxels"), QT_TR_NOOP("Size"), QT_TR_NOOP("Values"),
+                                 QT_TR_NOOP("Note")};
+    for (int row = 0; row < 4; ++row) {
         m_volumeFacts[row] = new QLabel;
         m_volumeFacts[row]->setWordWrap(true);
         m_volumeFacts[row]->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -99,8 +125,7 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
 
 void PropertiesPanel::refresh() {
     const core::NodeId id = m_document.selected();
-    m_hint->setVisible(id == core::kNoNode);
-    m_fields->setVisible(id != core::kNoNode);
+    m_pages->setCurrentWidget(id == core::kNoNode ? m_hint : m_fields);
     if (id == core::kNoNode) {
         return;
     }
@@ -108,11 +133,14 @@ void PropertiesPanel::refresh() {
     const core::SceneNode& node = m_document.scene().node(id);
     m_name->setText(QString::fromStdString(node.name));
     const glm::vec3 euler = glm::degrees(glm::eulerAngles(node.transform.rotation));
-    const glm::vec3 values[3] = {node.transform.translation, euler, node.transform.scale};
+    const glm::vec3 values[3] = {node.transform.translation, euler, glm::abs(node.transform.scale)};
     for (int group = 0; group < 3; ++group) {
         for (int axis = 0; axis < 3; ++axis) {
             m_transform[group][axis]->setValue(values[group][axis]);
         }
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        m_mirror[std::size_t(axis)]->setChecked(node.transform.scale[axis] < 0.0f);
     }
     // A volume's look is its transfer function: the material rows are for primitives.
     const bool primitive =
@@ -140,13 +168,17 @@ QString PropertiesPanel::volumeFact(int row) const {
 void PropertiesPanel::showVolumeFacts(bool volumeNode, const core::Volume* volume) {
     const VolumeFacts facts =
         volume ? volumeFacts(*volume) : VolumeFacts{tr("(not loaded)"), {}, {}};
-    const QString texts[3] = {facts.voxels, facts.size, facts.values};
-    for (int row = 0; row < 3; ++row) {
+    const QStringList& notes = m_document.loadedVolume().notes;
+    const QString texts[4] = {facts.voxels, facts.size, facts.values,
+                              volume ? notes.join("\n") : QString()};
+    for (int row = 0; row < 4; ++row) {
         m_volumeFacts[row]->setText(texts[row]);
         // By the node's kind only, never by whether its data is there: the rows appearing and
         // going while a scene reopens over a shown volume resized the views at a moment that
         // crashed Mesa's glXSwapBuffers under Xvfb (in 5 of 8 runs; none with this).
-        m_form->setRowVisible(m_volumeFacts[row], volumeNode);
+        // The notes' row only where there are notes (the later volumes of a 4D file).
+        m_form->setRowVisible(m_volumeFacts[row],
+                              row < 3 ? volumeNode : volumeNode && !texts[row].isEmpty());
     }
 }
 
@@ -163,9 +195,27 @@ void PropertiesPanel::applyTransform(int group) {
     } else if (group == 1) {
         transform.rotation = glm::quat(glm::radians(v));
     } else {
-        transform.scale = v;
+        transform.scale = v * mirrorSigns();
     }
     m_document.setTransform(id, transform, MergeKey::propertyField(id, group));
+}
+
+void PropertiesPanel::applyMirror() {
+    const core::NodeId id = m_document.selected();
+    if (id == core::kNoNode) {
+        return;
+    }
+    core::Transform transform = m_document.scene().node(id).transform;
+    transform.scale = glm::abs(transform.scale) * mirrorSigns();
+    m_document.setTransform(id, transform);  // a click: a step of its own
+}
+
+glm::vec3 PropertiesPanel::mirrorSigns() const {
+    glm::vec3 signs(1.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+        signs[axis] = m_mirror[std::size_t(axis)]->isChecked() ? -1.0f : 1.0f;
+    }
+    return signs;
 }
 
 void PropertiesPanel::applyMaterial() {

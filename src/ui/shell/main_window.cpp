@@ -8,11 +8,12 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
-#include <QStatusBar>
 #include <QToolBar>
 
 #include "core/base/input_error.h"
@@ -21,13 +22,12 @@
 #include "core/volume/volume.h"
 #include "ui/document/scene_document.h"
 #include "ui/document/scene_files.h"
-#include "ui/document/volume_facts.h"
 #include "ui/loading/load_workflow.h"
-#include "ui/loading/volume_fit.h"
 #include "ui/loading/volume_loader.h"
 #include "ui/panels/outliner_panel.h"
 #include "ui/panels/properties_panel.h"
 #include "ui/panels/render_settings_panel.h"
+#include "ui/shell/help_menu.h"
 #include "ui/shell/opengl_support.h"
 #include "ui/transfer/transfer_function_panel.h"
 #include "ui/views/interaction/look_from.h"
@@ -51,9 +51,16 @@ constexpr PrimitiveEntry kPrimitives[] = {
     {core::NodeKind::Plane, QT_TRANSLATE_NOOP("MainWindow", "Plane")},
 };
 
-const QString kMouseHint = QObject::tr(
-    "Left: select, drag to move or turn (W / E) | Right: orbit (pan in 2D views) | "
-    "Middle or Shift+Right: pan | Wheel: zoom | F: frame selection");
+// A dock's panel in a scroll area that asks for the panel's whole size (QScrollArea's own hint
+// stops at 24 lines): where there is room nothing scrolls; a small screen, or a dock made
+// narrow, scrolls instead of cutting the panel or pushing the window off the screen.
+class DockScrollArea final : public QScrollArea {
+public:
+    QSize sizeHint() const override {
+        const QSize panel = widget() ? widget()->sizeHint() : QSize();
+        return panel + QSize(verticalScrollBar()->sizeHint().width(), 0);
+    }
+};
 
 }  // namespace
 
@@ -100,7 +107,7 @@ MainWindow::MainWindow(ViewDrawing drawing)
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     if (!settings.contains("window/geometry")) {
-        resize(1280, 860);
+        fitTo(screen()->availableGeometry().size());
     }
 }
 
@@ -120,48 +127,6 @@ MainWindow::DrawingChoice MainWindow::chooseDrawing(ViewDrawing drawing) {
                 gl.renderer};
     }
     return {{}, gl.renderer};
-}
-
-void MainWindow::buildStatusBar() {
-    m_frameTime = new QLabel;
-    m_frameTime->setMinimumWidth(m_frameTime->fontMetrics().horizontalAdvance("frame 0000.0 ms") +
-                                 8);
-    connect(m_views, &ViewGrid::frameTimed, this,
-            [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
-    // Which renderer draws the views, always: a user comparing timings needs to know.
-    if (!m_drawing.cpuReason.isEmpty()) {
-        auto* note = new QLabel(tr("Views drawn on the CPU (%1)").arg(m_drawing.cpuReason));
-        note->setObjectName("cpuViewsLabel");
-        note->setStyleSheet("color: #b35c00;");
-        statusBar()->addPermanentWidget(note);
-    } else {
-        // The driver's name without its details: the whole string is in the tooltip.
-        const QString& renderer = m_drawing.glRenderer;
-        const QString name = shortRendererName(renderer);
-        auto* note = new QLabel(isSoftwareRenderer(renderer) ? tr("OpenGL: %1 (software)").arg(name)
-                                                             : tr("OpenGL: %1").arg(name));
-        note->setToolTip(renderer);
-        note->setObjectName("openGlLabel");
-        statusBar()->addPermanentWidget(note);
-    }
-    m_volumeInfo = new QLabel;
-    m_volumeInfo->setObjectName("volumeInfoLabel");
-    statusBar()->addPermanentWidget(m_volumeInfo);
-    statusBar()->addPermanentWidget(m_frameTime);
-    // Says, for as long as it shows, that the volume is a downsampled copy (volume_fit.h).
-    m_downsampled = new QLabel;
-    m_downsampled->setObjectName("downsampledLabel");
-    m_downsampled->setStyleSheet("color: #b35c00; font-weight: bold;");
-    m_downsampled->hide();
-    statusBar()->addPermanentWidget(m_downsampled);
-    statusBar()->showMessage(kMouseHint);
-    // Under the cursor in a slice view: the voxel's value, index and position.
-    for (int i = 0; i < ViewGrid::kViewCount; ++i) {
-        connect(m_views->viewport(i), &ViewportWidget::sliceProbed, this,
-                [this](const QString& text) {
-                    statusBar()->showMessage(text.isEmpty() ? kMouseHint : text);
-                });
-    }
 }
 
 ViewportWidget* MainWindow::viewport(int index) const { return m_views->viewport(index); }
@@ -184,7 +149,13 @@ void MainWindow::addDock(const QString& title, const char* objectName, QWidget* 
                          Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(objectName);  // the key restoreState keeps its place under
-    dock->setWidget(panel);
+    // A panel larger than its share of a small screen (1024 x 700) scrolls, rather than
+    // pushing the status bar over its last rows or squeezing the views.
+    auto* scroll = new DockScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock->setWidget(scroll);
     addDockWidget(area, dock);
     m_docks.push_back(dock);
 }
@@ -213,8 +184,10 @@ void MainWindow::buildMenus() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = m_document->undoStack().createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
+    undo->setProperty("helpName", tr("Undo"));  // its text names the step it undoes
     QAction* redo = m_document->undoStack().createRedoAction(this, tr("&Redo"));
     redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redo->setProperty("helpName", tr("Redo"));
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -231,6 +204,7 @@ void MainWindow::buildMenus() {
     for (const PrimitiveEntry& entry : kPrimitives) {
         QAction* action = add->addAction(tr(entry.label), this,
                                          [this, kind = entry.kind] { addPrimitive(kind); });
+        action->setToolTip(tr("Add a %1 beside the scene").arg(tr(entry.label).toLower()));
         toolbar->addAction(action);
     }
     toolbar->addSeparator();
@@ -241,8 +215,14 @@ void MainWindow::buildMenus() {
                                               {Tool::Rotate, tr("Turn (E)")},
                                               {Tool::Crop, tr("Crop (C)")}};
     const Qt::Key keys[] = {Qt::Key_Q, Qt::Key_W, Qt::Key_E, Qt::Key_C};
+    const QString tips[] = {
+        tr("A left click selects what the picture shows there"),
+        tr("A left drag on a node moves it in the plane facing you"),
+        tr("A left drag on a node turns it about its origin"),
+        tr("Handles on the crop box's faces and on the clip plane: drag them to cut")};
     for (int i = 0; i < 4; ++i) {
         QAction* action = toolbar->addAction(tools[i].second);
+        action->setToolTip(tips[i]);
         action->setCheckable(true);
         action->setShortcut(keys[i]);
         action->setData(int(tools[i].first));
@@ -280,6 +260,7 @@ void MainWindow::buildMenus() {
     for (QDockWidget* dock : m_docks) {
         panels->addAction(dock->toggleViewAction());
     }
+    addHelpMenu(*this, m_drawing.cpuReason.isEmpty() ? m_drawing.glRenderer : QString());
 }
 
 void MainWindow::setTool(Tool tool) {
@@ -299,9 +280,10 @@ void MainWindow::addPrimitive(core::NodeKind kind) {
             for (const core::NodeId id : m_document->scene().depthFirst()) {
                 count += m_document->scene().node(id).kind == kind;
             }
-            m_document->addNode(kind, QString("%1 %2").arg(tr(entry.label)).arg(count),
-                                core::placeNewPrimitive(m_document->scene()));
-            m_views->frameAll();  // beside the scene, so every view takes it in
+            const core::NodeId id =
+                m_document->addNode(kind, QString("%1 %2").arg(tr(entry.label)).arg(count),
+                                    core::placeNewPrimitive(m_document->scene()));
+            m_views->frameAllWhereOutOfView(id);  // placed beside the scene: maybe out of view
         }
     }
 }
@@ -428,23 +410,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     event->accept();
-}
-
-void MainWindow::updateTitle() {
-    const QString name = m_document->filePath().isEmpty()
-                             ? tr("untitled")
-                             : QFileInfo(m_document->filePath()).fileName();
-    const QString note = m_document->volumeNode() != core::kNoNode
-                             ? downsampleNote(m_document->loadedVolume())
-                             : QString();
-    setWindowTitle(note.isEmpty() ? QString("%1[*] - Voxscope").arg(name)
-                                  : QString("%1 (%2)[*] - Voxscope").arg(name, note));
-    setWindowModified(m_document->isModified());
-    const std::shared_ptr<const core::Volume>& volume = m_document->loadedVolume().volume;
-    m_volumeInfo->setText(
-        volume && m_document->volumeNode() != core::kNoNode ? volumeSummary(*volume) : QString());
-    m_downsampled->setText(note.isEmpty() ? QString() : tr("Volume %1").arg(note));
-    m_downsampled->setVisible(!note.isEmpty());
 }
 
 }  // namespace voxscope::ui

@@ -74,6 +74,10 @@ public:
     void setTool(Tool tool);
     /// One large view (the one with focus) or all four.
     void setSingleView(bool single);
+    /// The first start's layout for a screen of this size: 1280 x 860 where that fits; on a
+    /// smaller screen the window fills it and the docks share one column as tabs, so that the
+    /// four views keep a usable size.
+    void fitTo(QSize available);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

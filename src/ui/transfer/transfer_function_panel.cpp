@@ -48,6 +48,9 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     for (int c = 0; c < 4; ++c) {
         m_channelBoxes[c] = new QCheckBox(names[c]);
         m_channelBoxes[c]->setChecked(true);
+        m_channelBoxes[c]->setToolTip(c < 3
+                                          ? tr("Drawing in the editor changes this colour channel")
+                                          : tr("Drawing in the editor changes the opacity"));
         channels->addWidget(m_channelBoxes[c]);
         connect(m_channelBoxes[c], &QCheckBox::toggled, this,
                 [this] { m_editor->setChannels(checkedChannels()); });
@@ -55,6 +58,8 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     channels->addStretch();
     channels->addWidget(m_logarithmic);
     m_logarithmic->setChecked(m_editor->logarithmic());
+    m_logarithmic->setToolTip(
+        tr("Bar heights as log(1 + count): the tissue shows beside a CT's air"));
     connect(m_logarithmic, &QCheckBox::toggled, m_editor, &TransferFunctionEditor::setLogarithmic);
     layout->addLayout(channels);
 
@@ -80,6 +85,10 @@ TransferFunctionPanel::TransferFunctionPanel(SceneDocument& document, QWidget* p
     auto* load = new QPushButton(tr("Load..."));
     auto* smoothButton = new QPushButton(tr("Smooth"));
     auto* resetButton = new QPushButton(tr("Reset"));
+    save->setToolTip(tr("Write the transfer function to a file (a ParaView preset, JSON)"));
+    load->setToolTip(tr("Read a transfer function from a file"));
+    smoothButton->setToolTip(tr("Smooth the checked channels' curves (one undo step)"));
+    resetButton->setToolTip(tr("The checked channels back to a straight ramp, and no peaks"));
     buttons->addWidget(save, 0, 0);
     buttons->addWidget(load, 0, 1);
     buttons->addWidget(smoothButton, 1, 0);

@@ -21,7 +21,9 @@ public:
     QImage drawNow(core::ViewFrame frame) override;
     bool framePending() const override;
     std::optional<render::GpuLimits> gpuLimits() override { return std::nullopt; }
-    QString drawnWith() const override { return tr("drawn on the CPU"); }
+    /// Short: the view's title ("Top (CPU)") must clear the slice selector in its corner; the
+    /// status bar says why the views draw on the CPU.
+    QString drawnWith() const override { return tr("CPU"); }
 
     /// A frame is being drawn on the worker thread now.
     bool isDrawing() const;

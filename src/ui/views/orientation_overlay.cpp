@@ -22,7 +22,6 @@ void drawEdgeLetters(QPainter& painter, QSize size, const std::array<QString, 4>
     QFont font = painter.font();
     font.setBold(true);
     painter.setFont(font);
-    painter.setPen(QColor(240, 220, 120));
     const int w = size.width(), h = size.height(), m = kMarginPixels;
     const std::array<QRect, 4> boxes{QRect(m, 0, 40, h), QRect(w - 40 - m, 0, 40, h),
                                      QRect(0, m + 18, w, 20),
@@ -30,7 +29,16 @@ void drawEdgeLetters(QPainter& painter, QSize size, const std::array<QString, 4>
     const std::array<int, 4> alignment{
         Qt::AlignLeft | Qt::AlignVCenter, Qt::AlignRight | Qt::AlignVCenter,
         Qt::AlignHCenter | Qt::AlignTop, Qt::AlignHCenter | Qt::AlignBottom};
+    // A dark outline under the yellow: on a bright slice (bone, a T1's fat) the letters would
+    // otherwise vanish into it.
+    const std::array<QPoint, 8> outline{QPoint(-1, -1), QPoint(0, -1), QPoint(1, -1), QPoint(-1, 0),
+                                        QPoint(1, 0),   QPoint(-1, 1), QPoint(0, 1),  QPoint(1, 1)};
     for (std::size_t edge = 0; edge < 4; ++edge) {
+        painter.setPen(QColor(20, 20, 20));
+        for (const QPoint offset : outline) {
+            painter.drawText(boxes[edge].translated(offset), alignment[edge], letters[edge]);
+        }
+        painter.setPen(QColor(240, 220, 120));
         painter.drawText(boxes[edge], alignment[edge], letters[edge]);
     }
     painter.restore();

@@ -5,6 +5,9 @@
 #include <QGridLayout>
 #include <QTimer>
 #include <algorithm>
+#include <cmath>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "core/scene/framing.h"
 #include "ui/document/scene_document.h"
@@ -97,6 +100,39 @@ void ViewGrid::frameAll() {
         return;
     }
     frame(bounds->centre, bounds->radius);
+}
+
+namespace {
+
+// The sphere's extreme points along the camera's axes all lie in front of it and inside the
+// view's clip square.
+bool showsWhole(const ViewportWidget& view, const core::BoundingSphere& sphere) {
+    const glm::mat4 viewFromWorld = view.camera().viewMatrix();
+    const glm::mat4 clipFromWorld = view.camera().projectionMatrix(view.aspect()) * viewFromWorld;
+    const glm::mat3 worldFromView = glm::transpose(glm::mat3(viewFromWorld));
+    for (int axis = 0; axis < 3; ++axis) {
+        for (const float side : {-1.0f, 1.0f}) {
+            const glm::vec3 point = sphere.centre + side * sphere.radius * worldFromView[axis];
+            const glm::vec4 clip = clipFromWorld * glm::vec4(point, 1.0f);
+            if (!(clip.w > 0.0f) || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+void ViewGrid::frameAllWhereOutOfView(core::NodeId id) {
+    const core::BoundingSphere node = core::nodeBounds(m_document.scene(), id);
+    const std::optional<core::BoundingSphere> all = core::sceneBounds(m_document.scene());
+    for (ViewportWidget* viewport : m_viewports) {
+        if (all && !showsWhole(*viewport, node)) {
+            viewport->camera().frame(all->centre, all->radius, viewport->aspect());
+            viewport->redraw();
+        }
+    }
 }
 
 void ViewGrid::frame(glm::vec3 centre, float radius) {

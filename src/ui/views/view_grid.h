@@ -37,6 +37,10 @@ public:
     void frameSelection();
     /// Every view framed on the whole scene (its standard camera when empty).
     void frameAll();
+    /// Frames on the whole scene only the views that do not show all of node `id` (a node just
+    /// added): a view that shows it keeps its camera, so what the user sees there stays under
+    /// the pointer.
+    void frameAllWhereOutOfView(core::NodeId id);
     void resetCameras();
     /// The standard cameras, each framed on the whole scene (Home).
     void home();
