@@ -61,6 +61,7 @@ fuzz: deps
 
 bench: build
 	$(BUILD_DIR)/bench/voxscope_core_bench --benchmark_counters_tabular=true
+	$(BUILD_DIR)/bench/voxscope_pass_bench --benchmark_counters_tabular=true
 
 # Voxscope against VTK 9.1's GPU and CPU ray casters doing the same work (scripts/bench_compare.py):
 # one table of ms per frame, results.json and side-by-side first frames in $(BUILD_DIR)/bench-compare.

@@ -5,6 +5,12 @@ target_link_libraries(voxscope_core_bench PRIVATE voxscope_core benchmark::bench
 target_compile_definitions(voxscope_core_bench PRIVATE VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}")
 voxscope_warnings(voxscope_core_bench)
 
+# Whole-volume passes against a plain memcpy of the same bytes.
+add_executable(voxscope_pass_bench pass_bench.cpp)
+target_link_libraries(voxscope_pass_bench PRIVATE voxscope_core benchmark::benchmark)
+target_compile_definitions(voxscope_pass_bench PRIVATE VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}")
+voxscope_warnings(voxscope_pass_bench)
+
 # Voxscope's DICOM series reader against ITK's ImageSeriesReader (scripts/dicom_load_compare.sh).
 # A tool, not the application, so it may link ITK's GDCM IO itself; not a test, so ctest never
 # runs it.

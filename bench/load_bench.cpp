@@ -135,20 +135,6 @@ void brickOccupancy(benchmark::State& state, const char* name) {
     state.SetItemsProcessed(std::int64_t(state.iterations() * bricks.ranges().size()));
 }
 
-// A volume's bricks: their value ranges and the fast caster's 4^3 cell blocks', once a load.
-void brickGrid(benchmark::State& state, const char* name) {
-    const auto path = dataFile(name);
-    if (skipWithoutData(state, path)) {
-        return;
-    }
-    const Volume volume = loadRaw(path);
-    for (auto _ : state) {
-        const BrickGrid bricks(volume);
-        benchmark::DoNotOptimize(bricks.cellBlockRanges().data());
-    }
-    state.SetItemsProcessed(std::int64_t(state.iterations() * volume.voxelCount()));
-}
-
 // What a transfer-function edit costs the fast CPU caster before its first frame: occupancy,
 // the nine distance maps and the cell blocks' flags (a new function each time: no cache hit).
 void fastSkipTables(benchmark::State& state, const char* name) {
@@ -192,7 +178,6 @@ void sliceStep(benchmark::State& state, const char* name, SliceAxis axis) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(brickGrid, pancreas16, "pancreas16.raw")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(fastSkipTables, cthead16, "cthead16.raw")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -9,6 +9,7 @@ add_executable(voxscope_unit_tests
     unit/auto_transfer_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
+    unit/cli_bench_memory_test.cpp
     unit/cli_medical_test.cpp
     unit/cli_test.cpp
     unit/cli_transfer_test.cpp
@@ -56,6 +57,7 @@ add_executable(voxscope_unit_tests
     unit/view_camera_test.cpp
     unit/view_frame_test.cpp
     unit/volume_cut_test.cpp
+    unit/volume_scan_test.cpp
     unit/volume_test.cpp
     unit/voxel_storage_test.cpp
 )

@@ -11,6 +11,7 @@
 #include "cli/frame_renderer.h"
 #include "cli/render_command.h"
 #include "core/base/input_error.h"
+#include "core/base/voxel_memory.h"
 #include "core/cpu/fast/fast_ray_caster.h"
 #include "core/io/volume_source.h"
 #include "core/scene/still_frame.h"
@@ -47,7 +48,11 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     }
     RenderJob job = makeRenderJob(options);
 
-    auto start = Clock::now();
+    // Voxel data already held (an in-process caller's volumes) is not this bench's.
+    const std::uint64_t voxelBytesBefore = core::voxelBytesHeld();
+    core::resetPeakVoxelBytes();
+    const Clock::time_point loadStart = Clock::now();
+    auto start = loadStart;
     const core::Volume volume = core::openVolume(options.source, options.series);
     const double loadMs = millisecondsSince(start);
     // After the volume: --tf auto and Slicer presets need its histogram, domain and units.
@@ -70,6 +75,7 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
     start = Clock::now();
     drawFrom(job.camera);  // the warm-up: shader variants, texture residency, caches
     const double firstFrameMs = millisecondsSince(start);
+    const double firstPictureMs = millisecondsSince(loadStart);
     std::vector<double> times;
     for (int frameIndex = 0; frameIndex < frames; ++frameIndex) {
         core::OrbitCamera camera = job.camera;
@@ -105,6 +111,11 @@ void runBench(const RenderOptions& options, int frames, std::ostream& out) {
         {"gsamples_per_s", double(samples) / (median(times) * 1e6)},
         {"load_ms", loadMs},
         {"upload_ms", uploadMs},
+        // Contracts section 6: from the start of the load to the end of the first frame.
+        {"first_picture_ms", firstPictureMs},
+        // Host bytes of voxel data at their peak (core/base/voxel_memory.h): the volume's
+        // buffer, its scan's counts and brick ranges, precomputed gradients where made.
+        {"peak_voxel_bytes", core::peakVoxelBytes() - voxelBytesBefore},
     };
     out << result.dump() << '\n';
 }

@@ -13,6 +13,7 @@ add_library(voxscope_core
     base/axis_ticks.cpp
     base/image.cpp
     base/input_error.cpp
+    base/voxel_memory.cpp
     cpu/cpu_rasterizer.cpp
     cpu/cpu_ray_marcher.cpp
     cpu/cpu_view_layers.cpp
@@ -62,6 +63,7 @@ add_library(voxscope_core
     volume/phantom.cpp
     volume/value_domain.cpp
     volume/volume.cpp
+    volume/volume_scan.cpp
     volume/volume_geometry.cpp
     volume/volume_slice.cpp
 )

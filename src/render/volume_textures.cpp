@@ -1,7 +1,6 @@
 #include "render/volume_textures.h"
 
 #include <algorithm>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,9 @@ core::Volume placeholderVolume() {
     volume.updateValueRange();
     return volume;
 }
+
+// Slices of gradient texels made and uploaded at once (16 MiB for 512 x 512 slices).
+constexpr int kGradientSlabSlices = 16;
 
 // A brick-sized 3D texture read with texelFetch: nearest, no mipmaps.
 Texture makeBrickTexture(GLint internalFormat, GLenum format, GLenum type, glm::ivec3 size,
@@ -104,14 +106,24 @@ void VolumeTextures::prepareGradients(const core::Volume& volume,
     if (volume.voxelCount() > core::GradientVolume::kMaxVoxels) {
         return;
     }
-    std::optional<core::GradientVolume> made;
-    if (!precomputed) {
-        made.emplace(volume);
+    if (precomputed) {
+        m_gradients = makeVoxelTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, precomputed->dims(),
+                                       precomputed->texels().data());
+        m_gradientValueRange = precomputed->valueRange();
+        return;
     }
-    const core::GradientVolume& gradients = precomputed ? *precomputed : *made;
-    m_gradients = makeVoxelTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, gradients.dims(),
-                                   gradients.texels().data());
-    m_gradientValueRange = gradients.valueRange();
+    // Made and uploaded a slab of slices at a time: the host holds kGradientSlabSlices slices of
+    // texels, never a second volume of 4 bytes a voxel.
+    const glm::ivec3 dims = volume.dims();
+    m_gradients = makeVoxelTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, dims, nullptr);
+    std::vector<glm::u8vec4> texels(std::size_t(dims.x) * dims.y * kGradientSlabSlices);
+    for (int z = 0; z < dims.z; z += kGradientSlabSlices) {
+        const int slices = std::min(kGradientSlabSlices, dims.z - z);
+        core::GradientVolume::encodeGradientSlab(volume, z, z + slices, texels.data());
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, dims.x, dims.y, slices, GL_RGBA,
+                        GL_UNSIGNED_BYTE, texels.data());
+    }
+    m_gradientValueRange = core::GradientVolume::valueRangeFor(volume);
 }
 
 void VolumeTextures::setValueDomain(core::ValueDomain domain) {

@@ -80,6 +80,26 @@ TEST(GradientVolume, FlatRegionsDecodeToZero) {
     EXPECT_EQ(gradients.valueRange(), 1.0f);  // no division by a zero range
 }
 
+TEST(GradientVolume, SlabsAreTheWholeVolumesSlices) {
+    // The texels of slices 3..6 of a 7 x 5 x 9 volume, made alone (as the GPU upload makes them
+    // a slab at a time), are the whole GradientVolume's texels of those slices, the first and
+    // last slabs at the clamped borders included.
+    Volume volume = rampVolume({7, 5, 9}, 2, 11);
+    for (std::uint64_t i = 0; i < volume.voxelCount(); ++i) {
+        volume.voxels16()[i] = std::uint16_t(volume.voxels16()[i] + (i * 37) % 50);
+    }
+    volume.updateValueRange();
+    const GradientVolume whole(volume);
+    EXPECT_EQ(GradientVolume::valueRangeFor(volume), whole.valueRange());
+    const std::size_t slice = 7 * 5;
+    for (const auto& [zBegin, zEnd] : {std::pair{0, 3}, std::pair{3, 7}, std::pair{7, 9}}) {
+        std::vector<glm::u8vec4> slab(slice * std::size_t(zEnd - zBegin));
+        GradientVolume::encodeGradientSlab(volume, zBegin, zEnd, slab.data());
+        const auto first = whole.texels().begin() + std::ptrdiff_t(slice * zBegin);
+        EXPECT_TRUE(std::equal(slab.begin(), slab.end(), first)) << zBegin << ".." << zEnd;
+    }
+}
+
 TEST(GradientVolume, SampleInterpolatesTheTexelsTrilinearly) {
     const GradientVolume gradients(rampVolume({10, 4, 4}, 0, 3));
     const glm::vec4 a = gradients.sample({0.0f, 1.0f, 1.0f});

@@ -12,6 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include <fcntl.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
 #include "core/base/input_error.h"
 
 namespace voxscope::core {
@@ -155,26 +160,60 @@ void swapBytesOnBigEndianHosts(Volume& volume) {
     }
 }
 
-// Reads `bytes` into `destination` with as few read calls as the progress reports allow.
-void readPayload(std::ifstream& in, std::span<std::byte> destination, const LoadProgress& progress,
-                 const InputErrorSource& err) {
-    // Without a progress callback one read does it all; with one, 16 MiB chunks keep the
-    // progress bar and the cancel button responsive.
-    const std::size_t chunk = progress ? std::size_t{16} << 20 : destination.size();
-    for (std::size_t done = 0; done < destination.size();) {
-        const std::size_t count = std::min(chunk, destination.size() - done);
-        in.read(reinterpret_cast<char*>(destination.data() + done), std::streamsize(count));
-        if (static_cast<std::size_t>(in.gcount()) != count) {
-            err.fail("payload", std::to_string(destination.size()) + " readable bytes",
-                     std::to_string(done + std::size_t(in.gcount())) +
+// Chunks the payload is read in: each a pread of its own, so that the page faults and the
+// kernel's zeroing of the fresh buffer, most of a large load's time, are shared out over the
+// cores (TBB) instead of falling on one.
+constexpr std::size_t kChunkBytes = std::size_t{16} << 20;
+
+// Reads `count` bytes at `offset` of the file into `destination`, however many calls it takes.
+void readChunk(int file, std::uint64_t offset, std::byte* destination, std::size_t count,
+               std::uint64_t payloadStart, std::size_t payloadBytes, const InputErrorSource& err) {
+    std::size_t done = 0;
+    while (done < count) {
+        const ssize_t got = pread(file, destination + done, count - done, off_t(offset + done));
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            err.fail("payload", std::to_string(payloadBytes) + " readable bytes",
+                     std::to_string(offset + done - payloadStart) +
                          " (the file changed or could not be read)");
         }
-        done += count;
-        if (progress && !progress(double(done) / double(destination.size()))) {
+        done += std::size_t(got);
+    }
+}
+
+// The payload at `offset` into the volume's buffer, chunks in parallel. With a progress
+// callback, in rounds of a few chunks a core, the callback called on this thread between rounds
+// so that the progress bar and the cancel button stay responsive.
+void readPayload(int file, std::uint64_t offset, std::span<std::byte> destination,
+                 const LoadProgress& progress, const InputErrorSource& err) {
+    const std::size_t chunks = (destination.size() + kChunkBytes - 1) / kChunkBytes;
+    const std::size_t perRound =
+        progress ? std::size_t(4 * tbb::this_task_arena::max_concurrency()) : chunks;
+    for (std::size_t first = 0; first < chunks; first += perRound) {
+        const std::size_t last = std::min(chunks, first + perRound);
+        tbb::parallel_for(first, last, [&](std::size_t chunk) {
+            const std::size_t start = chunk * kChunkBytes;
+            const std::size_t count = std::min(kChunkBytes, destination.size() - start);
+            readChunk(file, offset + start, destination.data() + start, count, offset,
+                      destination.size(), err);
+        });
+        if (progress && !progress(double(last) / double(chunks))) {
             throw LoadCancelled();
         }
     }
 }
+
+// Closes the file descriptor it holds.
+struct OpenFile {
+    int descriptor;
+    ~OpenFile() {
+        if (descriptor >= 0) {
+            close(descriptor);
+        }
+    }
+};
 
 }  // namespace
 
@@ -205,10 +244,11 @@ Volume loadRaw(const std::filesystem::path& path, const LoadProgress& progress) 
     const VoxelType type = voxelTypeForPayload(header, payloadBytes, err);
 
     Volume volume(header.dims, header.spacing, type);
-    const auto buffer = volume.bytes();
-    in.clear();
-    in.seekg(static_cast<std::streamoff>(header.byteCount));
-    readPayload(in, buffer, progress, err);
+    const OpenFile file{open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (file.descriptor < 0) {
+        err.fail("", "a readable file", std::string("an error: ") + std::strerror(errno));
+    }
+    readPayload(file.descriptor, header.byteCount, volume.bytes(), progress, err);
     swapBytesOnBigEndianHosts(volume);
     volume.updateValueRange();
     return volume;

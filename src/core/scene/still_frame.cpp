@@ -11,7 +11,8 @@ ViewVolume stillVolume(std::shared_ptr<const Volume> volume, const RenderSetting
     if (settings.emptySpaceSkipping) {
         still.bricks = std::make_shared<const BrickGrid>(*volume);
     }
-    if (readsPrecomputedGradients(settings) && volume->voxelCount() <= GradientVolume::kMaxVoxels) {
+    if (readsPrecomputedGradients(settings) &&
+        volume->voxelCount() <= GradientVolume::kMaxVoxelsByDefault) {
         still.gradients = std::make_shared<const GradientVolume>(*volume);
     }
     still.volume = std::move(volume);

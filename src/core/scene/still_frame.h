@@ -15,8 +15,9 @@ namespace voxscope::core {
 /// The volume data every picture of a command needs, made once for all its frames and the
 /// same for every renderer: bricks for empty-space skipping where the settings skip, and the
 /// precomputed gradients where the settings read them (readsPrecomputedGradients) and the
-/// volume has no more than GradientVolume::kMaxVoxels voxels, the application loader's limit.
-/// Without them shading takes its central differences on the fly, on the GPU as on the CPU.
+/// volume has no more than GradientVolume::kMaxVoxelsByDefault voxels. Without them the CPU
+/// casters take central differences on the fly; the GPU's textures make their own up to
+/// GradientVolume::kMaxVoxels.
 ViewVolume stillVolume(std::shared_ptr<const Volume> volume, const RenderSettings& settings);
 
 /// A scene of one volume node, placed as the application places a volume opened alone (a

@@ -3,81 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cmath>
 
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
-#include <span>
-
-#include <tbb/parallel_for.h>
 
 namespace voxscope::core {
 
 namespace {
-
-// The voxels block b of `size` reads along one axis of n voxels: [size b + lowReach,
-// size b + size - 1 + highReach], clamped to the volume.
-struct Reach {
-    int size, lowReach, highReach;
-    int first(int b) const { return std::max(size * b + lowReach, 0); }
-    int last(int b, int n) const { return std::min(size * b + size - 1 + highReach, n - 1); }
-};
-
-ValueRange merged(ValueRange a, ValueRange b) {
-    return {std::min(a.min, b.min), std::max(a.max, b.max)};
-}
-
-// Per block of reach.size^3 voxels (ceil(dims / size) of them, x fastest), the smallest and
-// largest voxel it reaches on each axis. Separable: blocks along x per row, then along y per
-// slice, then along z, so each voxel is read about once; slices in parallel.
-template <class Voxel>
-std::vector<ValueRange> blockRanges(const Volume& volume, std::span<const Voxel> voxels,
-                                    Reach reach) {
-    const glm::ivec3 dims = volume.dims();
-    const glm::ivec3 count = (dims + reach.size - 1) / reach.size;
-    // Along x and y, per z slice: count.x * count.y ranges a slice.
-    std::vector<ValueRange> slices(std::size_t(dims.z) * count.y * count.x);
-    tbb::parallel_for(0, dims.z, [&](int z) {
-        std::vector<ValueRange> rows(std::size_t(dims.y) * count.x);
-        for (int y = 0; y < dims.y; ++y) {
-            const Voxel* row = voxels.data() + volume.index(0, y, z);
-            for (int bx = 0; bx < count.x; ++bx) {
-                Voxel low = row[reach.first(bx)], high = low;
-                for (int x = reach.first(bx) + 1; x <= reach.last(bx, dims.x); ++x) {
-                    low = std::min(low, row[x]);
-                    high = std::max(high, row[x]);
-                }
-                rows[std::size_t(y) * count.x + bx] = {low, high};
-            }
-        }
-        ValueRange* slice = slices.data() + std::size_t(z) * count.y * count.x;
-        for (int by = 0; by < count.y; ++by) {
-            for (int bx = 0; bx < count.x; ++bx) {
-                ValueRange range = rows[std::size_t(reach.first(by)) * count.x + bx];
-                for (int y = reach.first(by) + 1; y <= reach.last(by, dims.y); ++y) {
-                    range = merged(range, rows[std::size_t(y) * count.x + bx]);
-                }
-                slice[std::size_t(by) * count.x + bx] = range;
-            }
-        }
-    });
-    const std::size_t perSlice = std::size_t(count.y) * count.x;
-    std::vector<ValueRange> ranges(std::size_t(count.z) * perSlice);
-    tbb::parallel_for(0, count.z, [&](int bz) {
-        for (std::size_t i = 0; i < perSlice; ++i) {
-            ValueRange range = slices[std::size_t(reach.first(bz)) * perSlice + i];
-            for (int z = reach.first(bz) + 1; z <= reach.last(bz, dims.z); ++z) {
-                range = merged(range, slices[std::size_t(z) * perSlice + i]);
-            }
-            ranges[std::size_t(bz) * perSlice + i] = range;
-        }
-    });
-    return ranges;
-}
-
-std::vector<ValueRange> blockRanges(const Volume& volume, Reach reach) {
-    return volume.visitVoxels([&](auto voxels) { return blockRanges(volume, voxels, reach); });
-}
 
 std::uint64_t nextSerial() {
     static std::atomic<std::uint64_t> serial{0};
@@ -86,21 +18,14 @@ std::uint64_t nextSerial() {
 
 }  // namespace
 
-BrickGrid::BrickGrid(const Volume& volume)
-    : m_serial(nextSerial()),
-      m_count((volume.dims() + kBrickSize - 1) / kBrickSize),
-      // One voxel beyond each side: trilinear filtering reads floor(p) and floor(p) + 1.
-      m_ranges(blockRanges(volume, {kBrickSize, -1, 1})),
-      m_cellBlockCount((volume.dims() + kCellBlockSize - 1) / kCellBlockSize),
-      // A cell reads its lower corner and the voxel after it on each axis.
-      m_cellBlockRanges(blockRanges(volume, {kCellBlockSize, 0, 1})) {}
+BrickGrid::BrickGrid(const Volume& volume) : m_serial(nextSerial()), m_scan(scanOf(volume)) {}
 
 std::vector<std::uint8_t> BrickGrid::forwardEmptyDistance(const std::vector<std::uint8_t>& occupied,
                                                           int octant) const {
     // The largest empty cube at a corner b is 1 + the smallest of those at the 7 neighbours
     // ahead of b (b + d, d in {0, 1}^3 less 0, signs from the octant): together with b they
     // cover the cube one larger. Visited from the far corner, so the neighbours come first.
-    const glm::ivec3 n = m_count;
+    const glm::ivec3 n = m_scan->brickCount;
     const glm::ivec3 sign((octant & 1) ? -1 : 1, (octant & 2) ? -1 : 1, (octant & 4) ? -1 : 1);
     std::vector<std::uint8_t> size(occupied.size());
     const auto sizeAt = [&](glm::ivec3 b) {
@@ -139,7 +64,7 @@ std::vector<std::uint8_t> BrickGrid::emptyDistance(
     for (std::size_t i = 0; i < occupied.size(); ++i) {
         distance[i] = occupied[i] ? 0 : kMaxEmptyDistance;
     }
-    const glm::ivec3 n = m_count;
+    const glm::ivec3 n = m_scan->brickCount;
     const auto relax = [&](glm::ivec3 b, int direction) {
         int& here = distance[index(b)];
         for (int dz = -1; dz <= 1; ++dz) {

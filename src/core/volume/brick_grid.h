@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -8,6 +9,7 @@
 #include "core/base/shader_constants.h"
 #include "core/volume/value_domain.h"
 #include "core/volume/volume.h"
+#include "core/volume/volume_scan.h"
 
 namespace voxscope::core {
 
@@ -16,30 +18,31 @@ namespace voxscope::core {
 /// Brick b covers voxel coordinates [8b - 0.5, 8b + 7.5) on each axis, which is texture
 /// coordinates [8b / X, (8b + 8) / X). Built once per volume; what it says about emptiness
 /// depends on the transfer function (core/transfer/brick_occupancy.h), which is O(1) a brick to
-/// recompute.
+/// recompute. The ranges are the volume's scan (Volume::scan), shared, never copied.
 class BrickGrid {
 public:
-    static constexpr int kBrickSize = shader::kBrickSize;  // the shaders' brick walk too
+    static constexpr int kBrickSize = VolumeScan::kBrickSize;  // the shaders' brick walk too
 
     explicit BrickGrid(const Volume& volume);
 
-    glm::ivec3 brickCount() const { return m_count; }
+    glm::ivec3 brickCount() const { return m_scan->brickCount; }
     /// Different for every grid built (copies share it): what caches of tables derived from
     /// the grid key on, since an address may be reused by the next volume's grid.
     std::uint64_t serial() const { return m_serial; }
     std::size_t index(glm::ivec3 brick) const {
-        return (std::size_t(brick.z) * m_count.y + brick.y) * m_count.x + brick.x;
+        const glm::ivec3 n = m_scan->brickCount;
+        return (std::size_t(brick.z) * n.y + brick.y) * n.x + brick.x;
     }
-    ValueRange range(glm::ivec3 brick) const { return m_ranges[index(brick)]; }
-    const std::vector<ValueRange>& ranges() const { return m_ranges; }
+    ValueRange range(glm::ivec3 brick) const { return m_scan->brickRanges[index(brick)]; }
+    const std::vector<ValueRange>& ranges() const { return m_scan->brickRanges; }
 
     /// Finer ranges for the CPU caster's per-sample test: the volume's trilinear cells grouped by
     /// their lower corner into blocks of kCellBlockSize^3, each with the smallest and largest
     /// voxel those cells read (block c holds the cells with lower corners 4c .. 4c + 3 per axis,
     /// which read voxels 4c .. 4c + 4, clamped to the volume).
-    static constexpr int kCellBlockSize = 4;
-    glm::ivec3 cellBlockCount() const { return m_cellBlockCount; }
-    const std::vector<ValueRange>& cellBlockRanges() const { return m_cellBlockRanges; }
+    static constexpr int kCellBlockSize = VolumeScan::kCellBlockSize;
+    glm::ivec3 cellBlockCount() const { return m_scan->cellBlockCount; }
+    const std::vector<ValueRange>& cellBlockRanges() const { return m_scan->cellBlockRanges; }
 
     /// Per brick, from an occupancy (brickOccupancy), for rays whose steps have the signs of
     /// `octant` (bit 0, 1, 2 set: x, y, z decreasing): 0 for an occupied brick, otherwise the side
@@ -65,10 +68,7 @@ public:
 
 private:
     std::uint64_t m_serial;
-    glm::ivec3 m_count;
-    std::vector<ValueRange> m_ranges;
-    glm::ivec3 m_cellBlockCount;
-    std::vector<ValueRange> m_cellBlockRanges;
+    std::shared_ptr<const VolumeScan> m_scan;
 };
 
 }  // namespace voxscope::core

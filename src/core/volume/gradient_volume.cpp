@@ -27,14 +27,15 @@ glm::u8vec4 encode(glm::vec3 gradient) {
     return {toUnorm8(rgb.x), toUnorm8(rgb.y), toUnorm8(rgb.z), toUnorm8(std::sqrt(length))};
 }
 
-// Slices [zBegin, zEnd) of the texels.
+// Slices [zBegin, zEnd) of the texels, into `texels` from slice zBegin's first texel on.
 template <class Voxel>
 void encodeSlices(std::span<const Voxel> voxels, glm::ivec3 dims, glm::vec3 scale, int zBegin,
-                  int zEnd, std::vector<glm::u8vec4>& texels) {
+                  int zEnd, glm::u8vec4* texels) {
     const std::size_t row = std::size_t(dims.x), slice = row * std::size_t(dims.y);
     for (int z = zBegin; z < zEnd; ++z) {
         const std::size_t back = std::size_t(std::max(z - 1, 0)) * slice;
         const std::size_t front = std::size_t(std::min(z + 1, dims.z - 1)) * slice;
+        glm::u8vec4* out = texels + std::size_t(z - zBegin) * slice;
         for (int y = 0; y < dims.y; ++y) {
             const std::size_t down = std::size_t(std::max(y - 1, 0)) * row;
             const std::size_t up = std::size_t(std::min(y + 1, dims.y - 1)) * row;
@@ -47,39 +48,54 @@ void encodeSlices(std::span<const Voxel> voxels, glm::ivec3 dims, glm::vec3 scal
                     float(voxels[here + right]) - float(voxels[here + left]),
                     float(voxels[zOnly + up + x]) - float(voxels[zOnly + down + x]),
                     float(voxels[front + yz + x]) - float(voxels[back + yz + x]));
-                texels[here + std::size_t(x)] = encode(difference * scale);
+                out[yz + std::size_t(x)] = encode(difference * scale);
             }
         }
     }
 }
 
-// The slices shared out over the hardware threads: 256^3 takes about 0.1 s on one core.
+// Slices [zBegin, zEnd) shared out over the hardware threads: 256^3 takes about 0.1 s on one
+// core.
 template <class Voxel>
-std::vector<glm::u8vec4> encodeAll(std::span<const Voxel> voxels, glm::ivec3 dims,
-                                   glm::vec3 spacingInMinSpacings, float valueRange) {
-    std::vector<glm::u8vec4> texels(voxels.size());
+void encodeSlab(std::span<const Voxel> voxels, glm::ivec3 dims, glm::vec3 spacingInMinSpacings,
+                float valueRange, int zBegin, int zEnd, glm::u8vec4* texels) {
     // difference / (2 h spacing) / range, with h = 1
     const glm::vec3 scale = 1.0f / (2.0f * spacingInMinSpacings * valueRange);
-    const int workers = std::clamp(int(std::thread::hardware_concurrency()), 1, dims.z);
+    const std::size_t slice = std::size_t(dims.x) * std::size_t(dims.y);
+    const int workers =
+        std::clamp(int(std::thread::hardware_concurrency()), 1, std::max(zEnd - zBegin, 1));
     std::vector<std::jthread> pool;
     for (int worker = 0; worker < workers; ++worker) {
-        const int zBegin = dims.z * worker / workers, zEnd = dims.z * (worker + 1) / workers;
-        pool.emplace_back(
-            [&, zBegin, zEnd] { encodeSlices(voxels, dims, scale, zBegin, zEnd, texels); });
+        const int from = zBegin + (zEnd - zBegin) * worker / workers;
+        const int to = zBegin + (zEnd - zBegin) * (worker + 1) / workers;
+        pool.emplace_back([&, from, to] {
+            encodeSlices(voxels, dims, scale, from, to,
+                         texels + std::size_t(from - zBegin) * slice);
+        });
     }
-    pool.clear();  // joins: the return below must not move texels while workers write them
-    return texels;
+}  // the pool joins here
+
+float valueRangeOf(const Volume& volume) {
+    return std::max(1.0f, float(volume.valueRange().max) - float(volume.valueRange().min));
 }
 
 }  // namespace
 
 GradientVolume::GradientVolume(const Volume& volume)
-    : m_dims(volume.dims()),
-      m_valueRange(
-          std::max(1.0f, float(volume.valueRange().max) - float(volume.valueRange().min))) {
+    : m_dims(volume.dims()), m_valueRange(valueRangeOf(volume)) {
+    m_texels.resize(volume.voxelCount());
+    encodeGradientSlab(volume, 0, m_dims.z, m_texels.data());
+    m_held = VoxelBytes(m_texels.size() * sizeof(glm::u8vec4));
+}
+
+float GradientVolume::valueRangeFor(const Volume& volume) { return valueRangeOf(volume); }
+
+void GradientVolume::encodeGradientSlab(const Volume& volume, int zBegin, int zEnd,
+                                        glm::u8vec4* texels) {
     const glm::vec3 spacing = VolumeGeometry(volume).spacingInMinSpacings;
-    m_texels = volume.visitVoxels(
-        [&](auto voxels) { return encodeAll(voxels, m_dims, spacing, m_valueRange); });
+    volume.visitVoxels([&](auto voxels) {
+        encodeSlab(voxels, volume.dims(), spacing, valueRangeOf(volume), zBegin, zEnd, texels);
+    });
 }
 
 glm::vec4 GradientVolume::sample(glm::vec3 voxel) const {

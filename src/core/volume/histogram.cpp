@@ -1,11 +1,11 @@
 #include "core/volume/histogram.h"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
-#include <span>
-#include <vector>
 
 #include "core/volume/volume.h"
+#include "core/volume/volume_scan.h"
 
 namespace voxscope::core {
 
@@ -19,50 +19,31 @@ std::uint64_t Histogram::largestCount() const {
 
 namespace {
 
-// Counts through a table from every representable value to its bin, so the per-voxel work is
-// one load and one increment. Four interleaved count arrays keep runs of equal values (air in CT)
-// from serialising on one counter.
-// Values that OutsideValues::Skip leaves out go to this extra bin, which is then dropped.
-constexpr int kSkippedBin = kTransferEntryCount;
+// Values that OutsideValues::Skip leaves out.
+constexpr int kSkippedBin = -1;
 
-template <class Voxel>
-std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> voxels,
-                                                         ValueDomain domain,
-                                                         OutsideValues outside) {
-    constexpr std::size_t kValueCount = std::size_t{1} << (8 * sizeof(Voxel));
-    std::vector<std::uint16_t> binOfValue(kValueCount);
-    for (std::size_t value = 0; value < kValueCount; ++value) {
-        const float position = domain.entryPosition(float(value));
-        const bool inside = position > -0.5f && position < kTransferEntryCount - 0.5f;
-        binOfValue[value] = outside == OutsideValues::Skip && !inside
-                                ? std::uint16_t(kSkippedBin)
-                                : std::uint16_t(domain.nearestEntry(float(value)));
-    }
-    std::array<std::array<std::uint64_t, kTransferEntryCount + 1>, 4> partial{};
-    const std::size_t whole = voxels.size() / 4 * 4;
-    for (std::size_t i = 0; i < whole; i += 4) {
-        ++partial[0][binOfValue[voxels[i]]];
-        ++partial[1][binOfValue[voxels[i + 1]]];
-        ++partial[2][binOfValue[voxels[i + 2]]];
-        ++partial[3][binOfValue[voxels[i + 3]]];
-    }
-    for (std::size_t i = whole; i < voxels.size(); ++i) {
-        ++partial[0][binOfValue[voxels[i]]];
-    }
-    std::array<std::uint64_t, kTransferEntryCount> counts{};
-    for (int bin = 0; bin < kTransferEntryCount; ++bin) {
-        counts[bin] = partial[0][bin] + partial[1][bin] + partial[2][bin] + partial[3][bin];
-    }
-    return counts;
+int binOf(std::size_t value, ValueDomain domain, OutsideValues outside) {
+    const float position = domain.entryPosition(float(value));
+    const bool inside = position > -0.5f && position < kTransferEntryCount - 0.5f;
+    return outside == OutsideValues::Skip && !inside ? kSkippedBin
+                                                     : domain.nearestEntry(float(value));
 }
 
 }  // namespace
 
 Histogram computeHistogram(const Volume& volume, ValueDomain domain, OutsideValues outside) {
+    // From the counts per value of the volume's scan: 65536 values at most, whatever the voxel
+    // count, so a zoomed view's histogram costs no pass over the voxels.
+    const std::shared_ptr<const VolumeScan> scan = scanOf(volume);
     Histogram histogram;
     histogram.domain = domain;
-    histogram.counts =
-        volume.visitVoxels([&](auto voxels) { return countBins(voxels, domain, outside); });
+    for (std::size_t value = 0; value < scan->valueCounts.size(); ++value) {
+        const std::uint64_t count = scan->valueCounts[value];
+        const int bin = count > 0 ? binOf(value, domain, outside) : kSkippedBin;
+        if (bin != kSkippedBin) {
+            histogram.counts[std::size_t(bin)] += count;
+        }
+    }
     return histogram;
 }
 

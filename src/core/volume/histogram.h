@@ -26,7 +26,7 @@ enum class OutsideValues {
     Skip,         // not counted: a zoomed view's histogram of the values in view
 };
 
-/// One pass over the voxels.
+/// From the volume's value counts (Volume::scan): no pass over the voxels.
 Histogram computeHistogram(const Volume& volume, ValueDomain domain,
                            OutsideValues outside = OutsideValues::ClampToEnds);
 

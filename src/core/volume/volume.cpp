@@ -10,6 +10,7 @@
 #endif
 
 #include "core/base/check.h"
+#include "core/volume/volume_scan.h"
 
 namespace voxscope::core {
 
@@ -20,10 +21,16 @@ namespace {
 // page faults instead of 17,000, which were half of its load time.
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
+// What allocateVoxels takes from the allocator for a buffer of `bytes`.
+std::size_t allocatedBytes(std::size_t bytes) {
+    return bytes >= kHugePageBytes ? (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes
+                                   : std::max<std::size_t>(bytes, 1);
+}
+
 void* allocateVoxels(std::size_t bytes) {
     void* voxels = nullptr;
     if (bytes >= kHugePageBytes) {
-        const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+        const std::size_t rounded = allocatedBytes(bytes);
         voxels = std::aligned_alloc(kHugePageBytes, rounded);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
         if (voxels) {
@@ -31,7 +38,7 @@ void* allocateVoxels(std::size_t bytes) {
         }
 #endif
     } else {
-        voxels = std::malloc(std::max<std::size_t>(bytes, 1));
+        voxels = std::malloc(allocatedBytes(bytes));
     }
     if (!voxels) {
         throw std::bad_alloc();
@@ -52,6 +59,7 @@ Volume::Volume(glm::ivec3 dims, glm::vec3 spacing, VoxelType type)
     VOXSCOPE_CHECK(dims.x > 0 && dims.y > 0 && dims.z > 0);
     VOXSCOPE_CHECK(spacing.x > 0 && spacing.y > 0 && spacing.z > 0);
     void* voxels = allocateVoxels(byteCount() + kReadPadding);
+    m_held = VoxelBytes(allocatedBytes(byteCount() + kReadPadding));
     std::memset(static_cast<std::byte*>(voxels) + byteCount(), 0, kReadPadding);
     if (type == VoxelType::UInt8) {
         m_voxels8.reset(static_cast<std::uint8_t*>(voxels));
@@ -97,17 +105,16 @@ std::uint16_t Volume::at(int x, int y, int z) const {
 }
 
 void Volume::updateValueRange() {
-    m_range = visitVoxels([](auto voxels) {
-        // A plain loop over values (not std::minmax_element's iterators) so the compiler
-        // vectorises it: this pass runs over every voxel of every loaded volume.
-        auto lowest = voxels[0];
-        auto highest = voxels[0];
-        for (const auto value : voxels) {
-            lowest = std::min(lowest, value);
-            highest = std::max(highest, value);
-        }
-        return ValueRange{lowest, highest};
-    });
+    m_scan = std::make_shared<const VolumeScan>(scanVolume(*this));
+    m_range = m_scan->valueRange();
+}
+
+VolumeScan scanVolume(const Volume& volume) {
+    return volume.visitVoxels([&](auto voxels) { return scanVoxels(voxels, volume.dims()); });
+}
+
+std::shared_ptr<const VolumeScan> scanOf(const Volume& volume) {
+    return volume.scan() ? volume.scan() : std::make_shared<const VolumeScan>(scanVolume(volume));
 }
 
 glm::vec3 Volume::normalizedExtent() const {

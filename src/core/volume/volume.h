@@ -6,7 +6,9 @@
 #include <optional>
 #include <span>
 
+#include "core/base/voxel_memory.h"
 #include "core/volume/patient_space.h"
+#include "core/volume/value_range.h"
 
 namespace voxscope::core {
 
@@ -17,16 +19,13 @@ int bytesPerVoxel(VoxelType type);
 /// 8 or 16.
 int bitsPerVoxel(VoxelType type);
 
-/// Smallest and largest voxel value actually present, in raw voxel units.
-struct ValueRange {
-    std::uint16_t min = 0;
-    std::uint16_t max = 0;
-};
+struct VolumeScan;
 
 /// A scalar volume on a regular grid: x fastest, then y, then z (the raw file order).
 ///
 /// The voxel buffer is allocated once, uninitialised, by the constructor and filled in place by
-/// loaders and generators; after filling, the owner calls updateValueRange(). Move-only: a volume
+/// loaders and generators; after filling, the owner calls updateValueRange(), which reads it once
+/// for everything derived from all voxels (VolumeScan). Move-only: a volume
 /// can be hundreds of megabytes, so a copy must be explicit (share a const Volume instead).
 class Volume {
 public:
@@ -72,8 +71,12 @@ public:
 
     /// Min and max over the buffer as of the last updateValueRange().
     ValueRange valueRange() const { return m_range; }
-    /// Recomputes valueRange() from the buffer (one pass). Call after filling the buffer.
+    /// Recomputes valueRange() and scan() from the buffer (one pass, core::scanVolume). Call
+    /// after filling or changing the buffer.
     void updateValueRange();
+    /// The value counts and brick ranges as of the last updateValueRange(); null before it.
+    /// Shared, so that the brick grids built on this volume hold them without a copy.
+    const std::shared_ptr<const VolumeScan>& scan() const { return m_scan; }
 
     /// Size of the volume box in the node's local space (contracts section 1): physical size
     /// (dims x spacing) scaled so that the longest side is 1, aspect ratio kept.
@@ -91,6 +94,7 @@ private:
     glm::vec3 m_spacing;
     VoxelType m_type;
     ValueRange m_range;
+    std::shared_ptr<const VolumeScan> m_scan;
     DataUnits m_units;
     std::optional<PatientPlacement> m_patient;
     struct FreeVoxels {
@@ -100,6 +104,12 @@ private:
     // writes each byte once (no zero-filling pass over hundreds of megabytes).
     std::unique_ptr<std::uint8_t[], FreeVoxels> m_voxels8;
     std::unique_ptr<std::uint16_t[], FreeVoxels> m_voxels16;
+    VoxelBytes m_held;  // the buffer as allocated: padding and huge-page rounding included
 };
+
+/// One pass over the volume's voxels (core::scanVoxels, volume_scan.h).
+VolumeScan scanVolume(const Volume& volume);
+/// The volume's own scan; for a volume whose owner never called updateValueRange, a fresh one.
+std::shared_ptr<const VolumeScan> scanOf(const Volume& volume);
 
 }  // namespace voxscope::core
