@@ -55,25 +55,56 @@ struct SliceRanges {
           cellsXY(std::size_t(cellCount.y) * cellCount.x) {}
 };
 
-// One row of n voxels: the range of each cell-sized group of voxels (kCell g .. kCell g + 3),
-// counted into `counts` when given, then each cell's and brick's range from its groups and the
-// single voxels at its reach's ends.
+// Counts a row's voxels, four lanes (counts, counts + values, ...) in turn.
+template <class Voxel>
+void countRow(const Voxel* row, int n, std::uint64_t* counts, std::size_t values) {
+    std::uint64_t* const lane0 = counts;
+    std::uint64_t* const lane1 = counts + values;
+    std::uint64_t* const lane2 = counts + 2 * values;
+    std::uint64_t* const lane3 = counts + 3 * values;
+    int x = 0;
+    for (; x + 4 <= n; x += 4) {
+        ++lane0[row[x]];
+        ++lane1[row[x + 1]];
+        ++lane2[row[x + 2]];
+        ++lane3[row[x + 3]];
+    }
+    for (; x < n; ++x) {
+        ++lane0[row[x]];
+    }
+}
+
+// The range of each cell-sized group of a row's voxels (kCell g .. kCell g + 3): whole groups
+// without a loop over their voxels, so that the compiler keeps this at a few instructions a
+// voxel.
+template <class Voxel>
+void groupRanges(const Voxel* row, int n, ValueRange* groups) {
+    static_assert(kCell == 4);
+    const int whole = n / kCell;
+    for (int g = 0; g < whole; ++g) {
+        const Voxel* v = row + kCell * g;
+        groups[g] = {std::uint16_t(std::min(std::min(v[0], v[1]), std::min(v[2], v[3]))),
+                     std::uint16_t(std::max(std::max(v[0], v[1]), std::max(v[2], v[3])))};
+    }
+    if (whole * kCell < n) {
+        ValueRange range = kNoRange;
+        for (int x = whole * kCell; x < n; ++x) {
+            range = merged(range, std::uint16_t(row[x]));
+        }
+        groups[whole] = range;
+    }
+}
+
+// One row of n voxels: counted into `counts` when given, then each cell's and brick's range
+// from its groups and the single voxels at its reach's ends.
 template <class Voxel>
 void scanRow(const Voxel* row, int n, std::uint64_t* counts, std::size_t values, ValueRange* groups,
              ValueRange* cells, ValueRange* bricks) {
-    const int groupCount = blocksOf(n, kCell);
-    for (int g = 0; g < groupCount; ++g) {
-        const int first = kCell * g;
-        const int end = std::min(first + kCell, n);
-        ValueRange range = kNoRange;
-        for (int x = first; x < end; ++x) {
-            range = merged(range, std::uint16_t(row[x]));
-            if (counts) {
-                ++counts[std::size_t(x - first) * values + row[x]];
-            }
-        }
-        groups[g] = range;
+    if (counts) {
+        countRow(row, n, counts, values);
     }
+    groupRanges(row, n, groups);
+    const int groupCount = blocksOf(n, kCell);
     for (int c = 0; c < groupCount; ++c) {
         const int after = kCell * c + kCell;
         cells[c] = after < n ? merged(groups[c], std::uint16_t(row[after])) : groups[c];
