@@ -20,3 +20,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set_source_files_properties(dicom_load_compare.cpp PROPERTIES COMPILE_OPTIONS
         "-include;${PROJECT_SOURCE_DIR}/cmake/itk_clang_prelude.h;-Wno-builtin-macro-redefined")
 endif()
+
+# Header speed of the DICOM folder scan against ITK's GDCMSeriesFileNames on 1000 images.
+add_executable(voxscope_dicom_scan_bench dicom_scan_bench.cpp)
+target_include_directories(voxscope_dicom_scan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_include_directories(voxscope_dicom_scan_bench SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(voxscope_dicom_scan_bench PRIVATE voxscope_core voxscope_medical_io
+    ${ITK_LIBRARIES} benchmark::benchmark)
+voxscope_warnings(voxscope_dicom_scan_bench)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set_source_files_properties(dicom_scan_bench.cpp PROPERTIES COMPILE_OPTIONS
+        "-include;${PROJECT_SOURCE_DIR}/cmake/itk_clang_prelude.h;-Wno-builtin-macro-redefined")
+endif()

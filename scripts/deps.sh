@@ -13,7 +13,7 @@ packages=(
     qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins libglm-dev libepoxy-dev nlohmann-json3-dev libcli11-dev
     libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libtbb-dev libexpat1-dev libhwy-dev
     # the medical file readers (src/core/io/medical): NRRD and MetaImage, DICOM, NIfTI-1 and -2
-    libinsighttoolkit5-dev libgdcm-dev libnifti2-dev
+    libinsighttoolkit5-dev libgdcm-dev libnifti2-dev libdcmtk-dev
     # OpenGL and EGL, with Mesa's llvmpipe for machines without a GPU
     libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
     # a display server for the GUI tests on headless machines

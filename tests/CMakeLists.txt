@@ -17,7 +17,10 @@ add_executable(voxscope_unit_tests
     unit/colour_legend_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
+    unit/dicom_multiframe_test.cpp
     unit/dicom_series_test.cpp
+    unit/dicom_stacks_test.cpp
+    unit/dicom_study_test.cpp
     unit/fast_ray_caster_test.cpp
     unit/fast_simd_test.cpp
     unit/foreign_format_test.cpp

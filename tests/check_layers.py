@@ -16,7 +16,7 @@ says, what was found) otherwise, 2 on bad usage. What it checks:
   not leak into ui through render's public headers;
 - inside core, each room includes only the rooms below it (base, volume, transfer, scene,
   then cpu and io side by side), so that the volume never depends on how it is drawn or read;
-- ITK, GDCM and NIfTI headers only in src/core/io/medical (the medical readers' library);
+- ITK, GDCM, DCMTK and NIfTI headers only in src/core/io/medical (the medical readers' library);
 - no include cycle between modules of a layer (a module is foo.h with foo.cpp; across layers
   the dependency rule forbids one already): a.cpp including b.h
   while b.cpp includes a.h is two classes calling each other back, the knot that the view
@@ -227,10 +227,10 @@ class Checker:
             for pattern, rule in FORBIDDEN_SYSTEM_HEADERS[source.layer]:
                 if pattern.match(path):
                     self.report(source, line, f"{rule}, found <{path}>")
-            if MEDICAL.match(path.rsplit("/", 1)[-1]) and not source.relative.startswith(
-                    MEDICAL_FOLDER):
-                self.report(source, line, "only src/core/io/medical includes ITK, GDCM or "
-                            f"NIfTI headers, found <{path}>")
+            medical = MEDICAL.match(path.rsplit("/", 1)[-1]) or path.startswith("dcmtk/")
+            if medical and not source.relative.startswith(MEDICAL_FOLDER):
+                self.report(source, line, "only src/core/io/medical includes ITK, GDCM, DCMTK "
+                            f"or NIfTI headers, found <{path}>")
 
     def check_gl_calls(self, source):
         for match in GL_CALL.finditer(source.code):
@@ -293,7 +293,7 @@ def main(argv):
     print(f"layer rule holds in {len(checker.sources)} files: each layer includes only the "
           "layers it may use, and core's rooms only those below them; no Qt in core, render or "
           "cli; no GL headers in core; ui neither calls GL nor sees its headers; no include "
-          "cycle between modules; ITK, GDCM and NIfTI only in core/io/medical")
+          "cycle between modules; ITK, GDCM, DCMTK and NIfTI only in core/io/medical")
     return 0
 
 

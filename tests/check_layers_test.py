@@ -100,6 +100,11 @@ class PlantedViolations(unittest.TestCase):
         line = self.plant("core/volume/volume.h", "#include <itkImage.h>\n")
         self.assert_caught("core/volume/volume.h", line, "only src/core/io/medical", "itkImage.h")
 
+    def test_dcmtk_in_cli(self):
+        line = self.plant("cli/info_command.cpp", "#include <dcmtk/dcmdata/dcfilefo.h>\n")
+        self.assert_caught("cli/info_command.cpp", line, "only src/core/io/medical",
+                           "dcmtk/dcmdata/dcfilefo.h")
+
     def test_gdcm_in_cli(self):
         line = self.plant("cli/info_command.cpp", "#include <gdcmReader.h>\n")
         self.assert_caught("cli/info_command.cpp", line, "gdcmReader.h")

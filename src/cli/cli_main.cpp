@@ -48,7 +48,9 @@ int parseAndRun(std::span<const std::string> args, std::ostream& out, std::ostre
     info->add_option("FILE", infoSource, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
         ->required();
     std::string infoSeries;
-    info->add_option("--series", infoSeries, "DICOM series UID (default: the most images)");
+    info->add_option(
+        "--series", infoSeries,
+        "DICOM series: UID or UID:stack (default: a file's own stack, a folder's largest)");
 
     RenderOptions renderOptions;
     std::string renderOutput;

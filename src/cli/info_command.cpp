@@ -71,9 +71,11 @@ void addFileFacts(const core::OpenedVolume& opened, nlohmann::json& info) {
         info["series"] = nlohmann::json::array();
         for (const core::SeriesSummary& series : opened.facts.series) {
             info["series"].push_back({{"uid", series.uid},
+                                      {"stack", series.stack},
                                       {"description", series.description},
                                       {"modality", series.modality},
-                                      {"images", series.images}});
+                                      {"images", series.images},
+                                      {"orientation", series.orientation}});
         }
     }
 }

@@ -171,7 +171,9 @@ void addRenderOptions(CLI::App& command, RenderOptions& options) {
     command
         .add_option("FILE", options.source, "Volume file or DICOM folder, or phantom:NAME[:SIZE]")
         ->required();
-    command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
+    command.add_option(
+        "--series", options.series,
+        "DICOM series: UID or UID:stack (default: a file's own stack, a folder's largest)");
     addLookOptions(command, options.transferFunctionFile, options.preset, options.transferRange,
                    "the ramp (i, i, i, i) / 255");
     addSettingOptions(command, options);

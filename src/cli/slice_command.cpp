@@ -30,7 +30,9 @@ void addSliceOptions(CLI::App& command, SliceOptions& options) {
     addLookOptions(command, options.transferFunctionFile, options.preset, options.transferRange,
                    "grey through --window and --level");
     command.add_option("--size", options.size, "Image size WxH (default: one pixel a voxel)");
-    command.add_option("--series", options.series, "DICOM series UID (default: the most images)");
+    command.add_option(
+        "--series", options.series,
+        "DICOM series: UID or UID:stack (default: a file's own stack, a folder's largest)");
 }
 
 void runSlice(const SliceOptions& options) {

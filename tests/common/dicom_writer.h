@@ -27,12 +27,25 @@ struct DicomImage {
     double columnSpacing = 1.0;                 // mm between neighbouring columns
     double rowSpacing = 1.0;                    // mm between neighbouring rows
     double sliceThickness = 1.0;
+    double spacingBetweenSlices = 0.0;  // written only when positive
     double intercept = 0.0;
     double slope = 1.0;
     bool isSigned = false;
     int columns = 0;
     int rows = 0;
-    std::vector<std::uint16_t> pixels;  // rows x columns, row by row; as stored (before rescale)
+    std::vector<std::uint16_t> pixels;  // frames x rows x columns, row by row; as stored
+    // Multi-frame: NumberOfFrames when over 1; the SOP class instead of CT's or MR's; RT Dose's
+    // GridFrameOffsetVector (PS3.3 C.8.8.3.2) when given; Enhanced functional groups (PS3.3
+    // C.7.6.16) when framePositions is given: orientation and pixel spacing shared, one
+    // position a frame, and no ImagePositionPatient, ImageOrientationPatient or PixelSpacing
+    // at the top level.
+    int frames = 1;
+    std::string sopClass;
+    std::vector<double> gridFrameOffsets;
+    std::vector<glm::dvec3> framePositions;
+    // NM (PS3.3 C.8.4.10): ImagePositionPatient and ImageOrientationPatient only inside
+    // DetectorInformationSequence.
+    bool detectorGeometry = false;
 };
 
 namespace detail {
@@ -43,7 +56,7 @@ inline void putLittle(std::string& out, std::uint64_t value, int bytes) {
     }
 }
 
-// One element; VRs with a 4-byte length (OB, OW) get the two reserved bytes.
+// One element; VRs with a 4-byte length (OB, OW, SQ) get the two reserved bytes.
 inline void putElement(std::string& out, std::uint16_t group, std::uint16_t element,
                        std::string_view vr, std::string value) {
     if (value.size() % 2 != 0) {
@@ -52,7 +65,7 @@ inline void putElement(std::string& out, std::uint16_t group, std::uint16_t elem
     putLittle(out, group, 2);
     putLittle(out, element, 2);
     out += vr;
-    if (vr == "OB" || vr == "OW") {
+    if (vr == "OB" || vr == "OW" || vr == "SQ") {
         putLittle(out, 0, 2);
         putLittle(out, value.size(), 4);
     } else {
@@ -67,7 +80,7 @@ inline std::string us(std::uint16_t value) {
     return bytes;
 }
 
-inline std::string ds(std::initializer_list<double> values) {
+inline std::string ds(const std::vector<double>& values) {
     std::ostringstream text;
     text.precision(10);
     const char* separator = "";
@@ -78,6 +91,44 @@ inline std::string ds(std::initializer_list<double> values) {
     return text.str();
 }
 
+// A sequence of one item a string of elements, each with its explicit length.
+inline std::string sequence(std::initializer_list<std::string> items) {
+    std::string out;
+    for (const std::string& item : items) {
+        putLittle(out, 0xfffe, 2);
+        putLittle(out, 0xe000, 2);
+        putLittle(out, item.size(), 4);
+        out += item;
+    }
+    return out;
+}
+
+inline std::string element(std::uint16_t group, std::uint16_t number, std::string_view vr,
+                           std::string value) {
+    std::string out;
+    putElement(out, group, number, vr, std::move(value));
+    return out;
+}
+
+// Shared: PixelMeasuresSequence and PlaneOrientationSequence; per frame: PlanePositionSequence.
+inline void putFunctionalGroups(std::string& out, const DicomImage& image) {
+    const glm::dvec3 r = image.rowDirection;
+    const glm::dvec3 c = image.columnDirection;
+    const std::string measures = element(
+        0x0028, 0x9110, "SQ",
+        sequence({element(0x0028, 0x0030, "DS", ds({image.rowSpacing, image.columnSpacing}))}));
+    const std::string orientation =
+        element(0x0020, 0x9116, "SQ",
+                sequence({element(0x0020, 0x0037, "DS", ds({r.x, r.y, r.z, c.x, c.y, c.z}))}));
+    putElement(out, 0x5200, 0x9229, "SQ", sequence({orientation + measures}));
+    std::string perFrame;
+    for (const glm::dvec3& p : image.framePositions) {
+        perFrame += sequence({element(
+            0x0020, 0x9113, "SQ", sequence({element(0x0020, 0x0032, "DS", ds({p.x, p.y, p.z}))}))});
+    }
+    putElement(out, 0x5200, 0x9230, "SQ", perFrame);
+}
+
 }  // namespace detail
 
 /// The whole file: preamble, DICM, file meta group, data set.
@@ -85,8 +136,9 @@ inline std::string dicomFile(const DicomImage& image) {
     using detail::ds;
     using detail::putElement;
     using detail::us;
-    const std::string sopClass =
-        image.modality == "MR" ? "1.2.840.10008.5.1.4.1.1.4" : "1.2.840.10008.5.1.4.1.1.2";
+    const std::string sopClass = !image.sopClass.empty()  ? image.sopClass
+                                 : image.modality == "MR" ? "1.2.840.10008.5.1.4.1.1.4"
+                                                          : "1.2.840.10008.5.1.4.1.1.2";
     std::string meta;
     putElement(meta, 0x0002, 0x0001, "OB", std::string("\0\1", 2));
     putElement(meta, 0x0002, 0x0002, "UI", sopClass);
@@ -107,21 +159,44 @@ inline std::string dicomFile(const DicomImage& image) {
     putElement(out, 0x0008, 0x0060, "CS", image.modality);
     putElement(out, 0x0008, 0x103e, "LO", image.description);
     putElement(out, 0x0018, 0x0050, "DS", ds({image.sliceThickness}));
+    if (image.spacingBetweenSlices > 0) {
+        putElement(out, 0x0018, 0x0088, "DS", ds({image.spacingBetweenSlices}));
+    }
     putElement(out, 0x0020, 0x000d, "UI", "1.2.826.0.1.3680043.2.1125.9");
     putElement(out, 0x0020, 0x000e, "UI", image.seriesUid);
-    putElement(out, 0x0020, 0x0032, "DS", ds({p.x, p.y, p.z}));
-    putElement(out, 0x0020, 0x0037, "DS", ds({r.x, r.y, r.z, c.x, c.y, c.z}));
+    const bool enhanced = !image.framePositions.empty();
+    if (!enhanced && !image.detectorGeometry) {
+        putElement(out, 0x0020, 0x0032, "DS", ds({p.x, p.y, p.z}));
+        putElement(out, 0x0020, 0x0037, "DS", ds({r.x, r.y, r.z, c.x, c.y, c.z}));
+    }
     putElement(out, 0x0028, 0x0002, "US", us(1));
     putElement(out, 0x0028, 0x0004, "CS", "MONOCHROME2");
+    if (image.frames > 1) {
+        putElement(out, 0x0028, 0x0008, "IS", std::to_string(image.frames));
+    }
     putElement(out, 0x0028, 0x0010, "US", us(std::uint16_t(image.rows)));
     putElement(out, 0x0028, 0x0011, "US", us(std::uint16_t(image.columns)));
-    putElement(out, 0x0028, 0x0030, "DS", ds({image.rowSpacing, image.columnSpacing}));
+    if (!enhanced) {
+        putElement(out, 0x0028, 0x0030, "DS", ds({image.rowSpacing, image.columnSpacing}));
+    }
     putElement(out, 0x0028, 0x0100, "US", us(16));
     putElement(out, 0x0028, 0x0101, "US", us(16));
     putElement(out, 0x0028, 0x0102, "US", us(15));
     putElement(out, 0x0028, 0x0103, "US", us(image.isSigned ? 1 : 0));
     putElement(out, 0x0028, 0x1052, "DS", ds({image.intercept}));
     putElement(out, 0x0028, 0x1053, "DS", ds({image.slope}));
+    if (image.detectorGeometry) {
+        putElement(out, 0x0054, 0x0022, "SQ",
+                   detail::sequence({detail::element(0x0020, 0x0032, "DS", ds({p.x, p.y, p.z})) +
+                                     detail::element(0x0020, 0x0037, "DS",
+                                                     ds({r.x, r.y, r.z, c.x, c.y, c.z}))}));
+    }
+    if (!image.gridFrameOffsets.empty()) {
+        putElement(out, 0x3004, 0x000c, "DS", ds(image.gridFrameOffsets));
+    }
+    if (enhanced) {
+        detail::putFunctionalGroups(out, image);
+    }
     std::string pixels;
     for (std::uint16_t value : image.pixels) {
         detail::putLittle(pixels, value, 2);

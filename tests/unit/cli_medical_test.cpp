@@ -7,6 +7,7 @@
 
 #include "cli/cli_main.h"
 #include "cli_run.h"
+#include "dicom_writer.h"
 #include "test_files.h"
 
 namespace voxscope::cli {
@@ -68,6 +69,40 @@ TEST(CliMedicalInfo, SeriesPicksOneSeriesOfAFolder) {
     const auto info = nlohmann::json::parse(ct.out);
     EXPECT_EQ(info["dims"], nlohmann::json::parse("[128, 128, 1]"));
     EXPECT_EQ(info["max"], 1167);
+}
+
+TEST(CliMedicalInfo, SeriesListsEveryStackAndUidColonStackOpensOne) {
+    const test::ScratchDir dir;
+    constexpr const char* kUid = "1.2.826.0.1.3680043.2.1125.60";
+    for (int i = 0; i < 3; ++i) {  // three axial 2x2 images 2 mm apart
+        test::DicomImage image;
+        image.seriesUid = kUid;
+        image.instanceUid = std::string(kUid) + "." + std::to_string(i);
+        image.position = {0.0, 0.0, 2.0 * i};
+        image.columns = image.rows = 2;
+        image.pixels.assign(4, 1);
+        test::writeDicomFile(dir.file("ax" + std::to_string(i) + ".dcm"), image);
+    }
+    test::DicomImage scout;  // a coronal localiser of the same series
+    scout.seriesUid = kUid;
+    scout.description = "scout";
+    scout.columnDirection = {0.0, 0.0, -1.0};
+    scout.columns = 4;
+    scout.rows = 3;
+    scout.pixels.assign(12, 2);
+    test::writeDicomFile(dir.file("scout.dcm"), scout);
+
+    const CliRun all = run({"info", dir.file("").string()});
+    ASSERT_EQ(all.status, 0) << all.err;
+    const auto series = nlohmann::json::parse(all.out)["series"];
+    EXPECT_EQ(series, nlohmann::json::parse(std::string(R"([
+        {"uid": ")") + kUid + R"(", "stack": 0, "description": "test series", "modality": "CT",
+         "images": 3, "orientation": "axial"},
+        {"uid": ")" + kUid + R"(", "stack": 1, "description": "scout", "modality": "CT",
+         "images": 1, "orientation": "coronal"}])"));
+    const CliRun one = run({"info", dir.file("").string(), "--series", std::string(kUid) + ":1"});
+    ASSERT_EQ(one.status, 0) << one.err;
+    EXPECT_EQ(nlohmann::json::parse(one.out)["dims"], nlohmann::json::parse("[4, 3, 1]"));
 }
 
 TEST(CliMedicalInfo, SeriesOfANonDicomSourceIsRefused) {

@@ -48,6 +48,15 @@ TEST(DicomSeries, SortsByPositionAlongTheNormal) {
     EXPECT_NEAR(stack.placement.axes[2].z, std::cos(tilt), 1e-12);
 }
 
+TEST(DicomSeries, ASingleImageTakesSpacingBetweenSlicesElseThicknessElseOneMillimetre) {
+    DicomSlice image = slice("a", 0.0);
+    EXPECT_EQ(stackSlices({image}, kFolder).spacing.z, 1.0);
+    image.sliceThickness = 5.0;
+    EXPECT_EQ(stackSlices({image}, kFolder).spacing.z, 5.0);
+    image.spacingBetweenSlices = 6.0;  // centre to centre, the better measure
+    EXPECT_EQ(stackSlices({image}, kFolder).spacing.z, 6.0);
+}
+
 TEST(DicomSeries, RefusesUnevenGaps) {
     EXPECT_THAT(stackError({slice("a", 0), slice("b", 1), slice("c", 3)}),
                 HasSubstr("series/: series: expected evenly spaced slices (not resampled), found "

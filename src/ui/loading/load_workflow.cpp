@@ -70,7 +70,7 @@ std::optional<SeriesPick> LoadWorkflow::pickSeries(const QString& source) {
     if (!chosen) {
         return std::nullopt;
     }
-    return SeriesPick{QString::fromStdString(chooser.chosen().uid), chooser.chosen().images};
+    return SeriesPick{QString::fromStdString(chooser.chosen().selector()), chooser.chosen().images};
 }
 
 void LoadWorkflow::openStartupVolume(const QString& source) {

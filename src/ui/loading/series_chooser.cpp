@@ -17,7 +17,8 @@ SeriesChooser::SeriesChooser(const QString& folder, const std::vector<core::Seri
     layout->addWidget(new QLabel(tr("%1 holds %2 series. Open which one?")
                                      .arg(QFileInfo(folder).fileName())
                                      .arg(series.size())));
-    m_list->setHeaderLabels({tr("Description"), tr("Modality"), tr("Images"), tr("Size")});
+    m_list->setHeaderLabels(
+        {tr("Description"), tr("Modality"), tr("Images"), tr("Size"), tr("Orientation")});
     m_list->setRootIsDecorated(false);
     m_list->setAllColumnsShowFocus(true);
     for (const core::SeriesSummary& summary : series) {
@@ -26,8 +27,9 @@ SeriesChooser::SeriesChooser(const QString& folder, const std::vector<core::Seri
                                         : QString::fromStdString(summary.description);
         auto* item = new QTreeWidgetItem({description, QString::fromStdString(summary.modality),
                                           QString::number(summary.images),
-                                          tr("%1 x %2").arg(summary.columns).arg(summary.rows)});
-        item->setToolTip(0, QString::fromStdString(summary.uid));
+                                          tr("%1 x %2").arg(summary.columns).arg(summary.rows),
+                                          QString::fromStdString(summary.orientation)});
+        item->setToolTip(0, QString::fromStdString(summary.selector()));
         m_list->addTopLevelItem(item);
     }
     m_list->header()->setSectionResizeMode(QHeaderView::ResizeToContents);

@@ -1,10 +1,12 @@
-# The medical file readers: the only target that sees ITK, GDCM and libnifti2. Its public header
-# (medical_reader.h) includes none of them; itk_file_reader.cpp is the only file that includes
-# ITK, dicom_series_reader.cpp the only one with GDCM, nifti_file_reader.cpp the only one with
-# NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so ITKIONIFTI is
+# The medical file readers: the only target that sees ITK, GDCM, DCMTK and libnifti2. Its public
+# header (medical_reader.h) includes none of them; itk_file_reader.cpp is the only file that
+# includes ITK, dicom_series_reader.cpp the only one with GDCM, dicom_folder_scan.cpp the only
+# one with DCMTK (its header reads stop at the pixel data and leave long values in the file),
+# nifti_file_reader.cpp the only one with NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so ITKIONIFTI is
 # deliberately not linked: libnifti2 reads NIfTI-1 and NIfTI-2 alike).
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta)
 find_package(GDCM REQUIRED)
+find_package(DCMTK REQUIRED CONFIG)
 # Debian 12's NIFTIConfig.cmake names /usr/lib/libznz.so.3.0.0, which the package installs
 # elsewhere, so libnifti2 is found by hand.
 find_path(NIFTI2_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
@@ -14,8 +16,10 @@ find_package(ZLIB REQUIRED)
 
 add_library(voxscope_medical_io STATIC
     deflate_check.cpp
+    dicom_folder_scan.cpp
     dicom_series.cpp
     dicom_series_reader.cpp
+    dicom_stacks.cpp
     header_scan.cpp
     itk_file_reader.cpp
     medical_reader.cpp
@@ -28,7 +32,8 @@ add_library(voxscope_medical_io STATIC
 target_include_directories(voxscope_medical_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS} ${NIFTI2_INCLUDE_DIR})
 target_link_libraries(voxscope_medical_io
     PUBLIC voxscope_core
-    PRIVATE ${ITK_LIBRARIES} gdcmMSFF ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
+    PRIVATE ${ITK_LIBRARIES} gdcmMSFF DCMTK::dcmdata DCMTK::oflog ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY}
+    ZLIB::ZLIB)
 voxscope_warnings(voxscope_medical_io)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     # Debian's ITK headers accept only GCC: cmake/itk_clang_prelude.h says why and how.

@@ -1,12 +1,10 @@
-// DICOM series through GDCM (the only file that includes it): GDCM's scanner reads the headers
-// of every file in the folder, dicom_series.cpp orders them, GDCM decodes each image (native,
-// RLE, JPEG, JPEG-LS, JPEG 2000): 8- and 16-bit images straight into the volume, others into one
-// buffer of the file's voxel type.
+// DICOM series through GDCM: dicom_folder_scan.cpp reads the headers and splits them into
+// stacks, dicom_series.cpp orders one, GDCM decodes each image (native, RLE, JPEG, JPEG-LS,
+// JPEG 2000): 8- and 16-bit images straight into the volume, others into one buffer of the
+// file's voxel type.
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
-#include <gdcmScanner.h>
-#include <gdcmTrace.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,6 +16,7 @@
 #include <sstream>
 
 #include "core/base/check.h"
+#include "core/io/medical/dicom_folder_scan.h"
 #include "core/io/medical/dicom_series.h"
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/regular_file.h"
@@ -28,150 +27,11 @@ namespace voxscope::core::medical {
 
 namespace {
 
-const gdcm::Tag kSeriesUid(0x0020, 0x000e);
-const gdcm::Tag kPosition(0x0020, 0x0032);
-const gdcm::Tag kOrientation(0x0020, 0x0037);
-const gdcm::Tag kRows(0x0028, 0x0010);
-const gdcm::Tag kColumns(0x0028, 0x0011);
-const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
-const gdcm::Tag kDescription(0x0008, 0x103e);
-const gdcm::Tag kModality(0x0008, 0x0060);
 const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
 // Image codecs (JPEG-LS, JPEG 2000, RLE) can shrink a flat image far more than deflate: a
 // compressed image may claim at most this many times its file's size before we allocate.
 constexpr std::uint64_t kMaxCodecRatio = 65536;
-
-std::vector<double> numbers(const char* text) {
-    std::vector<double> values;
-    std::istringstream in(text ? text : "");
-    for (std::string field; std::getline(in, field, '\\');) {
-        try {
-            values.push_back(std::stod(field));
-        } catch (const std::exception&) {
-            return {};
-        }
-    }
-    return values;
-}
-
-std::string trimmedValue(const char* text) {
-    std::string value(text ? text : "");
-    while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) {
-        value.pop_back();
-    }
-    return value;
-}
-
-DicomSlice sliceOf(const gdcm::Scanner& scanner, const std::string& file) {
-    DicomSlice slice;
-    slice.file = file;
-    slice.seriesUid = trimmedValue(scanner.GetValue(file.c_str(), kSeriesUid));
-    const std::vector<double> position = numbers(scanner.GetValue(file.c_str(), kPosition));
-    if (position.size() == 3) {
-        slice.position = {position[0], position[1], position[2]};
-        slice.hasPosition = true;
-    }
-    const std::vector<double> cosines = numbers(scanner.GetValue(file.c_str(), kOrientation));
-    if (cosines.size() == 6) {
-        slice.rowDirection = {cosines[0], cosines[1], cosines[2]};
-        slice.columnDirection = {cosines[3], cosines[4], cosines[5]};
-    }
-    const std::vector<double> rows = numbers(scanner.GetValue(file.c_str(), kRows));
-    const std::vector<double> columns = numbers(scanner.GetValue(file.c_str(), kColumns));
-    slice.rows = rows.size() == 1 ? int(rows[0]) : 0;
-    slice.columns = columns.size() == 1 ? int(columns[0]) : 0;
-    const std::vector<double> spacing = numbers(scanner.GetValue(file.c_str(), kPixelSpacing));
-    if (spacing.size() == 2 && spacing[0] > 0 && spacing[1] > 0) {
-        slice.pixelSpacing = {spacing[1], spacing[0]};  // DICOM gives row spacing first
-    }
-    return slice;
-}
-
-struct FolderScan {
-    std::map<std::string, std::vector<DicomSlice>> series;  // by SeriesInstanceUID
-    std::vector<SeriesSummary> summaries;                   // most images first
-};
-
-FolderScan scanFolder(const std::vector<std::string>& files) {
-    gdcm::Scanner scanner;
-    for (const gdcm::Tag& tag : {kSeriesUid, kPosition, kOrientation, kRows, kColumns,
-                                 kPixelSpacing, kDescription, kModality}) {
-        scanner.AddTag(tag);
-    }
-    scanner.Scan(files);
-    FolderScan scan;
-    std::map<std::string, SeriesSummary> summaries;
-    for (const std::string& file : files) {
-        if (!scanner.IsKey(file.c_str()) || !scanner.GetValue(file.c_str(), kRows)) {
-            continue;  // not DICOM, or DICOM without an image (a DICOMDIR, a report)
-        }
-        DicomSlice slice = sliceOf(scanner, file);
-        SeriesSummary& summary = summaries[slice.seriesUid];
-        if (summary.images == 0) {
-            const auto number = [&](const gdcm::Tag& tag) {
-                const char* value = scanner.GetValue(file.c_str(), tag);
-                return value ? std::atoi(value) : 0;
-            };
-            summary.columns = number(kColumns);
-            summary.rows = number(kRows);
-        }
-        summary.uid = slice.seriesUid;
-        summary.description = trimmedValue(scanner.GetValue(file.c_str(), kDescription));
-        summary.modality = trimmedValue(scanner.GetValue(file.c_str(), kModality));
-        ++summary.images;
-        scan.series[slice.seriesUid].push_back(std::move(slice));
-    }
-    for (auto& [uid, summary] : summaries) {
-        scan.summaries.push_back(summary);
-    }
-    std::stable_sort(
-        scan.summaries.begin(), scan.summaries.end(),
-        [](const SeriesSummary& a, const SeriesSummary& b) { return a.images > b.images; });
-    return scan;
-}
-
-// The folder a file lies in: "." for a bare file name (whose parent_path is empty).
-std::filesystem::path folderOf(const std::filesystem::path& file) {
-    return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-}
-
-std::vector<std::string> filesIn(const std::filesystem::path& folder, const InputErrorSource& err) {
-    std::vector<std::string> files;
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-        if (entry.is_regular_file(ec)) {
-            files.push_back(entry.path().string());
-        }
-    }
-    if (ec) {
-        err.fail("", "a readable folder", "an error listing it: " + ec.message());
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-std::string chosenUid(const FolderScan& scan, const std::filesystem::path& path,
-                      const MedicalReadOptions& options, const InputErrorSource& err) {
-    if (!options.seriesUid.empty()) {
-        if (!scan.series.contains(options.seriesUid)) {
-            err.fail("", "a series with UID " + options.seriesUid,
-                     std::to_string(scan.summaries.size()) + " other series");
-        }
-        return options.seriesUid;
-    }
-    if (!std::filesystem::is_directory(path)) {  // a file names its own series
-        for (const auto& [uid, slices] : scan.series) {
-            for (const DicomSlice& slice : slices) {
-                if (std::filesystem::equivalent(slice.file, path)) {
-                    return uid;
-                }
-            }
-        }
-        err.fail("", "a DICOM image file", "a file without an image GDCM reads");
-    }
-    return scan.summaries.front().uid;
-}
 
 FileVoxelType voxelTypeOf(const gdcm::PixelFormat& format, const std::string& file) {
     const InputErrorSource err(file);
@@ -375,24 +235,18 @@ void readStack(const SliceStack& stack, ImageFormat& format, const LoadProgress&
     }
 }
 
-// Every series in the folder, or beside the file, from their headers; refuses a folder without
-// DICOM images. What the chooser and the reader both start from.
-FolderScan scanSeriesAt(const std::filesystem::path& path, const InputErrorSource& err) {
-    gdcm::Trace::SetWarning(false);  // GDCM's notes go to stderr; ours is the one line
-    gdcm::Trace::SetError(false);
-    const bool folder = std::filesystem::is_directory(path);
-    const std::vector<std::string> files = filesIn(folder ? path : folderOf(path), err);
-    FolderScan scan = scanFolder(files);
-    if (scan.series.empty()) {
-        err.fail("", "DICOM images", "none among " + std::to_string(files.size()) + " files");
+std::vector<SeriesSummary> summariesOf(const std::vector<DicomStack>& stacks) {
+    std::vector<SeriesSummary> summaries;
+    for (const DicomStack& stack : stacks) {
+        summaries.push_back(stack.summary);
     }
-    return scan;
+    return summaries;
 }
 
 }  // namespace
 
 std::vector<SeriesSummary> findDicomSeries(const std::filesystem::path& path) {
-    return scanSeriesAt(path, InputErrorSource(path.string())).summaries;
+    return summariesOf(scanDicomStacks(path, InputErrorSource(path.string())));
 }
 
 MedicalVolume readDicomSeries(const std::filesystem::path& path,
@@ -402,9 +256,11 @@ MedicalVolume readDicomSeries(const std::filesystem::path& path,
     if (!folder) {
         regularFileBytes(path, err);
     }
-    const FolderScan scan = scanSeriesAt(path, err);
-    const std::string uid = chosenUid(scan, path, options, err);
-    std::vector<DicomSlice> slices = scan.series.at(uid);
+    const std::vector<DicomStack> stacks = scanDicomStacks(path, err);
+    const DicomStack& chosen =
+        chosenStack(stacks, options.seriesUid, folder ? std::filesystem::path() : path, err);
+    const std::string& uid = chosen.summary.uid;
+    std::vector<DicomSlice> slices = chosen.slices;
     std::vector<std::string> notes;
     if (!folder && sharesItsPosition(slices, path)) {
         // Copies of one image (one slice in several encodings, say): the file named is shown.
@@ -439,7 +295,7 @@ MedicalVolume readDicomSeries(const std::filesystem::path& path,
     result.facts.format = "dicom";
     result.facts.voxelType = std::string(fileVoxelTypeName(format.type));
     result.facts.precision = std::move(stored.precision);
-    result.facts.series = scan.summaries;
+    result.facts.series = summariesOf(stacks);
     result.facts.notes = std::move(notes);
     return result;
 }
