@@ -106,6 +106,7 @@ TEST(DicomStudy, AStudyFolderWithSubfoldersAndADicomDirOpens) {
         test::writeDicomFile(dir.file("study/SE2/deeper/IM" + std::to_string(i)), image);
     }
     dir.write("study/DICOMDIR", dicomDirBytes());
+    std::filesystem::create_symlink(dir.file("gone.dcm"), dir.file("study/SE2/broken-link"));
     const MedicalVolume study = readMedicalVolume(dir.file("study"));
     EXPECT_EQ(study.volume.dims(), glm::ivec3(3, 2, 6));  // the stack with the most images
     ASSERT_EQ(study.facts.series.size(), 3u);

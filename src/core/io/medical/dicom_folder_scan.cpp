@@ -212,7 +212,8 @@ std::vector<std::string> filesUnder(const std::filesystem::path& folder,
     std::error_code ec;
     for (Iterator it(folder, std::filesystem::directory_options::skip_permission_denied, ec);
          !ec && it != Iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec)) {
+        std::error_code unreadable;  // a broken link or a vanished file: left out, not fatal
+        if (it->is_regular_file(unreadable)) {
             files.push_back(it->path().string());
         }
     }
