@@ -43,16 +43,17 @@ sanitize: deps
 	    ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 # Each libFuzzer target for FUZZ_SECONDS, from its seed corpus in fuzz/corpus (new inputs it
-# finds go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*). fuzz_dicom_reader is built
-# but not run here: Debian's GDCM 3.0 keeps its assertions, and a malformed data set makes its
-# reader assert (abort) within seconds of fuzzing (gdcm::FileMetaInformation::ReadCompat),
-# before our checks can see the file (issue 15).
+# finds go to $(FUZZ_DIR)/corpus, crashes to $(FUZZ_DIR)/crash-*). fuzz_dicom_reader reads
+# through the voxscope-read child process, as the application does: Debian's GDCM 3.0 keeps its
+# assertions, and an input that makes it abort is a refusal there, not a finding; a sanitizer
+# report inside the child is one (reproduce it with $(FUZZ_DIR)/voxscope-read volume FILE).
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	    -DVOXSCOPE_FUZZ=ON -DVOXSCOPE_BUILD_BENCH=OFF
 	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_raw_loader fuzz_transfer_function fuzz_slicer_presets \
 	    fuzz_scene fuzz_nrrd_reader fuzz_metaimage_reader fuzz_nifti_reader fuzz_dicom_reader
-	for target in raw_loader transfer_function slicer_presets scene nrrd_reader metaimage_reader nifti_reader; do \
+	for target in raw_loader transfer_function slicer_presets scene nrrd_reader metaimage_reader nifti_reader \
+	    dicom_reader; do \
 	    mkdir -p $(FUZZ_DIR)/corpus/$$target && \
 	    LSAN_OPTIONS=suppressions=tests/lsan.supp $(FUZZ_DIR)/fuzz/fuzz_$$target -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
 	        -malloc_limit_mb=1024 -artifact_prefix=$(FUZZ_DIR)/ \

@@ -2,6 +2,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(voxscope_core_bench load_bench.cpp)
 target_link_libraries(voxscope_core_bench PRIVATE voxscope_core benchmark::benchmark)
+add_dependencies(voxscope_core_bench voxscope-read)
 target_compile_definitions(voxscope_core_bench PRIVATE VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}")
 voxscope_warnings(voxscope_core_bench)
 
@@ -14,6 +15,7 @@ target_include_directories(voxscope_dicom_load_compare PRIVATE ${PROJECT_SOURCE_
 target_include_directories(voxscope_dicom_load_compare SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_link_libraries(voxscope_dicom_load_compare PRIVATE voxscope_core voxscope_medical_io
     ${ITK_LIBRARIES})
+add_dependencies(voxscope_dicom_load_compare voxscope-read)
 voxscope_warnings(voxscope_dicom_load_compare)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     # Debian's ITK headers accept only GCC: cmake/itk_clang_prelude.h says why and how.

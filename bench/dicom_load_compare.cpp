@@ -5,6 +5,9 @@
 //   --itk DIR          itk::ImageSeriesReader<itk::Image<short, 3>> + GDCMImageIO +
 //                      GDCMSeriesFileNames, as in ITK's example DicomSeriesReadImageWrite2
 //   --voxscope DIR     voxscope::core::readMedicalVolume
+//   --voxscope-isolated DIR  voxscope::core::readMedicalVolumeIsolated: the same read in the
+//                      voxscope-read child process, the voxels back through a pipe (as the
+//                      application and the CLI read). Both voxscope modes take any medical file.
 // The reading modes print one line of JSON: {"reader":..,"ms":..,"dims":[x,y,z]}, ms from the
 // call to the volume in memory (the folder's scan included, the process's start not).
 // A tool, not part of the application: it links ITK itself, which the app leaves to
@@ -27,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/isolated_reader.h"
 #include "core/io/medical/medical_reader.h"
 #include "dicom_writer.h"
 
@@ -138,12 +142,14 @@ int readWithItk(const std::string& folder) {
     return 0;
 }
 
-int readWithVoxscope(const std::string& folder) {
+int readWithVoxscope(const std::string& folder, bool isolated) {
     const Clock::time_point start = Clock::now();
-    const voxscope::core::MedicalVolume medical = voxscope::core::readMedicalVolume(folder);
+    const voxscope::core::MedicalVolume medical =
+        isolated ? voxscope::core::readMedicalVolumeIsolated(folder)
+                 : voxscope::core::readMedicalVolume(folder);
     const glm::ivec3 dims = medical.volume.dims();
     const double ms = millisecondsSince(start);
-    printResult("voxscope", ms, dims.x, dims.y, dims.z);
+    printResult(isolated ? "voxscope-isolated" : "voxscope", ms, dims.x, dims.y, dims.z);
     return 0;
 }
 
@@ -151,7 +157,10 @@ int readWithVoxscope(const std::string& folder) {
 
 int main(int argc, char** argv) {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: %s --write-ct300 DIR | --itk DIR | --voxscope DIR\n", argv[0]);
+        std::fprintf(stderr,
+                     "usage: %s --write-ct300 DIR | --itk DIR | --voxscope DIR | "
+                     "--voxscope-isolated DIR\n",
+                     argv[0]);
         return 2;
     }
     const std::string_view mode = argv[1];
@@ -162,8 +171,8 @@ int main(int argc, char** argv) {
         if (mode == "--itk") {
             return readWithItk(argv[2]);
         }
-        if (mode == "--voxscope") {
-            return readWithVoxscope(argv[2]);
+        if (mode == "--voxscope" || mode == "--voxscope-isolated") {
+            return readWithVoxscope(argv[2], mode == "--voxscope-isolated");
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());

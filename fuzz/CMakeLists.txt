@@ -22,3 +22,6 @@ foreach(format nrrd metaimage nifti dicom)
     target_link_options(fuzz_${format}_reader PRIVATE -fsanitize=fuzzer)
     voxscope_warnings(fuzz_${format}_reader)
 endforeach()
+# The DICOM target reads through the child process (medical_reader_fuzzer.cpp says why).
+target_compile_definitions(fuzz_dicom_reader PRIVATE FUZZ_ISOLATED)
+add_dependencies(fuzz_dicom_reader voxscope-read)

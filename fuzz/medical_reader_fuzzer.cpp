@@ -1,18 +1,47 @@
 // Any bytes as a medical file of one format (FUZZ_FORMAT_EXTENSION, set per target by
-// fuzz/CMakeLists.txt: .nrrd, .mha, .nii, .dcm): readMedicalVolume must read them or throw
-// InputError, never crash, hang or allocate more than the file can justify (ASan's allocation
-// limit catches that). Known limit: Debian's GDCM is built with assertions on, and an assert
-// inside GDCM's parser aborts the process; such a finding is GDCM's, reported upstream, not
-// a bug of ours unless our checks could have refused the file first.
+// fuzz/CMakeLists.txt: .nrrd, .mha, .nii, .dcm): the reader must read them or throw InputError,
+// never crash, hang or allocate more than the file can justify (ASan's allocation limit catches
+// that).
+//
+// With FUZZ_ISOLATED (the DICOM target) the file goes through readMedicalVolumeIsolated, as the
+// application and the CLI read it: Debian's GDCM keeps its assertions, and an input that makes
+// it abort is a refusal (the child dies, this process lives), not a finding. A sanitizer report
+// in the child is one: the child's sanitizers exit with kSanitizerExit, and that stops this
+// process too. Coverage guidance comes from this process only (the child's counters stay in the
+// child), so for the child's code this is closer to random testing of mutated seeds.
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "core/base/input_error.h"
+#include "core/io/isolated_reader.h"
 #include "core/io/medical/medical_reader.h"
+
+namespace {
+
+constexpr int kSanitizerExit = 86;
+
+voxscope::core::MedicalVolume readInput(const std::string& path) {
+#ifdef FUZZ_ISOLATED
+    return voxscope::core::readMedicalVolumeIsolated(path);
+#else
+    return voxscope::core::readMedicalVolume(path);
+#endif
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    // Read by the sanitizers of every child started from here (this process's own are set).
+    const std::string exit = "exitcode=" + std::to_string(kSanitizerExit);
+    setenv("ASAN_OPTIONS", exit.c_str(), 1);
+    setenv("UBSAN_OPTIONS", (exit + ":print_stacktrace=1").c_str(), 1);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // One folder per fuzzer process holding only this file: a DICOM file opens its folder.
@@ -30,8 +59,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fwrite(data, 1, size, file);
     std::fclose(file);
     try {
-        const auto read = voxscope::core::readMedicalVolume(path);
+        const auto read = readInput(path);
         (void)read.volume.valueRange();
+    } catch (const voxscope::core::ReaderStopped& stopped) {
+        if (stopped.exit().signal == 0 && stopped.exit().status == kSanitizerExit) {
+            std::fprintf(stderr, "the reader's sanitizers reported: %s\n", stopped.what());
+            std::abort();
+        }
     } catch (const voxscope::core::InputError&) {
     }
     return 0;

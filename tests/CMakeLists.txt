@@ -30,6 +30,7 @@ add_executable(voxscope_unit_tests
     unit/gpu_limits_test.cpp
     unit/histogram_test.cpp
     unit/image_test.cpp
+    unit/isolated_reader_test.cpp
     unit/medical_hostile_test.cpp
     unit/medical_reader_test.cpp
     unit/orientation_test.cpp
@@ -193,3 +194,8 @@ if(VOXSCOPE_SANITIZE)
     set_tests_properties(ui.opengl_none PROPERTIES ENVIRONMENT
         "QT_XCB_GL_INTEGRATION=none;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
+
+# Every test program may open a medical file, and that goes through voxscope-read.
+foreach(target voxscope_unit_tests voxscope_gl_tests voxscope_ui_tests voxscope_monkey_tests)
+    add_dependencies(${target} voxscope-read)
+endforeach()

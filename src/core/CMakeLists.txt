@@ -26,8 +26,12 @@ add_library(voxscope_core
     cpu/ray_queries.cpp
     cpu/slice_image.cpp
     cpu/volume_scene.cpp
+    io/child_process.cpp
     io/foreign_format.cpp
+    io/isolated_reader.cpp
     io/raw_loader.cpp
+    io/reader_channel.cpp
+    io/reader_protocol.cpp
     io/render_settings_json.cpp
     io/scene_io.cpp
     io/slicer_presets.cpp
@@ -82,3 +86,7 @@ set_source_files_properties(cpu/fast/fast_simd.cpp PROPERTIES COMPILE_OPTIONS -f
 # allows between static libraries.
 add_subdirectory(io/medical)
 target_link_libraries(voxscope_core PRIVATE voxscope_medical_io)
+# The reader's child process, and where the parent finds it when not beside the executable.
+add_subdirectory(io/medical/child)
+set_source_files_properties(io/isolated_reader.cpp PROPERTIES COMPILE_DEFINITIONS
+    "VOXSCOPE_READER_BUILD_PATH=\"$<TARGET_FILE:voxscope-read>\"")

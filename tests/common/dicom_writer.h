@@ -78,6 +78,21 @@ inline std::string ds(std::initializer_list<double> values) {
     return text.str();
 }
 
+// The 128-byte preamble, "DICM" and the file meta group, for explicit VR little endian.
+inline std::string preambleAndMeta(const std::string& sopClass, const std::string& instanceUid) {
+    std::string meta;
+    putElement(meta, 0x0002, 0x0001, "OB", std::string("\0\1", 2));
+    putElement(meta, 0x0002, 0x0002, "UI", sopClass);
+    putElement(meta, 0x0002, 0x0003, "UI", instanceUid);
+    putElement(meta, 0x0002, 0x0010, "UI", "1.2.840.10008.1.2.1");  // explicit VR little endian
+    std::string out(128, '\0');
+    out += "DICM";
+    std::string length;
+    putLittle(length, meta.size(), 4);
+    putElement(out, 0x0002, 0x0000, "UL", length);
+    return out + meta;
+}
+
 }  // namespace detail
 
 /// The whole file: preamble, DICM, file meta group, data set.
@@ -87,17 +102,7 @@ inline std::string dicomFile(const DicomImage& image) {
     using detail::us;
     const std::string sopClass =
         image.modality == "MR" ? "1.2.840.10008.5.1.4.1.1.4" : "1.2.840.10008.5.1.4.1.1.2";
-    std::string meta;
-    putElement(meta, 0x0002, 0x0001, "OB", std::string("\0\1", 2));
-    putElement(meta, 0x0002, 0x0002, "UI", sopClass);
-    putElement(meta, 0x0002, 0x0003, "UI", image.instanceUid);
-    putElement(meta, 0x0002, 0x0010, "UI", "1.2.840.10008.1.2.1");  // explicit VR little endian
-    std::string out(128, '\0');
-    out += "DICM";
-    std::string length;
-    detail::putLittle(length, meta.size(), 4);
-    putElement(out, 0x0002, 0x0000, "UL", length);
-    out += meta;
+    std::string out = detail::preambleAndMeta(sopClass, image.instanceUid);
 
     const glm::dvec3 r = image.rowDirection;
     const glm::dvec3 c = image.columnDirection;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "aborting_dicom.h"
 #include "file_size_limit.h"
 #include "modal_answerer.h"
 #include "shown_window.h"
@@ -223,6 +224,28 @@ TEST_F(UnsavedChangesTest, AFileThatIsNoVolumeGetsItsErrorAloneWithoutAProgressD
     EXPECT_EQ(answerer.seen().front().title, "Cannot open volume");
     EXPECT_TRUE(answerer.seen().front().text.contains("notes.raw"));
     EXPECT_FALSE(progressOverTheMessage);
+}
+
+// A file that makes the DICOM library abort takes only the reader's process down: the window
+// says so and keeps the scene with its unsaved edits and its volume.
+TEST_F(UnsavedChangesTest, AFileThatMakesTheDicomLibraryAbortLeavesTheSceneAsItWas) {
+    QSignalSpy finished(m_window->volumeLoader(), &VolumeLoader::finished);
+    m_window->openVolume("phantom:marschner-lobb:16");
+    ASSERT_TRUE(finished.wait(30000));
+    const auto before = document().loadedVolume().volume;
+    savedThenEdited();
+    const QString dose = m_scratch.filePath("dose.dcm");
+    std::ofstream(dose.toStdString(), std::ios::binary)
+        << voxscope::test::rtDoseWithoutNumberOfFrames();
+    ModalAnswerer answerer(answerSaveQuestion(QMessageBox::Cancel));
+    m_window->openVolume(dose, true);
+    ASSERT_TRUE(finished.wait(30000));
+    ASSERT_EQ(answerer.seen().size(), 1u);
+    EXPECT_EQ(answerer.seen().front().title, "Cannot open volume");
+    EXPECT_TRUE(answerer.seen().front().text.contains("dose.dcm"));
+    EXPECT_TRUE(answerer.seen().front().text.contains("abort (SIGABRT)"));
+    EXPECT_TRUE(document().isModified());
+    EXPECT_EQ(document().loadedVolume().volume, before);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "core/base/input_error.h"
 #include "core/io/foreign_format.h"
+#include "core/io/isolated_reader.h"
 #include "core/io/raw_loader.h"
 #include "core/volume/phantom.h"
 
@@ -77,7 +78,7 @@ OpenedVolume openVolumeWithFacts(std::string_view source, std::string_view serie
         MedicalReadOptions options;
         options.seriesUid = seriesUid;
         options.progress = progress;
-        MedicalVolume medical = readMedicalVolume(std::filesystem::path(source), options);
+        MedicalVolume medical = readMedicalVolumeIsolated(std::filesystem::path(source), options);
         return {std::move(medical.volume), std::move(medical.facts)};
     }
     if (format == "raw") {

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/base/input_error.h"
+#include "core/io/isolated_reader.h"
 #include "core/io/volume_source.h"
 #include "ui/loading/series_chooser.h"
 #include "ui/loading/volume_fit.h"
@@ -54,7 +55,7 @@ std::optional<SeriesPick> LoadWorkflow::pickSeries(const QString& source) {
     }
     std::vector<core::SeriesSummary> series;
     try {
-        series = core::findDicomSeries(source.toStdString());
+        series = core::findDicomSeriesIsolated(source.toStdString());
     } catch (const core::InputError&) {
         return SeriesPick{};  // the load itself says what is wrong, as for any other file
     }

@@ -1,0 +1,43 @@
+#pragma once
+
+// A child process started by posix_spawn (never fork without exec: the application is
+// multithreaded), its stdout and stderr on pipes, stdin /dev/null.
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace voxscope::core {
+
+/// How a child ended.
+struct ChildExit {
+    int status = 0;  // the exit status when signal == 0
+    int signal = 0;  // the signal that killed it, 0 if it exited
+};
+
+class ChildProcess {
+public:
+    /// Starts program with argv (argv[0] included). Throws std::system_error when the pipes or
+    /// the process cannot be made.
+    ChildProcess(const std::string& program, const std::vector<std::string>& argv);
+    /// Kills the child if it still runs, and reaps it, so no zombie outlives this object.
+    ~ChildProcess();
+    ChildProcess(const ChildProcess&) = delete;
+    ChildProcess& operator=(const ChildProcess&) = delete;
+
+    int stdoutFd() const { return m_out; }
+    int stderrFd() const { return m_err; }
+
+    /// Waits for the child to end (close the pipes first if it may be blocked writing).
+    ChildExit wait();
+    /// SIGKILL, then wait.
+    ChildExit kill();
+
+private:
+    pid_t m_pid = -1;
+    int m_out = -1;  // the read ends, close-on-exec
+    int m_err = -1;
+    void closePipes();
+};
+
+}  // namespace voxscope::core
