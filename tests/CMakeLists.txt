@@ -9,6 +9,7 @@ add_executable(voxscope_unit_tests
     unit/auto_transfer_test.cpp
     unit/brick_grid_test.cpp
     unit/camera_test.cpp
+    unit/child_process_test.cpp
     unit/cli_medical_test.cpp
     unit/cli_test.cpp
     unit/cli_transfer_test.cpp

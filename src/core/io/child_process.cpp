@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <system_error>
+#include <utility>
 
 extern char** environ;
 
@@ -26,13 +27,10 @@ void makePipe(int fds[2]) {
     }
 }
 
-// The voxels come through stdout: a pipe of 1 MiB instead of Linux's 64 KiB default takes
-// fewer wake-ups per volume. Refused above /proc/sys/fs/pipe-max-size, which is no error.
-constexpr int kPipeBytes = 1 << 20;
-
 }  // namespace
 
-ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& argv) {
+ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& argv,
+                           int fd3) {
     int out[2];
     int err[2];
     makePipe(out);
@@ -43,12 +41,14 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
         ::close(out[1]);
         throw;
     }
-    fcntl(out[0], F_SETPIPE_SZ, kPipeBytes);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, out[1], 1);
     posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+    if (fd3 >= 0) {
+        posix_spawn_file_actions_adddup2(&actions, fd3, 3);
+    }
     std::vector<char*> args;
     for (const std::string& arg : argv) {
         args.push_back(const_cast<char*>(arg.c_str()));
@@ -67,6 +67,11 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
         throwErrno(spawned, program.c_str());
     }
 }
+
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept
+    : m_pid(std::exchange(other.m_pid, -1)),
+      m_out(std::exchange(other.m_out, -1)),
+      m_err(std::exchange(other.m_err, -1)) {}
 
 ChildProcess::~ChildProcess() {
     if (m_pid > 0) {

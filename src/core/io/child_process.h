@@ -17,13 +17,15 @@ struct ChildExit {
 
 class ChildProcess {
 public:
-    /// Starts program with argv (argv[0] included). Throws std::system_error when the pipes or
-    /// the process cannot be made.
-    ChildProcess(const std::string& program, const std::vector<std::string>& argv);
+    /// Starts program with argv (argv[0] included); fd3, unless -1, becomes the child's fd 3.
+    /// Throws std::system_error when the pipes or the process cannot be made.
+    ChildProcess(const std::string& program, const std::vector<std::string>& argv, int fd3 = -1);
     /// Kills the child if it still runs, and reaps it, so no zombie outlives this object.
     ~ChildProcess();
+    ChildProcess(ChildProcess&& other) noexcept;
     ChildProcess(const ChildProcess&) = delete;
     ChildProcess& operator=(const ChildProcess&) = delete;
+    ChildProcess& operator=(ChildProcess&&) = delete;
 
     int stdoutFd() const { return m_out; }
     int stderrFd() const { return m_err; }

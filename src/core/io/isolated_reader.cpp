@@ -1,5 +1,11 @@
 #include "core/io/isolated_reader.h"
 
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <csignal>
 #include <cstring>
@@ -77,26 +83,67 @@ double fractionOf(const std::string& text) {
     return fraction;
 }
 
-// Runs voxscope-read with these arguments until it answers with a message of kind `answer`
-// (the volume or the series list) and hands that to take, which returns the result.
-template <class Result, class Take>
-Result runReader(const std::filesystem::path& path, const std::vector<std::string>& arguments,
-                 std::string_view answer, const LoadProgress& progress, Take&& take) {
+// The voxels of the answer: a memory file (memfd) that the child gets as fd 3 and fills before
+// it sends the header, read here once the child has exited. One copy into the Volume, as
+// through a pipe, but without a wake-up of each process per pipeful: on a loaded machine those
+// cost more than the copy.
+class VoxelFile {
+public:
+    VoxelFile() : m_fd(memfd_create("voxscope-voxels", MFD_CLOEXEC)) {
+        if (m_fd < 0) {
+            throw std::system_error(errno, std::generic_category(), "memfd_create");
+        }
+    }
+    ~VoxelFile() { ::close(m_fd); }
+    VoxelFile(const VoxelFile&) = delete;
+    VoxelFile& operator=(const VoxelFile&) = delete;
+
+    int fd() const { return m_fd; }
+
+    /// False unless the file holds exactly target.size() bytes, now in target.
+    bool readInto(std::span<std::byte> target) const {
+        struct stat status {};
+        if (fstat(m_fd, &status) != 0 || std::uint64_t(status.st_size) != target.size()) {
+            return false;
+        }
+        for (std::size_t done = 0; done < target.size();) {
+            const ssize_t got =
+                ::pread(m_fd, target.data() + done, target.size() - done, off_t(done));
+            if (got <= 0 && !(got < 0 && errno == EINTR)) {
+                return false;
+            }
+            done += std::size_t(std::max<ssize_t>(got, 0));
+        }
+        return true;
+    }
+
+private:
+    int m_fd;
+};
+
+ChildProcess startReader(const std::filesystem::path& path, std::vector<std::string> arguments,
+                         int voxelFd) {
     const std::string program = medicalReaderProgram().string();
-    std::vector<std::string> argv{program};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
-    std::optional<ChildProcess> started;
+    arguments.insert(arguments.begin(), program);
     try {
-        started.emplace(program, argv);
+        return ChildProcess(program, arguments, voxelFd);
     } catch (const std::system_error& error) {
         throw InputError(path.string() + ": cannot start the medical reader " + program + ": " +
                          error.code().message());
     }
-    ChildProcess& child = *started;
+}
+
+// Runs voxscope-read with these arguments (voxelFd, if not -1, becomes its fd 3) and returns
+// its answer, a message of kind `answer`, once it has exited cleanly; else throws its refusal
+// or how it stopped.
+ReaderMessage runReader(const std::filesystem::path& path,
+                        const std::vector<std::string>& arguments, std::string_view answer,
+                        const LoadProgress& progress, int voxelFd = -1) {
+    ChildProcess child = startReader(path, arguments, voxelFd);
     double fraction = 0.0;
     ReaderChannel channel(child, [&] { return !progress || progress(fraction); });
     std::optional<std::string> refusal;
-    std::optional<Result> result;
+    std::optional<ReaderMessage> result;
     while (auto message = channel.next()) {
         if (message->kind == protocol::kProgress) {
             fraction = fractionOf(message->payload);
@@ -107,7 +154,7 @@ Result runReader(const std::filesystem::path& path, const std::vector<std::strin
             refusal = message->payload;
             break;
         } else if (message->kind == answer) {
-            result = take(*message, channel);
+            result = std::move(message);
             break;
         } else {
             throw InputError(path.string() + ": the reader sent a message of unknown kind '" +
@@ -146,25 +193,22 @@ MedicalVolume readMedicalVolumeIsolated(const std::filesystem::path& path,
     if (!options.seriesUid.empty()) {
         arguments.push_back(options.seriesUid);
     }
-    return runReader<MedicalVolume>(
-        path, arguments, protocol::kVolume, options.progress,
-        [&](const ReaderMessage& header, ReaderChannel& channel) -> std::optional<MedicalVolume> {
-            MedicalVolume read =
-                decodingFor(path, [&] { return protocol::decodeVolumeHeader(header.bytes()); });
-            if (!channel.readExactly(read.volume.bytes())) {
-                return std::nullopt;  // cut short: the child died while sending
-            }
-            read.volume.updateValueRange();
-            return read;
-        });
+    const VoxelFile voxels;
+    const ReaderMessage header =
+        runReader(path, arguments, protocol::kVolume, options.progress, voxels.fd());
+    MedicalVolume read =
+        decodingFor(path, [&] { return protocol::decodeVolumeHeader(header.bytes()); });
+    if (!voxels.readInto(read.volume.bytes())) {
+        throw InputError(path.string() + ": the reader's voxels are not the " +
+                         std::to_string(read.volume.byteCount()) + " bytes its header says");
+    }
+    read.volume.updateValueRange();
+    return read;
 }
 
 std::vector<SeriesSummary> findDicomSeriesIsolated(const std::filesystem::path& path) {
-    return runReader<std::vector<SeriesSummary>>(
-        path, {"series", path.string()}, protocol::kSeries, {},
-        [&](const ReaderMessage& answer, ReaderChannel&) {
-            return decodingFor(path, [&] { return protocol::decodeSeries(answer.bytes()); });
-        });
+    const ReaderMessage answer = runReader(path, {"series", path.string()}, protocol::kSeries, {});
+    return decodingFor(path, [&] { return protocol::decodeSeries(answer.bytes()); });
 }
 
 std::filesystem::path medicalReaderProgram() {

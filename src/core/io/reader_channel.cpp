@@ -98,20 +98,6 @@ std::optional<ReaderMessage> ReaderChannel::next() {
     return message;
 }
 
-bool ReaderChannel::readExactly(std::span<std::byte> target) {
-    const std::size_t ahead = std::min(m_ahead.size(), target.size());
-    std::memcpy(target.data(), m_ahead.data(), ahead);
-    m_ahead.erase(0, ahead);
-    for (std::size_t done = ahead; done < target.size();) {
-        const std::size_t got = readSome(target.data() + done, target.size() - done);
-        if (got == 0) {
-            return false;
-        }
-        done += got;
-    }
-    return true;
-}
-
 void ReaderChannel::drainStderr() {
     while (m_stderrOpen) {
         pollfd fd{m_child.stderrFd(), POLLIN, 0};

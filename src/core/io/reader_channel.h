@@ -30,8 +30,6 @@ public:
     /// The next whole message; none once stdout ends or stops making sense (the caller then
     /// asks the child how it ended).
     std::optional<ReaderMessage> next();
-    /// Fills target with the bytes that follow; false if stdout ends first.
-    bool readExactly(std::span<std::byte> target);
     /// Reads stderr to its end (the child is exiting), so that the child cannot block on it.
     void drainStderr();
     std::string lastStderrLine() const;

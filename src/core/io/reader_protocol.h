@@ -5,7 +5,8 @@
 //   progress  the fraction read, as text ("0.25")
 //   refused   the one-line InputError, as text; the child then exits 1
 //   series    the DICOM series found (CBOR), the answer to "series PATH"
-//   volume    the Volume's header and facts (CBOR), then exactly byteCount() voxel bytes
+//   volume    the Volume's header and facts (CBOR); its byteCount() voxel bytes are already in
+//             the file the parent handed the child as fd 3
 // CBOR rather than JSON: a DICOM description need not be UTF-8, and CBOR carries any bytes.
 #include <cstdint>
 #include <cstdio>

@@ -1,8 +1,9 @@
 // voxscope-read: reads one medical file or DICOM folder and sends it to the parent that started
-// it (core/io/isolated_reader.cpp), in the messages of core/io/reader_protocol.h on stdout.
-// A library that aborts or crashes here takes only this process down.
+// it (core/io/isolated_reader.cpp), in the messages of core/io/reader_protocol.h on stdout, the
+// voxels into the file open as fd 3. A library that aborts or crashes here takes only this
+// process down.
 //
-//     voxscope-read volume PATH [SERIES_UID]
+//     voxscope-read volume PATH [SERIES_UID] 3>VOXELS
 //     voxscope-read series PATH
 #include <unistd.h>
 
@@ -25,11 +26,13 @@ namespace protocol = voxscope::core::reader_protocol;
 // on stdout cannot break a message.
 int g_channel = -1;
 
-void writeAll(std::span<const std::byte> bytes) {
+constexpr int kVoxelFd = 3;
+
+void writeAll(int fd, std::span<const std::byte> bytes) {
     while (!bytes.empty()) {
-        const ssize_t wrote = ::write(g_channel, bytes.data(), bytes.size());
+        const ssize_t wrote = ::write(fd, bytes.data(), bytes.size());
         if (wrote <= 0) {
-            std::_Exit(3);  // the parent has gone (or cancelled): nobody to tell
+            std::_Exit(3);  // the parent has gone (or cancelled), or fd 3 is not open
         }
         bytes = bytes.subspan(std::size_t(wrote));
     }
@@ -38,8 +41,8 @@ void writeAll(std::span<const std::byte> bytes) {
 template <class Bytes>
 void send(std::string_view kind, const Bytes& payload) {
     const std::string line = protocol::messageLine(kind, payload.size());
-    writeAll(std::as_bytes(std::span(line.data(), line.size())));
-    writeAll(std::as_bytes(std::span(payload.data(), payload.size())));
+    writeAll(g_channel, std::as_bytes(std::span(line.data(), line.size())));
+    writeAll(g_channel, std::as_bytes(std::span(payload.data(), payload.size())));
 }
 
 bool sendProgress(double fraction) {
@@ -54,8 +57,8 @@ void sendVolume(const std::string& path, const std::string& seriesUid) {
     options.seriesUid = seriesUid;
     options.progress = sendProgress;
     const voxscope::core::MedicalVolume read = voxscope::core::readMedicalVolume(path, options);
+    writeAll(kVoxelFd, read.volume.bytes());
     send(protocol::kVolume, protocol::encodeVolumeHeader(read));
-    writeAll(read.volume.bytes());
 }
 
 }  // namespace
@@ -63,7 +66,8 @@ void sendVolume(const std::string& path, const std::string& seriesUid) {
 int main(int argc, char** argv) {
     const std::string_view mode = argc > 1 ? argv[1] : "";
     if (!((mode == "volume" && (argc == 3 || argc == 4)) || (mode == "series" && argc == 3))) {
-        std::fprintf(stderr, "usage: voxscope-read volume PATH [SERIES_UID] | series PATH\n");
+        std::fprintf(stderr,
+                     "usage: voxscope-read volume PATH [SERIES_UID] 3>VOXELS | series PATH\n");
         return 2;
     }
     g_channel = ::dup(1);
