@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # dicom_pixel_writer.h deflates data sets
 include(GoogleTest)
 
 # GPU-free tests of core and cli: they also run under ASan and UBSan (make sanitize).
@@ -17,6 +18,7 @@ add_executable(voxscope_unit_tests
     unit/colour_legend_test.cpp
     unit/cpu_rasterizer_test.cpp
     unit/cpu_ray_marcher_test.cpp
+    unit/dicom_pixel_values_test.cpp
     unit/dicom_series_test.cpp
     unit/fast_ray_caster_test.cpp
     unit/fast_simd_test.cpp
@@ -61,7 +63,7 @@ add_executable(voxscope_unit_tests
 )
 target_link_libraries(voxscope_unit_tests PRIVATE
     voxscope_core voxscope_medical_io voxscope_render voxscope_cli nlohmann_json::nlohmann_json
-    GTest::gmock GTest::gtest_main)
+    ZLIB::ZLIB GTest::gmock GTest::gtest_main)
 target_compile_definitions(voxscope_unit_tests PRIVATE
     VOXSCOPE_DATA_DIR="${VOXSCOPE_DATA_DIR}"
     VOXSCOPE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -9,10 +9,12 @@
 
 #include "core/io/raw_loader.h"
 #include "test_files.h"
+#include "volume_values.h"
 
 namespace voxscope::core {
 namespace {
 
+using voxscope::test::dataValues;
 using voxscope::test::realDataFile;
 
 std::filesystem::path formatsFile(std::string_view name) { return realDataFile("formats") / name; }
@@ -37,17 +39,6 @@ void expectOrigin(const Volume& volume, glm::dvec3 origin, double tolerance) {
 
 double dataMin(const Volume& volume) { return volume.units().value(volume.valueRange().min); }
 double dataMax(const Volume& volume) { return volume.units().value(volume.valueRange().max); }
-
-// The data-unit value of every voxel, to compare volumes stored differently.
-std::vector<double> dataValues(const Volume& volume) {
-    std::vector<double> values;
-    volume.visitVoxels([&](auto voxels) {
-        for (const auto v : voxels) {
-            values.push_back(volume.units().value(v));
-        }
-    });
-    return values;
-}
 
 TEST(MedicalFormats, ObliqueGzipNrrd) {
     const auto path = formatsFile("nrrd/walnut16-oblique.nrrd");

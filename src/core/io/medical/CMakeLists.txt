@@ -1,8 +1,9 @@
 # The medical file readers: the only target that sees ITK, GDCM and libnifti2. Its public header
 # (medical_reader.h) includes none of them; itk_file_reader.cpp is the only file that includes
-# ITK, dicom_series_reader.cpp the only one with GDCM, nifti_file_reader.cpp the only one with
-# NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so ITKIONIFTI is
-# deliberately not linked: libnifti2 reads NIfTI-1 and NIfTI-2 alike).
+# ITK, dicom_series_reader.cpp (headers) and dicom_pixel_decoding.cpp (pixels) the only ones
+# with GDCM, nifti_file_reader.cpp the only one with NIfTI (ITK's own NIfTI library exports the
+# same C symbols as libnifti2, so ITKIONIFTI is deliberately not linked: libnifti2 reads NIfTI-1
+# and NIfTI-2 alike).
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta)
 find_package(GDCM REQUIRED)
 # Debian 12's NIFTIConfig.cmake names /usr/lib/libznz.so.3.0.0, which the package installs
@@ -14,12 +15,14 @@ find_package(ZLIB REQUIRED)
 
 add_library(voxscope_medical_io STATIC
     deflate_check.cpp
+    dicom_pixel_decoding.cpp
     dicom_series.cpp
     dicom_series_reader.cpp
     header_scan.cpp
     itk_file_reader.cpp
     medical_reader.cpp
     nifti_file_reader.cpp
+    pixel_cells.cpp
     regular_file.cpp
     size_guard.cpp
     voxel_storage.cpp

@@ -1,7 +1,7 @@
-// DICOM series through GDCM (the only file that includes it): GDCM's scanner reads the headers
-// of every file in the folder, dicom_series.cpp orders them, GDCM decodes each image (native,
-// RLE, JPEG, JPEG-LS, JPEG 2000): 8- and 16-bit images straight into the volume, others into one
-// buffer of the file's voxel type.
+// DICOM series through GDCM: GDCM's scanner reads the headers of every file in the folder,
+// dicom_series.cpp orders them, dicom_pixel_decoding.cpp decodes each image through GDCM
+// (native, deflated, RLE, JPEG, JPEG-LS, JPEG 2000): 8- and 16-bit images straight into the
+// volume, others into one buffer of the file's voxel type.
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/base/check.h"
+#include "core/io/medical/dicom_pixel_decoding.h"
 #include "core/io/medical/dicom_series.h"
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/regular_file.h"
@@ -173,40 +174,19 @@ std::string chosenUid(const FolderScan& scan, const std::filesystem::path& path,
     return scan.summaries.front().uid;
 }
 
-FileVoxelType voxelTypeOf(const gdcm::PixelFormat& format, const std::string& file) {
-    const InputErrorSource err(file);
-    if (format.GetSamplesPerPixel() != 1) {
-        err.fail("pixel data", "one sample a pixel (greyscale)",
-                 std::to_string(format.GetSamplesPerPixel()) + " (colour)");
-    }
-    const bool isSigned = format.GetPixelRepresentation() == 1;
-    switch (format.GetBitsAllocated()) {
-        case 8:
-            return isSigned ? FileVoxelType::Int8 : FileVoxelType::UInt8;
-        case 16:
-            return isSigned ? FileVoxelType::Int16 : FileVoxelType::UInt16;
-        case 32:
-            return format.GetScalarType() == gdcm::PixelFormat::FLOAT32
-                       ? FileVoxelType::Float32
-                       : (isSigned ? FileVoxelType::Int32 : FileVoxelType::UInt32);
-        default:
-            break;
-    }
-    err.fail("pixel data", "8, 16 or 32 bits allocated a pixel",
-             std::to_string(format.GetBitsAllocated()));
-}
-
 // What every image of the series must agree on, taken from the first.
 struct ImageFormat {
     FileVoxelType type = FileVoxelType::UInt16;
-    std::uint64_t bytes = 0;  // one image file's voxels (all its frames)
+    DicomCells cells;
+    std::uint64_t bytes = 0;  // one image file's voxels (all its frames), as decoded
     glm::uvec3 dims{0};
     DataUnits units;
 };
 
 ImageFormat formatOf(const gdcm::Image& image, const std::string& file) {
     ImageFormat format;
-    format.type = voxelTypeOf(image.GetPixelFormat(), file);
+    format.cells = cellsOf(image, file);
+    format.type = format.cells.type;
     const unsigned* dims = image.GetDimensions();
     format.dims = {dims[0], dims[1], image.GetNumberOfDimensions() > 2 ? dims[2] : 1u};
     const std::uint64_t grid[3] = {format.dims.x, format.dims.y, format.dims.z};
@@ -224,17 +204,21 @@ void readImage(const gdcm::ImageReader& reader, const ImageFormat& format,
     const std::uint64_t fileBytes = regularFileBytes(file, err);
     const gdcm::DataElement& pixels = image.GetDataElement();
     const bool encapsulated = pixels.GetSequenceOfFragments() != nullptr;
+    const bool deflated =
+        image.GetTransferSyntax() == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
+    // What the cells take in the file (one-bit cells packed), which the file must hold.
+    const std::uint64_t stored =
+        cellBytes(format.cells, format.bytes / fileVoxelBytes(format.type));
     if (const gdcm::ByteValue* value = pixels.GetByteValue()) {
-        if (value->GetLength() < format.bytes) {
-            err.fail("pixel data", std::to_string(format.bytes) + " bytes",
+        if (value->GetLength() < stored) {
+            err.fail("pixel data", std::to_string(stored) + " bytes",
                      std::to_string(value->GetLength()) + " (the file is cut short)");
         }
     }
-    checkClaimFits(format.bytes,
+    checkClaimFits(stored,
                    encapsulated ? fileBytes * (kMaxCodecRatio / kMaxDeflateRatio) : fileBytes,
-                   encapsulated, err);
-    if (image.GetBufferLength() != format.bytes ||
-        !image.GetBuffer(reinterpret_cast<char*>(destination.data()))) {
+                   encapsulated || deflated, err);
+    if (!decodeCells(image, format.cells, destination)) {
         err.fail("pixel data", "an image GDCM decodes (" + std::to_string(format.bytes) + " bytes)",
                  "one it cannot (transfer syntax " +
                      std::string(image.GetTransferSyntax().GetString()) + ")");
@@ -266,11 +250,17 @@ std::uint32_t lengthField(const unsigned char* bytes, int size, bool bigEndian) 
 
 // The pixel data element, its value skipped: GDCM stops right after its length field (the
 // last 4 bytes before the value, in every transfer syntax: pixel data is OB, OW or implicit).
-PixelElement pixelElementOf(const std::string& file, const InputErrorSource& err) {
+// None in a deflated data set, where GDCM's position lies in the inflated stream, not the file;
+// GDCM reads such a stream whole and refuses one that is cut short.
+std::optional<PixelElement> pixelElementOf(const std::string& file, const InputErrorSource& err) {
     gdcm::Reader header;
     header.SetFileName(file.c_str());
     if (!header.ReadUpToTag(kPixelData, {kPixelData})) {
         err.fail("pixel data", "a DICOM header and a pixel data element", "none GDCM reads");
+    }
+    if (header.GetFile().GetHeader().GetDataSetTransferSyntax() ==
+        gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
+        return std::nullopt;
     }
     // The element's 8 (implicit) or 12 (explicit) header bytes end at the value.
     const std::uint64_t valueOffset = header.GetStreamCurrentPosition();
@@ -289,7 +279,7 @@ PixelElement pixelElementOf(const std::string& file, const InputErrorSource& err
     const auto* field = reinterpret_cast<const unsigned char*>(head.data() + 8);
     const bool bigEndian = header.GetFile().GetHeader().GetDataSetTransferSyntax().GetSwapCode() ==
                            gdcm::SwapCode::BigEndian;
-    return {valueOffset, lengthField(field, 4, bigEndian)};
+    return PixelElement{valueOffset, lengthField(field, 4, bigEndian)};
 }
 
 // Whether the last kilobyte after offset holds the sequence delimiter (FFFE,E0DD) that ends
@@ -310,15 +300,18 @@ bool endsFragments(const std::string& file, std::uint64_t offset, std::uint64_t 
 // file before GDCM reads it.
 void checkPixelDataInFile(const std::string& file, std::uint64_t fileBytes,
                           const InputErrorSource& err) {
-    const PixelElement element = pixelElementOf(file, err);
-    if (element.length == 0xffffffffu) {
-        if (!endsFragments(file, element.valueOffset, fileBytes)) {
+    const std::optional<PixelElement> element = pixelElementOf(file, err);
+    if (!element) {
+        return;
+    }
+    if (element->length == 0xffffffffu) {
+        if (!endsFragments(file, element->valueOffset, fileBytes)) {
             err.fail("pixel data", "compressed fragments ending in a sequence delimiter",
                      "the file ending inside them (cut short)");
         }
-    } else if (element.valueOffset + element.length > fileBytes) {
-        err.fail("pixel data", std::to_string(element.length) + " bytes",
-                 std::to_string(fileBytes - std::min(element.valueOffset, fileBytes)) +
+    } else if (element->valueOffset + element->length > fileBytes) {
+        err.fail("pixel data", std::to_string(element->length) + " bytes",
+                 std::to_string(fileBytes - std::min(element->valueOffset, fileBytes)) +
                      " (the file is cut short)");
     }
 }
