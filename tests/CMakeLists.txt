@@ -34,6 +34,7 @@ add_executable(voxscope_unit_tests
     unit/image_test.cpp
     unit/medical_hostile_test.cpp
     unit/medical_reader_test.cpp
+    unit/no_data_test.cpp
     unit/orientation_test.cpp
     unit/patient_placement_test.cpp
     unit/phantom_test.cpp

@@ -58,6 +58,9 @@ void addFileFacts(const core::OpenedVolume& opened, nlohmann::json& info) {
     if (!opened.facts.precision.empty()) {
         info["precision"] = opened.facts.precision;
     }
+    if (opened.facts.voxelType.starts_with("float")) {
+        info["nan_voxels"] = volume.noDataVoxels();  // no data: out of range and histogram
+    }
     if (!opened.facts.notes.empty()) {
         info["notes"] = opened.facts.notes;
     }

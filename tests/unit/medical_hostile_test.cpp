@@ -13,6 +13,7 @@
 #include "core/io/medical/medical_reader.h"
 #include "core/io/medical/voxel_storage.h"
 #include "dicom_writer.h"
+#include "nifti_writer.h"
 #include "test_files.h"
 
 namespace voxscope::core {
@@ -47,23 +48,13 @@ std::string metaHeader(std::string_view dims, bool compressed) {
            "\nElementDataFile = LOCAL\n";
 }
 
-// A NIfTI-1 single-file header (348 bytes and 4 of extension flag) for int16 voxels, with the
-// qform's code 1 and qfac -1: the third axis points to the patient's inferior.
+// A NIfTI-1 single-file header for int16 voxels, with the qform's code 1 and qfac -1: the third
+// axis points to the patient's inferior.
 std::string niftiHeader(std::int16_t nx, std::int16_t ny, std::int16_t nz) {
-    std::string header(352, '\0');
-    const auto put = [&](std::size_t at, auto value) {
-        std::memcpy(header.data() + at, &value, sizeof value);
-    };
-    put(0, std::int32_t{348});
-    const std::int16_t dim[8] = {3, nx, ny, nz, 1, 1, 1, 1};
-    std::memcpy(header.data() + 40, dim, sizeof dim);
-    put(70, std::int16_t{4});   // DT_INT16
-    put(72, std::int16_t{16});  // bitpix
-    const float pixdim[8] = {-1.0f, 1.0f, 2.0f, 3.0f, 1.0f, 1.0f, 1.0f, 1.0f};
-    std::memcpy(header.data() + 76, pixdim, sizeof pixdim);
-    put(108, 352.0f);           // vox_offset
-    put(252, std::int16_t{1});  // qform_code: scanner
-    std::memcpy(header.data() + 344, "n+1", 4);
+    std::string header =
+        voxscope::test::niftiHeader({nx, ny, nz}, voxscope::test::kNiftiInt16, 16,
+                                    {-1.0f, 1.0f, 2.0f, 3.0f, 1.0f, 1.0f, 1.0f, 1.0f});
+    voxscope::test::putNiftiField(header, 252, std::int16_t{1});  // qform_code: scanner
     return header;
 }
 

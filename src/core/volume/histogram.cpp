@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,13 +23,14 @@ namespace {
 // Counts through a table from every representable value to its bin, so the per-voxel work is
 // one load and one increment. Four interleaved count arrays keep runs of equal values (air in CT)
 // from serialising on one counter.
-// Values that OutsideValues::Skip leaves out go to this extra bin, which is then dropped.
+// Values that OutsideValues::Skip leaves out, and the volume's no-data value, go to this extra
+// bin, which is then dropped.
 constexpr int kSkippedBin = kTransferEntryCount;
 
 template <class Voxel>
 std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> voxels,
-                                                         ValueDomain domain,
-                                                         OutsideValues outside) {
+                                                         ValueDomain domain, OutsideValues outside,
+                                                         std::optional<std::uint16_t> noData) {
     constexpr std::size_t kValueCount = std::size_t{1} << (8 * sizeof(Voxel));
     std::vector<std::uint16_t> binOfValue(kValueCount);
     for (std::size_t value = 0; value < kValueCount; ++value) {
@@ -37,6 +39,9 @@ std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> 
         binOfValue[value] = outside == OutsideValues::Skip && !inside
                                 ? std::uint16_t(kSkippedBin)
                                 : std::uint16_t(domain.nearestEntry(float(value)));
+    }
+    if (noData && *noData < kValueCount) {
+        binOfValue[*noData] = std::uint16_t(kSkippedBin);
     }
     std::array<std::array<std::uint64_t, kTransferEntryCount + 1>, 4> partial{};
     const std::size_t whole = voxels.size() / 4 * 4;
@@ -61,8 +66,8 @@ std::array<std::uint64_t, kTransferEntryCount> countBins(std::span<const Voxel> 
 Histogram computeHistogram(const Volume& volume, ValueDomain domain, OutsideValues outside) {
     Histogram histogram;
     histogram.domain = domain;
-    histogram.counts =
-        volume.visitVoxels([&](auto voxels) { return countBins(voxels, domain, outside); });
+    histogram.counts = volume.visitVoxels(
+        [&](auto voxels) { return countBins(voxels, domain, outside, volume.noData()); });
     return histogram;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <new>
 
 #if defined(__linux__)
@@ -97,6 +98,23 @@ std::uint16_t Volume::at(int x, int y, int z) const {
 }
 
 void Volume::updateValueRange() {
+    m_noDataVoxels = 0;
+    if (m_noData) {
+        const std::uint16_t none = *m_noData;
+        m_range = visitVoxels([&](auto voxels) {
+            ValueRange range{std::numeric_limits<std::uint16_t>::max(), 0};
+            for (const auto value : voxels) {
+                if (value == none) {
+                    ++m_noDataVoxels;
+                    continue;
+                }
+                range.min = std::min<std::uint16_t>(range.min, value);
+                range.max = std::max<std::uint16_t>(range.max, value);
+            }
+            return m_noDataVoxels == voxelCount() ? ValueRange{} : range;
+        });
+        return;
+    }
     m_range = visitVoxels([](auto voxels) {
         // A plain loop over values (not std::minmax_element's iterators) so the compiler
         // vectorises it: this pass runs over every voxel of every loaded volume.

@@ -70,10 +70,18 @@ public:
     /// The voxel at integer grid coordinates, in raw voxel units.
     std::uint16_t at(int x, int y, int z) const;
 
-    /// Min and max over the buffer as of the last updateValueRange().
+    /// Min and max over the buffer as of the last updateValueRange(), no-data voxels left out.
     ValueRange valueRange() const { return m_range; }
-    /// Recomputes valueRange() from the buffer (one pass). Call after filling the buffer.
+    /// Recomputes valueRange() and noDataVoxels() from the buffer (one pass). Call after filling
+    /// the buffer.
     void updateValueRange();
+
+    /// The stored value that means "no data" (a float file's NaN), if any: the value range, the
+    /// histogram and the renderers leave such voxels out. Set it before updateValueRange().
+    std::optional<std::uint16_t> noData() const { return m_noData; }
+    void setNoData(std::optional<std::uint16_t> stored) { m_noData = stored; }
+    /// How many voxels hold noData() as of the last updateValueRange(); 0 without one.
+    std::uint64_t noDataVoxels() const { return m_noDataVoxels; }
 
     /// Size of the volume box in the node's local space (contracts section 1): physical size
     /// (dims x spacing) scaled so that the longest side is 1, aspect ratio kept.
@@ -91,6 +99,8 @@ private:
     glm::vec3 m_spacing;
     VoxelType m_type;
     ValueRange m_range;
+    std::optional<std::uint16_t> m_noData;
+    std::uint64_t m_noDataVoxels = 0;
     DataUnits m_units;
     std::optional<PatientPlacement> m_patient;
     struct FreeVoxels {

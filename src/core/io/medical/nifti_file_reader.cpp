@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include "core/io/medical/format_readers.h"
 #include "core/io/medical/regular_file.h"
@@ -125,6 +126,25 @@ T fieldAt(const std::string& bytes, std::size_t at, bool swapped) {
     return value;
 }
 
+// The voxels as the file holds them, in native byte order; fewer bytes where the file or its
+// gzip stream ends early. Read here, not by nifti_image_load, which sets NaN and infinite
+// floats to 0: NaN is no data, which storeVoxels keeps apart.
+std::vector<std::byte> voxelBytes(const nifti_image& image, std::uint64_t bytes, bool compressed) {
+    znzFile file = znzopen(image.iname, "rb", compressed ? 1 : 0);
+    if (znz_isnull(file)) {
+        return {};
+    }
+    std::vector<std::byte> voxels(bytes);
+    const bool placed = znzseek(file, std::max<std::int64_t>(0, image.iname_offset), SEEK_SET) >= 0;
+    const std::size_t got = placed ? znzread(voxels.data(), 1, bytes, file) : 0;
+    znzclose(file);
+    voxels.resize(got);
+    if (image.byteorder != nifti_short_order() && image.swapsize > 1) {
+        nifti_swap_Nbytes(std::int64_t(got) / image.swapsize, image.swapsize, voxels.data());
+    }
+    return voxels;
+}
+
 struct HeaderKind {
     bool nifti2 = false;
     bool swapped = false;
@@ -191,14 +211,14 @@ MedicalVolume readNiftiFile(const std::filesystem::path& path) {
     const std::uint64_t offset = std::uint64_t(std::max<std::int64_t>(0, image->iname_offset));
     checkClaimFits(bytes, compressed ? fileBytes : fileBytes - std::min(offset, fileBytes),
                    compressed, err);
-    if (nifti_image_load(image.get()) != 0 || !image->data) {
+    const std::vector<std::byte> voxels = voxelBytes(*image, bytes, compressed);
+    if (voxels.size() != bytes) {
         err.fail(
             "voxel data", std::to_string(bytes) + " bytes of voxels",
             compressed ? "a gzip stream that ends early or is corrupt" : "a file that ends early");
     }
     const glm::ivec3 dims3{int(dims[0]), int(dims.size() > 1 ? dims[1] : 1),
                            int(dims.size() > 2 ? dims[2] : 1)};
-    const std::span<const std::byte> voxels(static_cast<const std::byte*>(image->data), bytes);
     StoredVoxels stored = storeVoxels(voxels, type, dims3, spacingOf(*image, err), unitsOf(*image));
     stored.volume.setPatient(placementOf(*image));
     MedicalVolume result{std::move(stored.volume), {}};

@@ -21,6 +21,7 @@ struct Span {
     double min = 0.0;
     double max = 0.0;
     bool integral = true;  // every value is a whole number (always so for integer types)
+    std::uint64_t nans = 0;
 };
 
 // The file's bytes as values of T; memcpy per value, since the buffer need not be aligned.
@@ -31,11 +32,9 @@ T valueAt(std::span<const std::byte> bytes, std::size_t i) {
     return value;
 }
 
-// Non-finite floats (NaN marks "no data" in some files) count as the smallest finite value.
-template <class T>
-double finiteOr(T value, double fallback) {
-    const double v = double(value);
-    return std::isfinite(v) ? v : fallback;
+// Infinities count as the finite end they lie beyond (NaN, no data, is stored apart).
+double clampedToSpan(double value, const Span& span) {
+    return std::isinf(value) ? (value > 0 ? span.max : span.min) : value;
 }
 
 template <class T>
@@ -44,6 +43,7 @@ Span spanOf(std::span<const std::byte> bytes, std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
         const double v = double(valueAt<T>(bytes, i));
         if (!std::isfinite(v)) {
+            span.nans += std::isnan(v) ? 1 : 0;
             continue;
         }
         span.min = std::min(span.min, v);
@@ -53,16 +53,18 @@ Span spanOf(std::span<const std::byte> bytes, std::size_t count) {
         }
     }
     if (span.min > span.max) {  // nothing finite at all
-        span = Span{};
+        span = Span{0.0, 0.0, true, span.nans};
     }
     return span;
 }
 
-// stored = round((value - base) * factor), for both the exact shift (factor 1) and rounding.
+// stored = round((value - base) * factor), for both the exact shift (factor 1) and rounding;
+// with a reserved no-data level, NaN is stored as 0 and every other value one above.
 // Integers of up to 32 bits are exact in a double, and so is their difference from the whole
 // base: with factor 1 the shift is done in integers, to the same result as lround.
 template <class T, class S>
-void storeAs(std::span<const std::byte> bytes, double base, double factor, std::span<S> out) {
+void storeAs(std::span<const std::byte> bytes, const Span& span, double base, double factor,
+             bool noDataLevel, std::span<S> out) {
     if constexpr (std::is_integral_v<T> && sizeof(T) <= 4) {
         if (factor == 1.0) {
             const auto whole = std::int64_t(base);
@@ -72,9 +74,13 @@ void storeAs(std::span<const std::byte> bytes, double base, double factor, std::
             return;
         }
     }
+    const long above = noDataLevel ? 1 : 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const double v = finiteOr(valueAt<T>(bytes, i), base);
-        out[i] = static_cast<S>(std::lround((v - base) * factor));
+        const double v = double(valueAt<T>(bytes, i));
+        out[i] =
+            std::isnan(v)
+                ? S(0)
+                : static_cast<S>(std::lround((clampedToSpan(v, span) - base) * factor) + above);
     }
 }
 
@@ -113,20 +119,28 @@ StoredVoxels storeTyped(std::span<const std::byte> bytes, glm::ivec3 dims, glm::
     // Unsigned 8- and 16-bit values are stored as they are, like a raw file's.
     const bool keep = eightBit ? std::is_unsigned_v<T> : (std::is_same_v<T, std::uint16_t>);
     const double base = keep ? 0.0 : span.min;
-    const bool exact = (span.integral || range == 0.0) && range <= kLevels16;
-    const double factor = exact ? 1.0 : kLevels16 / range;
+    // NaN (floats only) takes stored 0 for itself; the values keep the levels above it.
+    const bool noDataLevel = span.nans > 0;
+    const double levels = kLevels16 - (noDataLevel ? 1.0 : 0.0);
+    const bool exact = (span.integral || range == 0.0) && range <= levels;
+    const double factor = exact ? 1.0 : levels / range;
 
     StoredVoxels stored{Volume(dims, spacing, eightBit ? VoxelType::UInt8 : VoxelType::UInt16), {}};
     if (eightBit) {
-        storeAs<T>(bytes, base, 1.0, stored.volume.voxels8());
+        storeAs<T>(bytes, span, base, 1.0, false, stored.volume.voxels8());
     } else {
-        storeAs<T>(bytes, base, factor, stored.volume.voxels16());
+        storeAs<T>(bytes, span, base, factor, noDataLevel, stored.volume.voxels16());
     }
     const double step = 1.0 / factor;
-    stored.volume.setUnits({fileUnits.value(base), fileUnits.scale * step});
+    const double storedZero = noDataLevel ? base - step : base;
+    stored.volume.setUnits({fileUnits.value(storedZero), fileUnits.scale * step});
+    if (noDataLevel) {
+        stored.volume.setNoData(std::uint16_t{0});
+    }
     if (!exact) {
-        stored.precision = "rounded to 65536 levels: steps of " +
-                           std::to_string(std::abs(fileUnits.scale * step)) + " in data units";
+        stored.precision = "rounded to " + std::to_string(std::int64_t(levels) + 1) +
+                           " levels: steps of " + std::to_string(std::abs(fileUnits.scale * step)) +
+                           " in data units";
     }
     stored.volume.updateValueRange();
     return stored;

@@ -38,7 +38,10 @@ struct StoredVoxels {
 /// fileUnits is the file's own rescale (DICOM slope/intercept, NIfTI scl_slope/scl_inter).
 /// 8-bit types stay 8 bits; 16-bit types, and wider integers or integral floats spanning at most
 /// 65535, are exact in 16 bits (signed ones shifted by their minimum); anything else is rounded
-/// onto 65536 levels between its minimum and maximum, and precision says by how much.
+/// onto 65536 levels between its minimum and maximum, and precision says by how much. NaN is
+/// no data: the value span leaves it out, it is stored as 0 and the volume's noData() says so,
+/// the values taking the levels from 1 up (65535 of them where they are rounded). Infinities
+/// count as the finite minimum or maximum.
 StoredVoxels storeVoxels(std::span<const std::byte> fileVoxels, FileVoxelType type, glm::ivec3 dims,
                          glm::vec3 spacing, DataUnits fileUnits);
 
