@@ -45,6 +45,8 @@ void expectSameRead(const MedicalVolume& isolated, const MedicalVolume& inProces
     EXPECT_EQ(a.units(), b.units());
     EXPECT_EQ(a.valueRange().min, b.valueRange().min);
     EXPECT_EQ(a.valueRange().max, b.valueRange().max);
+    EXPECT_EQ(a.noData(), b.noData());
+    EXPECT_EQ(a.noDataVoxels(), b.noDataVoxels());
     ASSERT_EQ(a.patient().has_value(), b.patient().has_value());
     if (a.patient()) {
         EXPECT_EQ(a.patient()->origin, b.patient()->origin);

@@ -140,6 +140,7 @@ std::vector<std::uint8_t> encodeVolumeHeader(const MedicalVolume& read) {
                          {"bits", bitsPerVoxel(volume.type())},
                          {"units", {volume.units().offset, volume.units().scale}},
                          {"patient", placementJson(volume.patient())},
+                         {"no_data", volume.noData() ? json(*volume.noData()) : json(nullptr)},
                          {"facts", factsJson(read.facts)}};
     return json::to_cbor(header);
 }
@@ -162,6 +163,9 @@ MedicalVolume decodeVolumeHeader(std::span<const std::uint8_t> encoded) {
         volume.setUnits({units.at(0).get<double>(), units.at(1).get<double>()});
         if (!header.at("patient").is_null()) {
             volume.setPatient(placementFrom(header.at("patient")));
+        }
+        if (!header.at("no_data").is_null()) {
+            volume.setNoData(header.at("no_data").get<std::uint16_t>());
         }
         return MedicalVolume{std::move(volume), factsFrom(header.at("facts"))};
     });

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include "core/volume/volume.h"
 #include "core/volume/volume_scan.h"
@@ -37,9 +38,11 @@ Histogram computeHistogram(const Volume& volume, ValueDomain domain, OutsideValu
     const std::shared_ptr<const VolumeScan> scan = scanOf(volume);
     Histogram histogram;
     histogram.domain = domain;
+    const std::optional<std::uint16_t> noData = volume.noData();
     for (std::size_t value = 0; value < scan->valueCounts.size(); ++value) {
         const std::uint64_t count = scan->valueCounts[value];
-        const int bin = count > 0 ? binOf(value, domain, outside) : kSkippedBin;
+        const bool counted = count > 0 && !(noData && value == *noData);
+        const int bin = counted ? binOf(value, domain, outside) : kSkippedBin;
         if (bin != kSkippedBin) {
             histogram.counts[std::size_t(bin)] += count;
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <new>
 
 #if defined(__linux__)
@@ -106,7 +107,8 @@ std::uint16_t Volume::at(int x, int y, int z) const {
 
 void Volume::updateValueRange() {
     m_scan = std::make_shared<const VolumeScan>(scanVolume(*this));
-    m_range = m_scan->valueRange();
+    m_noDataVoxels = m_noData ? m_scan->valueCounts.at(*m_noData) : 0;
+    m_range = m_scan->valueRange(m_noData);
 }
 
 VolumeScan scanVolume(const Volume& volume) {

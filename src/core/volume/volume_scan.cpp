@@ -252,16 +252,22 @@ VolumeScan scanAll(std::span<const Voxel> voxels, glm::ivec3 dims) {
 
 }  // namespace
 
-ValueRange VolumeScan::valueRange() const {
-    const auto first = std::find_if(valueCounts.begin(), valueCounts.end(),
-                                    [](std::uint64_t count) { return count > 0; });
-    const auto last = std::find_if(valueCounts.rbegin(), valueCounts.rend(),
-                                   [](std::uint64_t count) { return count > 0; });
-    if (first == valueCounts.end()) {
+ValueRange VolumeScan::valueRange(std::optional<std::uint16_t> leftOut) const {
+    const auto held = [&](std::size_t value) {
+        return valueCounts[value] > 0 && !(leftOut && value == *leftOut);
+    };
+    std::size_t low = 0;
+    while (low < valueCounts.size() && !held(low)) {
+        ++low;
+    }
+    if (low == valueCounts.size()) {
         return {};
     }
-    return {std::uint16_t(first - valueCounts.begin()),
-            std::uint16_t(valueCounts.rend() - last - 1)};
+    std::size_t high = valueCounts.size() - 1;
+    while (!held(high)) {
+        --high;
+    }
+    return {std::uint16_t(low), std::uint16_t(high)};
 }
 
 std::uint64_t VolumeScan::byteCount() const {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,8 +34,9 @@ struct VolumeScan {
     std::vector<ValueRange> cellBlockRanges;
     VoxelBytes held;  // byteCount(), once the scan is made
 
-    /// The smallest and largest value with a voxel.
-    ValueRange valueRange() const;
+    /// The smallest and largest value with a voxel, `leftOut` (a no-data value) aside; {0, 0}
+    /// where no voxel holds another value.
+    ValueRange valueRange(std::optional<std::uint16_t> leftOut = std::nullopt) const;
     /// Host bytes the counts and ranges hold.
     std::uint64_t byteCount() const;
 };

@@ -1,9 +1,10 @@
 # The medical file readers: the only target that sees ITK, GDCM, DCMTK and libnifti2. Its public
 # header (medical_reader.h) includes none of them; itk_file_reader.cpp is the only file that
-# includes ITK, dicom_series_reader.cpp the only one with GDCM, dicom_folder_scan.cpp the only
-# one with DCMTK (its header reads stop at the pixel data and leave long values in the file),
-# nifti_file_reader.cpp the only one with NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so ITKIONIFTI is
-# deliberately not linked: libnifti2 reads NIfTI-1 and NIfTI-2 alike).
+# includes ITK, dicom_series_reader.cpp (the stack's images) and dicom_pixel_decoding.cpp
+# (pixels) the only ones with GDCM, dicom_folder_scan.cpp the only one with DCMTK (its header
+# reads stop at the pixel data and leave long values in the file), nifti_file_reader.cpp the
+# only one with NIfTI (ITK's own NIfTI library exports the same C symbols as libnifti2, so
+# ITKIONIFTI is deliberately not linked: libnifti2 reads NIfTI-1 and NIfTI-2 alike).
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta)
 find_package(GDCM REQUIRED)
 find_package(DCMTK REQUIRED CONFIG)
@@ -17,6 +18,7 @@ find_package(ZLIB REQUIRED)
 add_library(voxscope_medical_io STATIC
     deflate_check.cpp
     dicom_folder_scan.cpp
+    dicom_pixel_decoding.cpp
     dicom_series.cpp
     dicom_series_reader.cpp
     dicom_stacks.cpp
@@ -24,6 +26,7 @@ add_library(voxscope_medical_io STATIC
     itk_file_reader.cpp
     medical_reader.cpp
     nifti_file_reader.cpp
+    pixel_cells.cpp
     regular_file.cpp
     size_guard.cpp
     voxel_storage.cpp
