@@ -246,7 +246,8 @@ TEST(OpenGlMissing, TheViewsDrawOnTheCpuAndSayWhy) {
     }
     const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
     ASSERT_NE(note, nullptr);
-    EXPECT_TRUE(note->text().contains(support.reason)) << note->text().toStdString();
+    EXPECT_EQ(note->text(), "CPU views");
+    EXPECT_TRUE(note->toolTip().contains(support.reason)) << note->toolTip().toStdString();
     // The whole window as a person sees it, through the same path as --screenshot.
     const auto folder = std::filesystem::path(VOXSCOPE_TEST_OUTPUT_DIR);
     std::filesystem::create_directories(folder);
@@ -306,7 +307,8 @@ TEST(CpuViews, AutomaticDrawingTakesTheCpuCasterOverSoftwareOpenGl) {
             << window->cpuReason().toStdString();
         const auto* note = window->statusBar()->findChild<QLabel*>("cpuViewsLabel");
         ASSERT_NE(note, nullptr);
-        EXPECT_TRUE(note->text().contains(window->cpuReason())) << note->text().toStdString();
+        EXPECT_EQ(note->text(), "CPU views");
+        EXPECT_TRUE(note->toolTip().contains(window->cpuReason())) << note->toolTip().toStdString();
     } else {
         EXPECT_TRUE(window->cpuReason().isEmpty()) << window->cpuReason().toStdString();
     }

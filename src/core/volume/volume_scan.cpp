@@ -253,18 +253,18 @@ VolumeScan scanAll(std::span<const Voxel> voxels, glm::ivec3 dims) {
 }  // namespace
 
 ValueRange VolumeScan::valueRange(std::optional<std::uint16_t> leftOut) const {
-    const auto held = [&](std::size_t value) {
+    const auto holdsValue = [&](std::size_t value) {
         return valueCounts[value] > 0 && !(leftOut && value == *leftOut);
     };
     std::size_t low = 0;
-    while (low < valueCounts.size() && !held(low)) {
+    while (low < valueCounts.size() && !holdsValue(low)) {
         ++low;
     }
     if (low == valueCounts.size()) {
         return {};
     }
     std::size_t high = valueCounts.size() - 1;
-    while (!held(high)) {
+    while (!holdsValue(high)) {
         --high;
     }
     return {std::uint16_t(low), std::uint16_t(high)};

@@ -29,7 +29,10 @@ void MainWindow::buildStatusBar() {
             [this](double ms) { m_frameTime->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1)); });
     // Which renderer draws the views, always: a user comparing timings needs to know.
     if (!m_drawing.cpuReason.isEmpty()) {
-        auto* note = new QLabel(tr("Views drawn on the CPU (%1)").arg(m_drawing.cpuReason));
+        // Short, so that the mouse hint keeps its room at 1024 and 1280 pixels; why, in the
+        // tooltip.
+        auto* note = new QLabel(tr("CPU views"));
+        note->setToolTip(tr("Views drawn on the CPU (%1)").arg(m_drawing.cpuReason));
         note->setObjectName("cpuViewsLabel");
         note->setStyleSheet("color: #b35c00;");
         statusBar()->addPermanentWidget(note);
